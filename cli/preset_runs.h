@@ -1,0 +1,29 @@
+// What `build` and `check` share: compile each preset, print diagnostics (or a JSON report),
+// and choose the exit code. Printing lives here; all compiling is in lib/build/pipeline.h.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "build/pipeline.h"
+
+namespace toonc::cli {
+
+struct PresetRun {
+  std::string preset_path;
+  BuildResult result;
+};
+
+std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
+                                       const std::string& out_dir);
+
+// kOk, kBadPreset or kValidationFailed, from the worst preset.
+int exit_code_for(const std::vector<PresetRun>& runs);
+
+void print_diagnostics(const std::vector<PresetRun>& runs);
+std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
+                        const std::string& extra_error);
+
+std::set<Target> parse_targets(const std::vector<std::string>& names);
+
+}  // namespace toonc::cli

@@ -1,0 +1,46 @@
+// Diagnostics: a list of positioned messages that every stage appends to.
+// Printing is `file:line:col: severity: message`, one per line, lower-case message with no
+// trailing period (the Tint style). Nothing here decides whether a build stops.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace toonc {
+
+enum class Severity { Error, Warning, Note };
+
+struct SourcePos {
+  int line = 0;  // 1-based; 0 means "the whole file"
+  int col = 0;   // 1-based
+};
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  std::string file;
+  SourcePos pos;
+  std::string message;
+};
+
+class Diagnostics {
+ public:
+  void error(std::string file, SourcePos pos, std::string message);
+  void warning(std::string file, SourcePos pos, std::string message);
+  void note(std::string file, SourcePos pos, std::string message);
+  void append(const Diagnostics& other);
+
+  bool has_errors() const;
+  int error_count() const;
+  const std::vector<Diagnostic>& all() const { return items_; }
+
+  // Every diagnostic, one `file:line:col: severity: message` per line.
+  std::string format() const;
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+std::string format_diagnostic(const Diagnostic& d);
+const char* severity_name(Severity s);
+
+}  // namespace toonc

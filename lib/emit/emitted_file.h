@@ -1,0 +1,39 @@
+// What an emitter produces: shader and material text per target, later filled in with the
+// validation results (SPIR-V, reflection, messages) by validate/.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "plan/plan.h"
+#include "validate/reflection.h"
+
+namespace toonc {
+
+struct StageResult {
+  std::string stage;                 // "vertex", "fragment" (GLSL) / "vertex", "pixel" (HLSL)
+  std::string entry;                 // "main" for GLSL; the HLSL entry point
+  std::vector<uint32_t> spirv;       // empty when it did not compile
+  Reflection reflection;
+  bool valid = false;                // compiled and passed spirv-val
+  std::vector<std::string> messages; // glslang / spirv-val messages, already positioned
+};
+
+struct EmittedFile {
+  std::string path;                  // relative to the preset folder, e.g. "glsl/toon.frag"
+  Target language = Target::Glsl;
+  PassKind pass = PassKind::Toon;    // meaningless for kind "material"
+  std::string kind = "shader";       // "shader" or "material" (Godot .tres)
+  std::string text;
+  std::vector<StageResult> stages;   // GLSL: one; HLSL: vertex + pixel; Godot: none
+  std::string godot_shader_type;     // "spatial" for Godot shaders
+  bool valid = true;                 // every stage (or the Godot lint) passed
+};
+
+struct BinaryFile {
+  std::string path;                  // e.g. "textures/band_curve.png"
+  std::vector<uint8_t> bytes;
+};
+
+}  // namespace toonc

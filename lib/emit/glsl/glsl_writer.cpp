@@ -1,0 +1,37 @@
+#include "emit/glsl/glsl_writer.h"
+
+#include "emit/shader_context.h"
+#include "emit/uniform_blocks.h"
+
+namespace toonc {
+
+std::vector<EmittedFile> write_glsl(const Plan& plan) {
+  TemplateContext ctx = make_shader_context(plan, Target::Glsl);
+  ctx.values["helpers"] = render_common("toon_helpers.glsl", ctx);
+  ctx.values["lighting"] = render_common("toon_lighting.glsl", ctx);
+  ctx.values["host"] = render_common("toon_host.glsl", ctx);
+  ctx.values["outline_math"] = render_common("outline_math.glsl", ctx);
+  ctx.values["frame_block"] = frame_block(Target::Glsl);
+
+  std::vector<EmittedFile> files;
+  for (const auto& pass : plan.passes) {
+    ctx.values["material_block"] = material_block(pass, Target::Glsl);
+    for (const char* stage : {"vert", "frag"}) {
+      EmittedFile f;
+      f.language = Target::Glsl;
+      f.pass = pass.kind;
+      std::string name = std::string(pass_name(pass.kind)) + "." + stage;
+      f.path = "glsl/" + name;
+      std::string path = "templates/glsl/" + name;
+      f.text = render_template(embedded_file(path), ctx, path);
+      StageResult s;
+      s.stage = std::string(stage) == "vert" ? "vertex" : "fragment";
+      s.entry = "main";
+      f.stages.push_back(std::move(s));
+      files.push_back(std::move(f));
+    }
+  }
+  return files;
+}
+
+}  // namespace toonc

@@ -1,0 +1,96 @@
+#include "emit/godot/godot_writer.h"
+
+#include "emit/shader_context.h"
+#include "emit/uniform_blocks.h"
+
+namespace toonc {
+namespace {
+
+std::string render_skeleton(const std::string& name, TemplateContext ctx, const PassPlan& pass) {
+  ctx.values["uniforms"] = godot_uniforms(pass);
+  std::string path = "templates/godot/" + name;
+  return render_template(embedded_file(path), ctx, path);
+}
+
+std::string godot_color(const std::vector<double>& v) {
+  return "Color(" + format_float(v[0]) + ", " + format_float(v[1]) + ", " + format_float(v[2]) + ", 1)";
+}
+
+std::string shader_parameters(const PassPlan& pass) {
+  std::string out;
+  for (const auto& u : pass.uniforms) {
+    out += "shader_parameter/" + u.name + " = " +
+           (u.type == UniformType::Color ? godot_color(u.value) : format_float(u.value[0])) + "\n";
+  }
+  return out;
+}
+
+// Godot's Curve `_data`: per point its position, left and right tangent, and tangent modes
+// (1 = linear). The tangents are the slopes of the neighbouring segments, so Godot's cubic
+// evaluates exactly the piecewise-linear curve that toonc bakes for GLSL and HLSL.
+std::string curve_data(const std::vector<CurvePoint>& pts) {
+  std::string out = "_data = [";
+  for (size_t i = 0; i < pts.size(); ++i) {
+    auto slope = [&](size_t a, size_t b) { return (pts[b].y - pts[a].y) / (pts[b].x - pts[a].x); };
+    double left = i > 0 ? slope(i - 1, i) : 0.0;
+    double right = i + 1 < pts.size() ? slope(i, i + 1) : 0.0;
+    if (i) out += ", ";
+    out += "Vector2(" + format_float(pts[i].x) + ", " + format_float(pts[i].y) + "), " + format_float(left) + ", " +
+           format_float(right) + ", 1, 1";
+  }
+  return out + "]\npoint_count = " + std::to_string(pts.size()) + "\n";
+}
+
+std::string material_tres(const StyleModel& style, const Plan& plan) {
+  const PassPlan* toon = plan.pass(PassKind::Toon);
+  const PassPlan* outline = plan.pass(PassKind::Outline);
+  bool curve = toon->band_curve_texture;
+  int load_steps = 1 + 1 + (outline ? 2 : 0) + (curve ? 2 : 0);
+  std::string out = "[gd_resource type=\"ShaderMaterial\" load_steps=" + std::to_string(load_steps) + " format=3]\n\n";
+  out += "[ext_resource type=\"Shader\" path=\"toon.gdshader\" id=\"1_toon\"]\n";
+  if (outline) out += "[ext_resource type=\"Shader\" path=\"outline.gdshader\" id=\"2_outline\"]\n";
+  out += "\n";
+  if (curve) {
+    out += "[sub_resource type=\"Curve\" id=\"Curve_band\"]\n" + curve_data(style.diffuse.curve) + "\n";
+    out += "[sub_resource type=\"CurveTexture\" id=\"CurveTexture_band\"]\nwidth = " +
+           std::to_string(style.diffuse.lut_size) + "\ncurve = SubResource(\"Curve_band\")\n\n";
+  }
+  if (outline) {
+    out += "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_outline\"]\nrender_priority = 0\n"
+           "shader = ExtResource(\"2_outline\")\n" + shader_parameters(*outline) + "\n";
+  }
+  out += "[resource]\nrender_priority = 0\n";
+  if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
+  out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon);
+  if (curve) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
+  return out;
+}
+
+}  // namespace
+
+std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) {
+  TemplateContext ctx = make_shader_context(plan, Target::Godot);
+  ctx.values["helpers"] = render_common("toon_helpers.glsl", ctx);
+  ctx.values["lighting"] = render_common("toon_lighting.glsl", ctx);
+  ctx.values["outline_math"] = render_common("outline_math.glsl", ctx);
+
+  std::vector<EmittedFile> files;
+  for (const auto& pass : plan.passes) {
+    EmittedFile f;
+    f.language = Target::Godot;
+    f.pass = pass.kind;
+    f.path = std::string("godot/") + pass_name(pass.kind) + ".gdshader";
+    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass);
+    f.godot_shader_type = "spatial";
+    files.push_back(std::move(f));
+  }
+  EmittedFile tres;
+  tres.language = Target::Godot;
+  tres.kind = "material";
+  tres.path = "godot/toon_material.tres";
+  tres.text = material_tres(style, plan);
+  files.push_back(std::move(tres));
+  return files;
+}
+
+}  // namespace toonc

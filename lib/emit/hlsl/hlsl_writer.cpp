@@ -1,0 +1,41 @@
+#include "emit/hlsl/hlsl_writer.h"
+
+#include "emit/hlsl/subset_to_hlsl.h"
+#include "emit/shader_context.h"
+#include "emit/uniform_blocks.h"
+
+namespace toonc {
+namespace {
+
+std::string translated(const std::string& file, const TemplateContext& ctx) {
+  return subset_to_hlsl(render_common(file, ctx), "templates/common/" + file);
+}
+
+}  // namespace
+
+std::vector<EmittedFile> write_hlsl(const Plan& plan) {
+  TemplateContext ctx = make_shader_context(plan, Target::Hlsl);
+  ctx.values["helpers"] = translated("toon_helpers.glsl", ctx);
+  ctx.values["lighting"] = translated("toon_lighting.glsl", ctx);
+  ctx.values["host"] = translated("toon_host.glsl", ctx);
+  ctx.values["outline_math"] = translated("outline_math.glsl", ctx);
+  ctx.values["frame_block"] = frame_block(Target::Hlsl);
+
+  std::vector<EmittedFile> files;
+  for (const auto& pass : plan.passes) {
+    ctx.values["material_block"] = material_block(pass, Target::Hlsl);
+    std::string name = pass_name(pass.kind);
+    EmittedFile f;
+    f.language = Target::Hlsl;
+    f.pass = pass.kind;
+    f.path = "hlsl/" + name + ".hlsl";
+    std::string path = "templates/hlsl/" + name + ".hlsl";
+    f.text = render_template(embedded_file(path), ctx, path);
+    f.stages.push_back({"vertex", name + "_vs", {}, {}, false, {}});
+    f.stages.push_back({"pixel", name + "_ps", {}, {}, false, {}});
+    files.push_back(std::move(f));
+  }
+  return files;
+}
+
+}  // namespace toonc

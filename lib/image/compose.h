@@ -1,0 +1,21 @@
+// Composing images: grids (contact sheets, side-by-side actual/reference/diff) and upscaling
+// for inspection. Nearest-neighbour only; no filtering that would hide a speckle pixel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace toonc {
+
+// Places images in a grid, `columns` wide, each cell as large as the largest image, with
+// `gap` pixels of `background` between cells, every image magnified by `scale`.
+ImageRGBA8 tile_images(const std::vector<ImageRGBA8>& images, int columns, int scale, int gap,
+                       const uint8_t background[4]);
+
+// Draws `text` (upper case letters, digits, space and - _ . / : + %) with a built-in 5x7 pixel
+// font at (x, y), `scale` pixels per font pixel; other characters show as a box.
+void draw_text(ImageRGBA8* image, int x, int y, const std::string& text, const uint8_t color[4], int scale);
+
+}  // namespace toonc

@@ -1,0 +1,208 @@
+#include "plan/plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toonc {
+
+const char* target_name(Target t) {
+  switch (t) {
+    case Target::Godot: return "godot";
+    case Target::Glsl: return "glsl";
+    case Target::Hlsl: return "hlsl";
+  }
+  return "?";
+}
+
+const char* pass_name(PassKind p) { return p == PassKind::Toon ? "toon" : "outline"; }
+
+std::vector<double> UniformSpec::shader_value() const {
+  if (type != UniformType::Color) return value;
+  return {srgb_to_linear(value[0]), srgb_to_linear(value[1]), srgb_to_linear(value[2])};
+}
+
+const PassPlan* Plan::pass(PassKind kind) const {
+  for (const auto& p : passes)
+    if (p.kind == kind) return &p;
+  return nullptr;
+}
+
+namespace {
+
+UniformSpec color_uniform(std::string name, const Color& c, std::string comment, std::string feature,
+                          std::string field) {
+  return {std::move(name), UniformType::Color, {c.r, c.g, c.b}, 0, 1, std::move(comment), std::move(feature),
+          std::move(field)};
+}
+
+UniformSpec float_uniform(std::string name, double v, double min, double max, std::string comment,
+                          std::string feature, std::string field) {
+  return {std::move(name), UniformType::Float, {v}, min, max, std::move(comment), std::move(feature),
+          std::move(field)};
+}
+
+void plan_diffuse(const StyleModel& s, Plan& plan, std::vector<UniformSpec>& u) {
+  const DiffuseStyle& d = s.diffuse;
+  switch (d.mode) {
+    case BandMode::Step:
+      plan.features.insert("diffuse.step");
+      u.push_back(float_uniform("band_threshold", d.threshold, 0, 1,
+                                "N.L above which a surface is lit; below it takes shade_color",
+                                "diffuse.step", "/diffuse/threshold"));
+      break;
+    case BandMode::Bands:
+      plan.features.insert("diffuse.bands");
+      for (size_t i = 0; i < d.bands.size(); ++i) {
+        std::string n = "band_" + std::to_string(i + 1);
+        std::string field = "/diffuse/bands/" + std::to_string(i);
+        u.push_back(float_uniform(n + "_threshold", d.bands[i].threshold, 0, 1,
+                                  "N.L where band " + std::to_string(i + 1) + " starts", "diffuse.bands",
+                                  field + "/threshold"));
+        u.push_back(color_uniform(n + "_color", d.bands[i].color,
+                                  "light multiplier inside band " + std::to_string(i + 1), "diffuse.bands",
+                                  field + "/color"));
+      }
+      break;
+    case BandMode::Curve:
+      plan.features.insert("diffuse.curve");
+      if (d.log2_remap) plan.features.insert("diffuse.curve.log2_remap");
+      plan.band_lut = bake_band_curve(d.curve, d.lut_size);
+      break;
+  }
+  if (d.shape == BandShape::Graded && d.mode != BandMode::Bands) plan.features.insert("diffuse.graded");
+  if (d.feather_px > 0 && d.mode != BandMode::Curve) {  // a curve has no threshold to feather
+    plan.features.insert("diffuse.feather");
+    u.push_back(float_uniform("band_feather_px", d.feather_px, 0, 16,
+                              "softness of band edges, in pixels (0 = hard)", "diffuse.feather",
+                              "/diffuse/feather_px"));
+  }
+}
+
+void plan_specular(const SpecularStyle& sp, Plan& plan, std::vector<UniformSpec>& u) {
+  if (!sp.enabled) return;
+  plan.features.insert("specular");
+  u.push_back(color_uniform("specular_color", sp.color, "color of the toon highlight", "specular", "/specular/color"));
+  u.push_back(float_uniform("specular_gloss", sp.gloss, 0, std::max(256.0, sp.gloss),
+                            "highlight tightness; the Blinn-Phong exponent is gloss squared", "specular",
+                            "/specular/gloss"));
+  u.push_back(float_uniform("specular_threshold", sp.threshold, 0, 1,
+                            "Blinn-Phong value above which the highlight is drawn", "specular",
+                            "/specular/threshold"));
+  u.push_back(float_uniform("specular_strength", sp.strength, 0, 16, "brightness of the highlight", "specular",
+                            "/specular/strength"));
+  if (sp.feather_px > 0) {
+    plan.features.insert("specular.feather");
+    u.push_back(float_uniform("specular_feather_px", sp.feather_px, 0, 16,
+                              "softness of the highlight's edge, in pixels", "specular.feather",
+                              "/specular/feather_px"));
+  }
+}
+
+void plan_rim(const RimStyle& r, Plan& plan, std::vector<UniformSpec>& u) {
+  if (!r.enabled) return;
+  plan.features.insert("rim");
+  if (r.shape == BandShape::Graded) plan.features.insert("rim.graded");
+  u.push_back(color_uniform("rim_color", r.color, "color of the rim light", "rim", "/rim/color"));
+  u.push_back(float_uniform("rim_threshold", r.threshold, 0, 1, "rim width: larger values light more of the rim",
+                            "rim", "/rim/threshold"));
+  u.push_back(float_uniform("rim_spread", r.spread, 0, 1,
+                            "how far the rim reaches toward the shaded side (N.L masking)", "rim", "/rim/spread"));
+  u.push_back(float_uniform("rim_strength", r.strength, 0, 16, "brightness of the rim light", "rim",
+                            "/rim/strength"));
+  if (r.feather_px > 0) {
+    plan.features.insert("rim.feather");
+    u.push_back(float_uniform("rim_feather_px", r.feather_px, 0, 16, "softness of the rim's edge, in pixels",
+                              "rim.feather", "/rim/feather_px"));
+  }
+}
+
+PassPlan plan_toon_pass(const StyleModel& s, Plan& plan) {
+  PassPlan pass;
+  pass.kind = PassKind::Toon;
+  pass.material_block = "ToonMaterial";
+  std::vector<UniformSpec> u;
+  u.push_back(color_uniform("base_color", s.base_color, "the surface's own color (albedo)", "base", "/base_color"));
+  u.push_back(color_uniform("shade_color", s.shade_color,
+                            "light multiplier in the unlit band: the color of shadows", "base", "/shade_color"));
+  u.push_back(color_uniform("ambient_color", s.ambient_color, "light that reaches every side, times albedo",
+                            "base", "/ambient_color"));
+  plan_diffuse(s, plan, u);
+  plan_specular(s.specular, plan, u);
+  plan_rim(s.rim, plan, u);
+  if (s.shadows == ShadowMode::Fold) plan.features.insert("shadows.fold");
+  if (s.shadows == ShadowMode::After) plan.features.insert("shadows.after");
+  if (s.multi_light == MultiLightPolicy::Accumulate) {
+    plan.features.insert("lights.accumulate");
+    plan.notes.push_back("godot: lights.policy \"accumulate\" needs every light at once, but Godot's light() runs "
+                         "once per light; the Godot shader bands each light on its own (\"per_light\")");
+  }
+  if (s.clamp_light) plan.features.insert("lights.clamp");
+  pass.uniforms = order_for_block(std::move(u));
+  pass.band_curve_texture = plan.has("diffuse.curve");
+  pass.shadow_map = s.shadows != ShadowMode::None;
+  return pass;
+}
+
+PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
+  PassPlan pass;
+  pass.kind = PassKind::Outline;
+  pass.material_block = "OutlineMaterial";
+  plan.features.insert("outline");
+  plan.features.insert(o.unit == OutlineUnit::Pixels ? "outline.pixels" : "outline.model");
+  std::vector<UniformSpec> u;
+  u.push_back(color_uniform("outline_color", o.color, "color of the outline", "outline", "/outline/color"));
+  if (o.unit == OutlineUnit::Pixels) {
+    u.push_back(float_uniform("outline_width", o.width, 0, 64, "outline width in screen pixels", "outline",
+                              "/outline/width"));
+    if (o.fade_distance > 0) {
+      plan.features.insert("outline.fade");
+      u.push_back(float_uniform("outline_fade_distance", o.fade_distance, 0, std::max(1000.0, o.fade_distance),
+                                "view depth beyond which the outline thins with distance", "outline.fade",
+                                "/outline/fade_distance"));
+    }
+  } else {
+    u.push_back(float_uniform("outline_width", o.width, 0, 1, "outline width in object units", "outline",
+                              "/outline/width"));
+  }
+  pass.uniforms = order_for_block(std::move(u));
+  return pass;
+}
+
+}  // namespace
+
+std::vector<UniformSpec> order_for_block(std::vector<UniformSpec> uniforms) {
+  std::vector<UniformSpec> colors, floats, out;
+  for (auto& u : uniforms) (u.type == UniformType::Color ? colors : floats).push_back(std::move(u));
+  size_t next_float = 0;
+  for (auto& c : colors) {
+    out.push_back(std::move(c));
+    if (next_float < floats.size()) out.push_back(std::move(floats[next_float++]));
+  }
+  for (; next_float < floats.size(); ++next_float) out.push_back(std::move(floats[next_float]));
+  return out;
+}
+
+std::vector<float> bake_band_curve(const std::vector<CurvePoint>& points, int size) {
+  std::vector<float> lut(static_cast<size_t>(std::max(size, 0)));
+  if (points.empty() || size < 2) return lut;
+  size_t segment = 0;
+  for (int i = 0; i < size; ++i) {
+    double x = static_cast<double>(i) / (size - 1);
+    while (segment + 2 < points.size() && x > points[segment + 1].x) ++segment;
+    const CurvePoint& a = points[segment];
+    const CurvePoint& b = points[std::min(segment + 1, points.size() - 1)];
+    double t = b.x > a.x ? std::clamp((x - a.x) / (b.x - a.x), 0.0, 1.0) : 1.0;
+    lut[static_cast<size_t>(i)] = static_cast<float>(a.y + (b.y - a.y) * t);
+  }
+  return lut;
+}
+
+Plan make_plan(const StyleModel& style) {
+  Plan plan;
+  plan.preset_name = style.name;
+  plan.passes.push_back(plan_toon_pass(style, plan));
+  if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
+  return plan;
+}
+
+}  // namespace toonc

@@ -1,0 +1,63 @@
+// The plan: from a style model, decide which passes, features, uniforms and textures the
+// emitted shaders need. Emitters only print what the plan says; they never decide semantics.
+// A disabled feature, or one whose parameters make it a no-op (feather 0 px), has no entry here,
+// so it leaves no code, no uniform and no texture in any target.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "style/style_model.h"
+
+namespace toonc {
+
+enum class Target { Godot, Glsl, Hlsl };
+enum class PassKind { Toon, Outline };
+enum class UniformType { Float, Color };
+
+const char* target_name(Target t);   // "godot", "glsl", "hlsl"
+const char* pass_name(PassKind p);   // "toon", "outline"
+
+struct UniformSpec {
+  std::string name;            // the same identifier in every target
+  UniformType type = UniformType::Float;
+  std::vector<double> value;   // float: 1 value; color: 3 sRGB-encoded channels, as in the preset
+  double min = 0, max = 1;     // hint_range for floats
+  std::string comment;         // one line for artists, printed above the uniform
+  std::string feature;         // the feature that owns it
+  std::string preset_field;    // where it comes from, as a JSON pointer
+
+  // The value the shader sees: colors linearized, floats as is.
+  std::vector<double> shader_value() const;
+};
+
+struct PassPlan {
+  PassKind kind = PassKind::Toon;
+  std::string material_block;            // "ToonMaterial" / "OutlineMaterial"
+  std::vector<UniformSpec> uniforms;     // in block order (see docs/shader-interface.md)
+  bool band_curve_texture = false;
+  bool shadow_map = false;
+};
+
+struct Plan {
+  std::string preset_name;
+  std::set<std::string> features;     // e.g. "diffuse.curve", "specular", "outline.pixels"
+  std::vector<PassPlan> passes;       // toon first, then outline when enabled
+  std::vector<std::string> notes;     // what was adapted per target, for the manifest
+  std::vector<float> band_lut;        // curve mode: the baked LUT, lut_size texels
+
+  bool has(const std::string& feature) const { return features.count(feature) != 0; }
+  const PassPlan* pass(PassKind kind) const;
+};
+
+Plan make_plan(const StyleModel& style);
+
+// Bakes a piecewise-linear curve to `size` texels; texel i holds curve(i / (size - 1)).
+std::vector<float> bake_band_curve(const std::vector<CurvePoint>& points, int size);
+
+// Orders uniforms so that std140 and HLSL cbuffer packing give the same offsets: each vec3
+// color is followed by a float while floats remain, then the remaining floats.
+std::vector<UniformSpec> order_for_block(std::vector<UniformSpec> uniforms);
+
+}  // namespace toonc

@@ -1,0 +1,441 @@
+#include "preset/preset_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "preset/json_document.h"
+
+namespace toonc {
+namespace {
+
+using nlohmann::json;
+
+// Words no generated identifier may take: keywords and built-ins of the three languages that
+// a preset name could plausibly collide with.
+const std::set<std::string>& reserved_words() {
+  static const std::set<std::string> words = {
+      "void", "bool", "int", "uint", "float", "double", "vec2", "vec3", "vec4", "mat2", "mat3",
+      "mat4", "float2", "float3", "float4", "float4x4", "half", "true", "false", "if", "else",
+      "for", "while", "do", "return", "break", "continue", "discard", "struct", "uniform",
+      "varying", "const", "in", "out", "inout", "shader_type", "render_mode", "sampler",
+      "sampler2D", "texture", "Texture2D", "SamplerState", "cbuffer", "register", "static",
+      "main", "fragment", "vertex", "light", "switch", "case", "default", "precision", "layout",
+      "instance", "global", "group_uniforms", "namespace", "typedef", "asm"};
+  return words;
+}
+
+// Levenshtein distance, for "did you mean" suggestions.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string json_type_name(const json& v) {
+  if (v.is_object()) return "an object";
+  if (v.is_array()) return "an array";
+  if (v.is_string()) return "a string";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  return "null";
+}
+
+// Reads one preset. Each accessor checks type and range and reports at the value's position;
+// on a problem it reports, keeps the default and goes on, so all errors come out in one run.
+class PresetReader {
+ public:
+  PresetReader(const JsonDocument& doc, Diagnostics& diags) : doc_(doc), diags_(diags) {}
+
+  std::optional<StyleModel> read() {
+    const json& root = doc_.root();
+    if (!root.is_object()) {
+      error("", "a preset must be a JSON object, got " + json_type_name(root));
+      return std::nullopt;
+    }
+    StyleModel m;
+    m.source_file = doc_.file();
+    check_keys(root, "", {"$schema", "name", "description", "base_color", "shade_color", "ambient_color",
+                          "diffuse", "specular", "rim", "shadows", "lights", "outline"});
+    read_name(root, m);
+    if (root.contains("description")) m.description = string_value(root, "", "description", "");
+    color(root, "", "base_color", m.base_color);
+    color(root, "", "shade_color", m.shade_color);
+    color(root, "", "ambient_color", m.ambient_color);
+    read_diffuse(root, m.diffuse);
+    read_specular(root, m.specular);
+    read_rim(root, m.rim);
+    read_shadows(root, m);
+    read_lights(root, m);
+    read_outline(root, m.outline);
+    if (diags_.has_errors()) return std::nullopt;
+    return m;
+  }
+
+ private:
+  void error(const std::string& pointer, const std::string& message) {
+    diags_.error(doc_.file(), doc_.value_pos(pointer), message);
+  }
+  void key_error(const std::string& pointer, const std::string& message) {
+    diags_.error(doc_.file(), doc_.key_pos(pointer), message);
+  }
+
+  void check_keys(const json& obj, const std::string& pointer, const std::vector<std::string>& allowed) {
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
+      std::string best;
+      size_t best_distance = 3;
+      for (const auto& a : allowed) {
+        size_t dist = edit_distance(it.key(), a);
+        if (dist < best_distance) best_distance = dist, best = a;
+      }
+      std::string where = pointer.empty() ? "the preset" : "`" + pointer.substr(1) + "`";
+      std::string msg = "unknown field `" + it.key() + "` in " + where;
+      if (!best.empty()) msg += "; did you mean `" + best + "`?";
+      key_error(json_pointer_append(pointer, it.key()), msg);
+    }
+  }
+
+  // Returns the member's JSON value, or nullptr when absent.
+  const json* member(const json& obj, const std::string& key) {
+    auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+  }
+
+  double number(const json& obj, const std::string& pointer, const std::string& key, double fallback,
+                double min, double max) {
+    const json* v = member(obj, key);
+    if (!v) return fallback;
+    std::string p = json_pointer_append(pointer, key);
+    if (!v->is_number()) {
+      error(p, "`" + key + "` must be a number, got " + json_type_name(*v));
+      return fallback;
+    }
+    double d = v->get<double>();
+    if (!std::isfinite(d) || d < min || d > max) {
+      error(p, "`" + key + "` is " + format_number(d) + ", outside its range [" + format_number(min) + ", " +
+                   format_number(max) + "]");
+      return fallback;
+    }
+    return d;
+  }
+
+  int integer(const json& obj, const std::string& pointer, const std::string& key, int fallback, int min, int max) {
+    const json* v = member(obj, key);
+    if (!v) return fallback;
+    std::string p = json_pointer_append(pointer, key);
+    if (!v->is_number_integer()) {
+      error(p, "`" + key + "` must be an integer, got " + json_type_name(*v));
+      return fallback;
+    }
+    long long i = v->get<long long>();
+    if (i < min || i > max) {
+      error(p, "`" + key + "` is " + std::to_string(i) + ", outside its range [" + std::to_string(min) + ", " +
+                   std::to_string(max) + "]");
+      return fallback;
+    }
+    return static_cast<int>(i);
+  }
+
+  bool boolean(const json& obj, const std::string& pointer, const std::string& key, bool fallback) {
+    const json* v = member(obj, key);
+    if (!v) return fallback;
+    if (!v->is_boolean()) {
+      error(json_pointer_append(pointer, key), "`" + key + "` must be true or false, got " + json_type_name(*v));
+      return fallback;
+    }
+    return v->get<bool>();
+  }
+
+  std::string string_value(const json& obj, const std::string& pointer, const std::string& key,
+                           const std::string& fallback) {
+    const json* v = member(obj, key);
+    if (!v) return fallback;
+    if (!v->is_string()) {
+      error(json_pointer_append(pointer, key), "`" + key + "` must be a string, got " + json_type_name(*v));
+      return fallback;
+    }
+    return v->get<std::string>();
+  }
+
+  // An enum given as one of `choices`; returns its index, or `fallback`.
+  int choice(const json& obj, const std::string& pointer, const std::string& key,
+             const std::vector<std::string>& choices, int fallback) {
+    if (!member(obj, key)) return fallback;
+    std::string s = string_value(obj, pointer, key, "\x01");
+    if (s == "\x01") return fallback;
+    auto it = std::find(choices.begin(), choices.end(), s);
+    if (it != choices.end()) return static_cast<int>(it - choices.begin());
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "`" : ", `") + c + "`";
+    error(json_pointer_append(pointer, key), "`" + key + "` is `" + s + "`; expected one of " + list);
+    return fallback;
+  }
+
+  // A color as "#rrggbb" or [r, g, b] with channels in [0, 1] (sRGB-encoded, as artists pick them).
+  void color(const json& obj, const std::string& pointer, const std::string& key, Color& out) {
+    const json* v = member(obj, key);
+    if (!v) return;
+    std::string p = json_pointer_append(pointer, key);
+    if (v->is_string()) {
+      std::string s = v->get<std::string>();
+      bool ok = s.size() == 7 && s[0] == '#' &&
+                std::all_of(s.begin() + 1, s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+      if (!ok) {
+        error(p, "`" + key + "` must be a color as \"#rrggbb\" or [r, g, b], got \"" + s + "\"");
+        return;
+      }
+      auto channel = [&](int i) { return std::stoi(s.substr(1 + 2 * i, 2), nullptr, 16) / 255.0; };
+      out = {channel(0), channel(1), channel(2)};
+      return;
+    }
+    if (v->is_array() && v->size() == 3) {
+      double c[3];
+      bool ok = true;
+      for (int i = 0; i < 3; ++i) {
+        const json& e = (*v)[i];
+        std::string ep = json_pointer_append(p, std::to_string(i));
+        if (!e.is_number() || e.get<double>() < 0 || e.get<double>() > 1) {
+          error(ep, "each channel of `" + key + "` must be a number in [0, 1]");
+          ok = false;
+        } else {
+          c[i] = e.get<double>();
+        }
+      }
+      if (ok) out = {c[0], c[1], c[2]};
+      return;
+    }
+    error(p, "`" + key + "` must be a color as \"#rrggbb\" or [r, g, b], got " + json_type_name(*v));
+  }
+
+  // A section object; nullptr when absent or not an object (the latter reported).
+  const json* section(const json& obj, const std::string& key) {
+    const json* v = member(obj, key);
+    if (!v) return nullptr;
+    if (!v->is_object()) {
+      error("/" + key, "`" + key + "` must be an object, got " + json_type_name(*v));
+      return nullptr;
+    }
+    return v;
+  }
+
+  void read_name(const json& root, StyleModel& m) {
+    if (!member(root, "name")) {
+      error("", "the preset has no `name` (an identifier such as \"anime_cel\")");
+      return;
+    }
+    m.name = string_value(root, "", "name", "");
+    if (!m.name.empty() && !is_safe_identifier(m.name)) {
+      error("/name", "`name` must be an identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters, not a "
+                     "reserved word), got \"" + m.name + "\"");
+    }
+  }
+
+  void read_diffuse(const json& root, DiffuseStyle& d) {
+    const json* s = section(root, "diffuse");
+    if (!s) return;
+    const std::string p = "/diffuse";
+    check_keys(*s, p, {"mode", "shape", "threshold", "bands", "curve", "feather_px"});
+    d.mode = static_cast<BandMode>(choice(*s, p, "mode", {"step", "bands", "curve"}, 0));
+    d.shape = static_cast<BandShape>(choice(*s, p, "shape", {"flat", "graded"}, 0));
+    d.threshold = number(*s, p, "threshold", d.threshold, 0, 1);
+    d.feather_px = number(*s, p, "feather_px", d.feather_px, 0, 16);
+    if (d.mode == BandMode::Bands) read_bands(*s, p, d);
+    if (d.mode == BandMode::Curve) read_curve(*s, p, d);
+    if (d.mode == BandMode::Bands && member(*s, "shape") && d.shape == BandShape::Graded) {
+      error(p + "/shape", "`shape` \"graded\" applies to the step and curve modes; bands have one color each");
+    }
+    auto misplaced = [&](const char* key, BandMode needs, const char* mode) {
+      if (member(*s, key) && d.mode != needs)
+        key_error(json_pointer_append(p, key), std::string("`") + key + "` is used only when `mode` is \"" + mode + "\"");
+    };
+    misplaced("threshold", BandMode::Step, "step");
+    misplaced("bands", BandMode::Bands, "bands");
+    misplaced("curve", BandMode::Curve, "curve");
+    if (member(*s, "feather_px") && d.mode == BandMode::Curve)
+      key_error(p + "/feather_px", "`feather_px` applies to the step and bands modes; a curve sets its own softness");
+  }
+
+  void read_bands(const json& s, const std::string& p, DiffuseStyle& d) {
+    const json* bands = member(s, "bands");
+    std::string bp = p + "/bands";
+    if (!bands || !bands->is_array() || bands->empty() || bands->size() > 8) {
+      error(bands ? bp : p, "`bands` mode needs `bands`: an array of 1 to 8 {\"threshold\", \"color\"} objects");
+      return;
+    }
+    double previous = -1;
+    for (size_t i = 0; i < bands->size(); ++i) {
+      const json& b = (*bands)[i];
+      std::string ip = json_pointer_append(bp, std::to_string(i));
+      if (!b.is_object()) {
+        error(ip, "each band must be an object with `threshold` and `color`");
+        continue;
+      }
+      check_keys(b, ip, {"threshold", "color"});
+      Band band;
+      if (!member(b, "threshold")) error(ip, "band " + std::to_string(i) + " has no `threshold`");
+      if (!member(b, "color")) error(ip, "band " + std::to_string(i) + " has no `color`");
+      band.threshold = number(b, ip, "threshold", 0.5, 0, 1);
+      color(b, ip, "color", band.color);
+      if (member(b, "threshold") && band.threshold <= previous) {
+        error(ip + "/threshold", "band thresholds must increase: " + format_number(band.threshold) +
+                                     " does not exceed the previous band's " + format_number(previous));
+      }
+      previous = band.threshold;
+      d.bands.push_back(band);
+    }
+  }
+
+  void read_curve(const json& s, const std::string& p, DiffuseStyle& d) {
+    const json* c = member(s, "curve");
+    std::string cp = p + "/curve";
+    if (!c || !c->is_object()) {
+      error(c ? cp : p, "`curve` mode needs `curve`: {\"points\": [[x, y], ...], \"log2_remap\", \"lut_size\"}");
+      return;
+    }
+    check_keys(*c, cp, {"points", "log2_remap", "lut_size"});
+    d.log2_remap = boolean(*c, cp, "log2_remap", false);
+    d.lut_size = integer(*c, cp, "lut_size", d.lut_size, 2, 4096);
+    const json* pts = member(*c, "points");
+    std::string pp = cp + "/points";
+    if (!pts || !pts->is_array() || pts->size() < 2) {
+      error(pts ? pp : cp, "`points` must be an array of at least 2 [x, y] pairs");
+      return;
+    }
+    for (size_t i = 0; i < pts->size(); ++i) {
+      const json& pt = (*pts)[i];
+      std::string ip = json_pointer_append(pp, std::to_string(i));
+      if (!pt.is_array() || pt.size() != 2 || !pt[0].is_number() || !pt[1].is_number()) {
+        error(ip, "each curve point must be [x, y] with two numbers");
+        continue;
+      }
+      CurvePoint cpnt{pt[0].get<double>(), pt[1].get<double>()};
+      if (cpnt.x < 0 || cpnt.x > 1) error(ip + "/0", "curve x " + format_number(cpnt.x) + " is outside [0, 1]");
+      if (cpnt.y < 0 || cpnt.y > 1) error(ip + "/1", "curve y " + format_number(cpnt.y) + " is outside [0, 1]");
+      if (!d.curve.empty() && cpnt.x <= d.curve.back().x)
+        error(ip + "/0", "curve x values must increase: " + format_number(cpnt.x) + " follows " +
+                             format_number(d.curve.back().x));
+      d.curve.push_back(cpnt);
+    }
+    if (d.curve.size() >= 2 && (d.curve.front().x != 0 || d.curve.back().x != 1)) {
+      error(pp, "the curve must cover [0, 1]: its first point needs x = 0 and its last x = 1");
+    }
+  }
+
+  // A section that is present is on unless it says `"enabled": false`.
+  bool enabled(const json& s, const std::string& p) { return boolean(s, p, "enabled", true); }
+
+  void read_specular(const json& root, SpecularStyle& sp) {
+    const json* s = section(root, "specular");
+    if (!s) return;
+    const std::string p = "/specular";
+    check_keys(*s, p, {"enabled", "gloss", "threshold", "strength", "color", "feather_px"});
+    sp.enabled = enabled(*s, p);
+    sp.gloss = number(*s, p, "gloss", sp.gloss, 0, 1000);
+    sp.threshold = number(*s, p, "threshold", sp.threshold, 0, 1);
+    sp.strength = number(*s, p, "strength", sp.strength, 0, 16);
+    color(*s, p, "color", sp.color);
+    sp.feather_px = number(*s, p, "feather_px", sp.feather_px, 0, 16);
+  }
+
+  void read_rim(const json& root, RimStyle& r) {
+    const json* s = section(root, "rim");
+    if (!s) return;
+    const std::string p = "/rim";
+    check_keys(*s, p, {"enabled", "threshold", "spread", "strength", "color", "shape", "feather_px"});
+    r.enabled = enabled(*s, p);
+    r.threshold = number(*s, p, "threshold", r.threshold, 0, 1);
+    r.spread = number(*s, p, "spread", r.spread, 0, 1);
+    r.strength = number(*s, p, "strength", r.strength, 0, 16);
+    color(*s, p, "color", r.color);
+    r.shape = static_cast<BandShape>(choice(*s, p, "shape", {"flat", "graded"}, static_cast<int>(r.shape)));
+    r.feather_px = number(*s, p, "feather_px", r.feather_px, 0, 16);
+  }
+
+  void read_shadows(const json& root, StyleModel& m) {
+    const json* s = section(root, "shadows");
+    if (!s) return;
+    check_keys(*s, "/shadows", {"received"});
+    m.shadows = static_cast<ShadowMode>(
+        choice(*s, "/shadows", "received", {"none", "fold", "after"}, static_cast<int>(m.shadows)));
+  }
+
+  void read_lights(const json& root, StyleModel& m) {
+    const json* s = section(root, "lights");
+    if (!s) return;
+    check_keys(*s, "/lights", {"policy", "clamp"});
+    m.multi_light = static_cast<MultiLightPolicy>(choice(*s, "/lights", "policy", {"per_light", "accumulate"}, 0));
+    m.clamp_light = boolean(*s, "/lights", "clamp", m.clamp_light);
+  }
+
+  void read_outline(const json& root, OutlineStyle& o) {
+    const json* s = section(root, "outline");
+    if (!s) return;
+    const std::string p = "/outline";
+    check_keys(*s, p, {"enabled", "unit", "width", "color", "fade_distance"});
+    o.enabled = enabled(*s, p);
+    o.unit = static_cast<OutlineUnit>(choice(*s, p, "unit", {"model", "pixels"}, static_cast<int>(o.unit)));
+    double max_width = o.unit == OutlineUnit::Pixels ? 64.0 : 1.0;
+    o.width = number(*s, p, "width", o.width, 0, max_width);
+    color(*s, p, "color", o.color);
+    o.fade_distance = number(*s, p, "fade_distance", o.fade_distance, 0, 1e6);
+    if (member(*s, "fade_distance") && o.unit != OutlineUnit::Pixels)
+      key_error(p + "/fade_distance", "`fade_distance` applies only when `unit` is \"pixels\"");
+  }
+
+  const JsonDocument& doc_;
+  Diagnostics& diags_;
+};
+
+}  // namespace
+
+bool is_safe_identifier(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  auto alpha = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; };
+  auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  if (!alpha(name[0])) return false;
+  if (!std::all_of(name.begin(), name.end(), [&](char c) { return alpha(c) || digit(c); })) return false;
+  if (name.rfind("gl_", 0) == 0 || name.find("__") != std::string::npos) return false;  // reserved prefixes
+  return reserved_words().count(name) == 0;
+}
+
+std::optional<StyleModel> read_preset_text(const std::string& text, const std::string& display_path,
+                                           Diagnostics& diags) {
+  JsonDocument doc;
+  if (!doc.parse(text, display_path, diags)) return std::nullopt;
+  Diagnostics local;
+  PresetReader reader(doc, local);
+  auto model = reader.read();
+  diags.append(local);
+  return model;
+}
+
+std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    diags.error(path, {}, "cannot open the preset file");
+    return std::nullopt;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return read_preset_text(buffer.str(), path, diags);
+}
+
+}  // namespace toonc

@@ -1,0 +1,23 @@
+// Reads a preset (JSON) into a StyleModel. Every problem in the file is reported at once, each
+// at the position of the offending value, as `file:line:col: error: message`. Unknown fields
+// are errors (with a suggestion), so a typo never silently falls back to a default.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "diag/diagnostics.h"
+#include "style/style_model.h"
+
+namespace toonc {
+
+// `display_path` is what diagnostics print as the file name.
+std::optional<StyleModel> read_preset_text(const std::string& text, const std::string& display_path,
+                                           Diagnostics& diags);
+std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags);
+
+// True for [A-Za-z_][A-Za-z0-9_]{0,63} that is not a reserved word of GLSL, HLSL or Godot's
+// shading language: the only preset strings that may reach shader code.
+bool is_safe_identifier(const std::string& name);
+
+}  // namespace toonc

@@ -1,0 +1,448 @@
+// The reference's shading follows docs/shading-model.md section by section; comments name the
+// section. Everything is double precision and in view space (camera at the origin, looking
+// down -Z), like the shaders.
+#include "reference/reference.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+namespace toonc::reference {
+
+using render::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+Vec3 mul(const Vec3& a, const Vec3& b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
+Vec3 lerp(const Vec3& a, const Vec3& b, double t) { return a + (b - a) * t; }
+Vec3 clamp01(const Vec3& v) { return {clamp01(v.x), clamp01(v.y), clamp01(v.z)}; }
+Vec3 lin(const Color& c) {
+  Color l = to_linear(c);
+  return {l.r, l.g, l.b};
+}
+double luminance(const Vec3& c) { return 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z; }
+
+// "safe_normalize": a zero vector stays zero.
+Vec3 safe_normalize(const Vec3& v) { return v * (1.0 / std::sqrt(std::max(dot(v, v), 1e-12))); }
+
+double smoothstep(double e0, double e1, double x) {
+  double t = clamp01((x - e0) / (e1 - e0));
+  return t * t * (3 - 2 * t);
+}
+
+struct LightView {
+  bool directional = true;
+  Vec3 vec;    // directional: unit vector toward the light; point: position
+  Vec3 color;  // linear radiance
+  double range = 1;
+};
+
+// The per-light quantities that are stepped, before stepping: what fwidth() is taken of.
+struct Raw {
+  bool hit = false;
+  Vec3 n, v;
+  std::vector<double> ndotl, d, s, rim;  // per light
+  std::vector<Vec3> radiance;            // per light: color x attenuation
+  double d_sum = 0, rim_sum = 0;         // accumulate policy
+};
+
+struct Context {
+  const StyleModel* style = nullptr;
+  int width = 0, height = 0;
+  double tan_half = 0, aspect = 1;
+  Vec3 center;
+  double radius = 1;
+  std::vector<LightView> lights;
+  std::vector<double> lut;
+  Vec3 base, shade, ambient, spec_color, rim_color, outline_color, background;
+  std::vector<Vec3> band_colors;
+  std::vector<std::array<double, 3>> silhouette;  // pixel x, pixel y, view depth
+};
+
+Vec3 ray_direction(const Context& c, double px, double py) {
+  double ndc_x = 2 * px / c.width - 1, ndc_y = 2 * py / c.height - 1;
+  return normalize(Vec3{ndc_x * c.tan_half * c.aspect, -ndc_y * c.tan_half, -1});
+}
+
+// Nearest intersection of the ray from the origin along unit `dir` with a sphere.
+std::optional<double> intersect(const Vec3& dir, const Vec3& center, double radius) {
+  double b = dot(dir, center);
+  double disc = b * b - (dot(center, center) - radius * radius);
+  if (disc < 0) return std::nullopt;
+  double t = b - std::sqrt(disc);
+  if (t <= 0) return std::nullopt;
+  return t;
+}
+
+// "Per light", "Specular" and "Rim light": the unstepped terms at one point.
+Raw raw_terms(const Context& c, double px, double py) {
+  Raw r;
+  Vec3 dir = ray_direction(c, px, py);
+  auto t = intersect(dir, c.center, c.radius);
+  if (!t) return r;
+  const StyleModel& s = *c.style;
+  r.hit = true;
+  Vec3 p = dir * *t;
+  r.n = normalize(p - c.center);
+  r.v = -dir;
+  double r0 = 1 - clamp01(dot(r.v, r.n));
+  double rim_power = std::max(1 - s.rim.spread, 1e-3);
+  double exponent = std::max(s.specular.gloss * s.specular.gloss, 1e-3);
+  double weighted = 0;
+  for (const LightView& l : c.lights) {
+    Vec3 L;
+    double attenuation = 1;
+    if (l.directional) {
+      L = l.vec;
+    } else {
+      Vec3 to = l.vec - p;
+      double dist = length(to);
+      L = safe_normalize(to);
+      attenuation = std::pow(clamp01(1 - (dist / l.range) * (dist / l.range)), 2);
+    }
+    double ndotl = dot(r.n, L);
+    double d = clamp01(ndotl);
+    Vec3 h = safe_normalize(r.v + L);
+    double ndoth = clamp01(dot(r.n, h));
+    double spec = std::pow(ndoth, exponent) * (d > 0 ? 1 : 0);
+    double rim = r0 * std::pow(clamp01(ndotl), rim_power);
+    Vec3 radiance = l.color * attenuation;
+    r.ndotl.push_back(ndotl);
+    r.d.push_back(d);
+    r.s.push_back(spec);
+    r.rim.push_back(rim);
+    r.radiance.push_back(radiance);
+    weighted += d * luminance(radiance);
+  }
+  r.d_sum = clamp01(weighted);
+  r.rim_sum = r0 * std::pow(r.d_sum, rim_power);
+  return r;
+}
+
+// Feather widths per stepped quantity, from fwidth = |dFdx| + |dFdy|.
+struct Widths {
+  std::vector<double> d, s, rim;
+  double d_sum = 0, rim_sum = 0;
+};
+
+// "Band tone": the tone color for diffuse intensity x with feather width w.
+Vec3 band_tone(const Context& c, double x, double w) {
+  const DiffuseStyle& ds = c.style->diffuse;
+  if (ds.mode == BandMode::Bands) {
+    Vec3 tone = c.shade;
+    for (size_t i = 0; i < ds.bands.size(); ++i)
+      tone = lerp(tone, c.band_colors[i], feathered_step(ds.bands[i].threshold, w, x));
+    return tone;
+  }
+  double b;
+  if (ds.mode == BandMode::Step) {
+    b = feathered_step(ds.threshold, w, x);
+  } else {
+    double v = sample_band_lut(c.lut, x);
+    b = ds.log2_remap ? clamp01(std::log2(1 + v)) : clamp01(v);
+  }
+  if (ds.shape == BandShape::Graded) b *= x;
+  return lerp(c.shade, Vec3{1, 1, 1}, b);
+}
+
+Vec3 rim_term(const Context& c, double rim, double w) {
+  const RimStyle& rs = c.style->rim;
+  if (!rs.enabled) return {};
+  double b = feathered_step(1 - rs.threshold, w, rim);
+  if (rs.shape == BandShape::Graded) b *= rim;
+  return c.rim_color * (b * rs.strength);
+}
+
+double spec_factor(const Context& c, double s, double w) {
+  if (!c.style->specular.enabled) return 0;
+  return feathered_step(c.style->specular.threshold, w, s);
+}
+
+// "Combining one light", "Several lights" and "The final color".
+Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
+  const StyleModel& s = *c.style;
+  const double fd = s.diffuse.feather_px, fs = s.specular.feather_px, fr = s.rim.feather_px;
+  Vec3 diffuse_sum, specular_sum;
+  for (size_t i = 0; i < r.d.size(); ++i) {
+    double sf = spec_factor(c, r.s[i], fs * w.s[i]);
+    Vec3 specular = mul(r.radiance[i], c.spec_color * (sf * s.specular.strength));
+    if (s.clamp_light) specular = clamp01(specular);
+    specular_sum = specular_sum + specular;
+    if (s.multi_light == MultiLightPolicy::PerLight) {
+      Vec3 diffuse = mul(r.radiance[i], band_tone(c, r.d[i], fd * w.d[i]) + rim_term(c, r.rim[i], fr * w.rim[i]));
+      if (s.clamp_light) diffuse = clamp01(diffuse);
+      diffuse_sum = diffuse_sum + diffuse;
+    }
+    if (i == 0 && info) {
+      info->spec = sf;
+      info->rim = s.rim.enabled ? feathered_step(1 - s.rim.threshold, fr * w.rim[0], r.rim[0]) : 0;
+      info->d = r.d[0];
+    }
+  }
+  if (s.multi_light == MultiLightPolicy::Accumulate && !r.d.empty()) {
+    Vec3 hue_num;
+    double hue_den = 0;
+    for (size_t i = 0; i < r.d.size(); ++i) {
+      hue_num = hue_num + r.radiance[i] * r.d[i];
+      hue_den += luminance(r.radiance[i]) * r.d[i];
+    }
+    Vec3 hue = clamp01(hue_num * (1.0 / std::max(hue_den, 1e-4)));
+    Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, fd * w.d_sum) + rim_term(c, r.rim_sum, fr * w.rim_sum));
+    if (s.clamp_light) diffuse = clamp01(diffuse);
+    diffuse_sum = diffuse;
+    if (info) info->d = r.d_sum;
+  }
+  return mul(c.base, c.ambient + diffuse_sum) + specular_sum;
+}
+
+
+// fwidth by the 2x2-quad rule: the difference to the other pixel of the same quad column/row,
+// or to the neighbour on the other side when that pixel misses the sphere.
+double quad_difference(const std::vector<Raw>& grid, int w, int h, int x, int y, bool along_x,
+                       double (*get)(const Raw&, size_t), size_t light) {
+  auto at = [&](int px, int py) -> const Raw* {
+    if (px < 0 || py < 0 || px >= w || py >= h) return nullptr;
+    const Raw& r = grid[size_t(py) * w + px];
+    return r.hit ? &r : nullptr;
+  };
+  const Raw* self = at(x, y);
+  int c = along_x ? x : y;
+  int partner = (c % 2 == 0) ? c + 1 : c - 1;
+  int other = (c % 2 == 0) ? c - 1 : c + 1;
+  const Raw* p = along_x ? at(partner, y) : at(x, partner);
+  if (!p) p = along_x ? at(other, y) : at(x, other);
+  if (!self || !p) return 0;
+  return std::fabs(get(*p, light) - get(*self, light));
+}
+
+double get_d(const Raw& r, size_t i) { return r.d[i]; }
+double get_s(const Raw& r, size_t i) { return r.s[i]; }
+double get_rim(const Raw& r, size_t i) { return r.rim[i]; }
+double get_d_sum(const Raw& r, size_t) { return r.d_sum; }
+double get_rim_sum(const Raw& r, size_t) { return r.rim_sum; }
+
+Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
+  auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
+    return quad_difference(grid, w, h, x, y, true, get, i) + quad_difference(grid, w, h, x, y, false, get, i);
+  };
+  Widths out;
+  for (size_t i = 0; i < lights; ++i) {
+    out.d.push_back(fw(get_d, i));
+    out.s.push_back(fw(get_s, i));
+    out.rim.push_back(fw(get_rim, i));
+  }
+  out.d_sum = fw(get_d_sum, 0);
+  out.rim_sum = fw(get_rim_sum, 0);
+  return out;
+}
+
+// The projected silhouette of the sphere: its tangent circle, as a polygon in pixels.
+void build_silhouette(Context& c) {
+  double dist = length(c.center);
+  Vec3 axis = c.center * (1.0 / dist);
+  Vec3 circle_center = c.center * (1 - c.radius * c.radius / (dist * dist));
+  double rho = c.radius * std::sqrt(dist * dist - c.radius * c.radius) / dist;
+  Vec3 e1 = normalize(std::fabs(axis.y) < 0.9 ? cross(axis, Vec3{0, 1, 0}) : cross(axis, Vec3{1, 0, 0}));
+  Vec3 e2 = cross(axis, e1);
+  const int n = 1440;
+  for (int i = 0; i < n; ++i) {
+    double th = 2 * kPi * i / n;
+    Vec3 q = circle_center + (e1 * std::cos(th) + e2 * std::sin(th)) * rho;
+    double ndc_x = (q.x / -q.z) / (c.tan_half * c.aspect), ndc_y = -(q.y / -q.z) / c.tan_half;
+    c.silhouette.push_back({(ndc_x + 1) * c.width / 2, (ndc_y + 1) * c.height / 2, -q.z});
+  }
+}
+
+// "Outline (inverted hull)": whether the point (px, py) off the sphere is covered by the hull.
+bool in_outline(const Context& c, double px, double py) {
+  const OutlineStyle& o = c.style->outline;
+  if (!o.enabled) return false;
+  if (o.unit == OutlineUnit::Model) return intersect(ray_direction(c, px, py), c.center, c.radius + o.width).has_value();
+  double best = 1e30, best_width = o.width;
+  bool inside = false;
+  const auto& s = c.silhouette;
+  for (size_t i = 0, j = s.size() - 1; i < s.size(); j = i++) {
+    // crossing-number test, and distance to the segment
+    if (((s[i][1] > py) != (s[j][1] > py)) &&
+        (px < (s[j][0] - s[i][0]) * (py - s[i][1]) / (s[j][1] - s[i][1]) + s[i][0]))
+      inside = !inside;
+    double ex = s[j][0] - s[i][0], ey = s[j][1] - s[i][1];
+    double t = std::clamp(((px - s[i][0]) * ex + (py - s[i][1]) * ey) / (ex * ex + ey * ey + 1e-30), 0.0, 1.0);
+    double dx = s[i][0] + t * ex - px, dy = s[i][1] + t * ey - py;
+    double d2 = dx * dx + dy * dy;
+    if (d2 < best) {
+      best = d2;
+      double depth = s[i][2];
+      best_width = (o.fade_distance > 0 && depth > o.fade_distance) ? o.width * o.fade_distance / depth : o.width;
+    }
+  }
+  return inside || std::sqrt(best) <= best_width;
+}
+
+// Vulkan's standard sample positions (VkPhysicalDeviceLimits::standardSampleLocations).
+std::vector<std::array<double, 2>> sample_positions(int n) {
+  switch (n) {
+    case 2: return {{0.75, 0.75}, {0.25, 0.25}};
+    case 4: return {{0.375, 0.125}, {0.875, 0.375}, {0.125, 0.625}, {0.625, 0.875}};
+    case 8:
+      return {{0.5625, 0.3125}, {0.4375, 0.6875}, {0.8125, 0.5625}, {0.3125, 0.1875},
+              {0.1875, 0.8125}, {0.0625, 0.4375}, {0.6875, 0.9375}, {0.9375, 0.0625}};
+    default: return {{0.5, 0.5}};
+  }
+}
+
+double encode_srgb(double v) {
+  if (!(v > 0)) return 0;
+  if (v >= 1) return 1;
+  return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
+}
+
+int band_index(const StyleModel& s, double d) {
+  switch (s.diffuse.mode) {
+    case BandMode::Step: return d > s.diffuse.threshold ? 1 : 0;
+    case BandMode::Bands: {
+      int k = 0;
+      for (auto& b : s.diffuse.bands) k += d > b.threshold ? 1 : 0;
+      return k;
+    }
+    case BandMode::Curve: return std::min(int(d * 4), 3);
+  }
+  return 0;
+}
+
+}  // namespace
+
+double feathered_step(double edge, double w, double x) {
+  if (w > 0) return smoothstep(edge, edge + w, x);
+  return x > edge ? 1 : 0;
+}
+
+std::vector<double> bake_curve(const std::vector<CurvePoint>& pts, int size) {
+  std::vector<double> lut(std::max(size, 2));
+  for (size_t i = 0; i < lut.size(); ++i) {
+    double x = double(i) / double(lut.size() - 1);
+    double y = pts.empty() ? x : pts.front().y;
+    if (!pts.empty() && x >= pts.back().x) y = pts.back().y;
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+      if (x >= pts[k].x && x <= pts[k + 1].x) {
+        double span = pts[k + 1].x - pts[k].x;
+        double t = span > 0 ? (x - pts[k].x) / span : 0;
+        y = pts[k].y + t * (pts[k + 1].y - pts[k].y);
+        break;
+      }
+    }
+    lut[i] = y;
+  }
+  return lut;
+}
+
+// u = clamp(x) * (n - 1) / n + 0.5 / n in texture space is texel coordinate u * n - 0.5 =
+// clamp(x) * (n - 1): linear filtering between texels floor() and floor() + 1.
+double sample_band_lut(const std::vector<double>& lut, double x) {
+  if (lut.empty()) return 0;
+  double t = clamp01(x) * double(lut.size() - 1);
+  size_t i0 = std::min(size_t(std::floor(t)), lut.size() - 1);
+  size_t i1 = std::min(i0 + 1, lut.size() - 1);
+  double f = t - double(i0);
+  return lut[i0] + (lut[i1] - lut[i0]) * f;
+}
+
+bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
+                      ReferenceImage* out, std::string* error) {
+  auto start = std::chrono::steady_clock::now();
+  if (scene.objects.size() != 1 ||
+      (scene.objects[0].mesh != render::MeshKind::UvSphere && scene.objects[0].mesh != render::MeshKind::IcoSphere)) {
+    *error = "the CPU reference renders only a scene with one sphere";
+    return false;
+  }
+  Context c;
+  c.style = &style;
+  c.width = scene.width;
+  c.height = scene.height;
+  c.tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
+  c.aspect = double(scene.width) / double(scene.height);
+  render::Mat4 view = scene.view();
+  c.center = transform_point(view, scene.objects[0].translate);
+  c.radius = scene.objects[0].scale;
+  if (length(c.center) <= c.radius * 1.0001) {
+    *error = "the camera is inside the sphere";
+    return false;
+  }
+  for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
+    const render::Light& l = scene.lights[i];
+    LightView lv;
+    lv.directional = l.directional;
+    lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
+    lv.color = l.color;
+    lv.range = l.range;
+    c.lights.push_back(lv);
+  }
+  c.base = lin(style.base_color);
+  c.shade = lin(style.shade_color);
+  c.ambient = lin(style.ambient_color);
+  c.spec_color = lin(style.specular.color);
+  c.rim_color = lin(style.rim.color);
+  c.outline_color = lin(style.outline.color);
+  c.background = scene.background;
+  for (auto& b : style.diffuse.bands) c.band_colors.push_back(lin(b.color));
+  if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
+  build_silhouette(c);
+
+  const int W = scene.width, H = scene.height;
+  std::vector<Raw> grid(size_t(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) grid[size_t(y) * W + x] = raw_terms(c, x + 0.5, y + 0.5);
+
+  out->width = W;
+  out->height = H;
+  out->linear.assign(size_t(W) * H * 3, 0);
+  out->info.assign(size_t(W) * H, PixelInfo{});
+  out->srgb = ImageRGBA8(W, H);
+  auto samples = sample_positions(options.samples);
+  const Widths no_width{std::vector<double>(c.lights.size()), std::vector<double>(c.lights.size()),
+                        std::vector<double>(c.lights.size()), 0, 0};
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      size_t idx = size_t(y) * W + x;
+      const Raw& center = grid[idx];
+      PixelInfo& info = out->info[idx];
+      std::optional<Vec3> center_color;
+      if (center.hit) {
+        center_color = shade(c, center, widths_at(grid, W, H, x, y, c.lights.size()), &info);
+        info.region = Region::Surface;
+        info.band = band_index(style, info.d);
+      } else if (in_outline(c, x + 0.5, y + 0.5)) {
+        info.region = Region::Outline;
+      }
+      Vec3 sum;
+      for (auto& sp : samples) {
+        double px = x + sp[0], py = y + sp[1];
+        bool on_sphere = samples.size() == 1 ? center.hit : intersect(ray_direction(c, px, py), c.center, c.radius).has_value();
+        if (on_sphere) {
+          // shading runs once per pixel (at its center) and covers every sample it owns
+          sum = sum + (center_color ? *center_color : shade(c, raw_terms(c, px, py), no_width, nullptr));
+        } else if (samples.size() == 1 ? info.region == Region::Outline : in_outline(c, px, py)) {
+          sum = sum + c.outline_color;
+        } else {
+          sum = sum + c.background;
+        }
+      }
+      Vec3 color = sum * (1.0 / double(samples.size()));
+      out->linear[idx * 3] = color.x;
+      out->linear[idx * 3 + 1] = color.y;
+      out->linear[idx * 3 + 2] = color.z;
+      uint8_t* px = out->srgb.at(x, y);
+      px[0] = uint8_t(std::lround(encode_srgb(color.x) * 255));
+      px[1] = uint8_t(std::lround(encode_srgb(color.y) * 255));
+      px[2] = uint8_t(std::lround(encode_srgb(color.z) * 255));
+      px[3] = 255;
+    }
+  out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return true;
+}
+
+}  // namespace toonc::reference

@@ -1,0 +1,62 @@
+// An independent CPU reference renderer for the lone-sphere scene, in double precision. It
+// implements docs/shading-model.md on its own (it shares no code with lib/emit or templates/):
+// rays through pixel centers hit an analytic sphere, and every term of the model is evaluated
+// per pixel. It exists to prove the GPU renders right (lib/compare measures the difference).
+//
+// What it approximates, and so what a comparison must tolerate (docs/rendering.md):
+// - The sphere is exact; the GPU's is a tessellated mesh with interpolated normals.
+// - fwidth(x) for feathered edges is a finite difference between the two pixels of the same
+//   2x2 quad column/row (as GPU fine derivatives are); where the partner pixel misses the
+//   sphere the difference toward the other neighbour is used instead of the GPU's extrapolation.
+// - MSAA is modelled as the GPU does it: coverage per sample, shading once per pixel.
+// - Outlines: `model` units are exact (the hull of radius r extruded by w is a sphere of radius
+//   r + w, drawn where the toon sphere is not). `pixels` units draw a ring of the given pixel
+//   width around the projected silhouette (distance to the silhouette polygon), which is what
+//   moving hull vertices along their projected normals converges to.
+// - Shadows: none (the shadow factor is 1), matching the renderer's placeholder shadow map.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "render/scene.h"
+#include "style/style_model.h"
+
+namespace toonc::reference {
+
+enum class Region : uint8_t { Background, Surface, Outline };
+
+// What the model computed at one pixel center, for choosing probes (lib/compare/probes.h).
+struct PixelInfo {
+  Region region = Region::Background;
+  double d = 0;       // diffuse intensity of light 0 (accumulate: d_sum)
+  int band = 0;       // step / bands: how many thresholds d lies strictly above
+  double spec = 0;    // light 0's stepped specular factor, before strength and color
+  double rim = 0;     // light 0's rim_b
+};
+
+struct ReferenceOptions {
+  int samples = 1;  // model MSAA with this many samples (1, 2, 4, 8: Vulkan standard positions)
+};
+
+struct ReferenceImage {
+  int width = 0, height = 0;
+  std::vector<double> linear;  // RGB per pixel, linear, unclamped
+  ImageRGBA8 srgb;             // encoded like an R8G8B8A8_SRGB target
+  std::vector<PixelInfo> info;
+  double ms = 0;               // wall time of render_reference
+};
+
+// The scene must hold exactly one object, a sphere mesh (uvsphere or icosphere); its radius is
+// the object's scale and its center its translation. False with *error set otherwise.
+bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
+                      ReferenceImage* out, std::string* error);
+
+// The model's pieces, public so the tests can pin them against the documented formulas.
+double feathered_step(double edge, double w, double x);
+double sample_band_lut(const std::vector<double>& lut, double x);  // linear filter, texel-center clamp
+std::vector<double> bake_curve(const std::vector<CurvePoint>& points, int size);
+
+}  // namespace toonc::reference

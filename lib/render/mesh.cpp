@@ -1,0 +1,199 @@
+#include "render/mesh.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace toonc::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void push_vertex(Mesh& m, double px, double py, double pz, double nx, double ny, double nz) {
+  double l = std::sqrt(nx * nx + ny * ny + nz * nz);
+  if (l > 0) { nx /= l; ny /= l; nz /= l; }
+  m.vertices.push_back({{float(px), float(py), float(pz)}, {float(nx), float(ny), float(nz)}});
+}
+
+// Adds the two triangles of quad (a, b, c, d), given counter-clockwise seen from outside.
+void push_quad(Mesh& m, uint32_t a, uint32_t b, uint32_t c, uint32_t d) {
+  m.indices.insert(m.indices.end(), {a, b, c, a, c, d});
+}
+
+}  // namespace
+
+bool parse_mesh_kind(const std::string& t, MeshKind* kind) {
+  static const std::pair<const char*, MeshKind> names[] = {
+      {"uvsphere", MeshKind::UvSphere}, {"icosphere", MeshKind::IcoSphere},
+      {"torus", MeshKind::Torus},       {"cube", MeshKind::Cube},
+      {"plane", MeshKind::Plane}};
+  for (auto& [name, k] : names)
+    if (t == name) { *kind = k; return true; }
+  return false;
+}
+
+const char* mesh_kind_name(MeshKind kind) {
+  switch (kind) {
+    case MeshKind::UvSphere: return "uvsphere";
+    case MeshKind::IcoSphere: return "icosphere";
+    case MeshKind::Torus: return "torus";
+    case MeshKind::Cube: return "cube";
+    case MeshKind::Plane: return "plane";
+  }
+  return "?";
+}
+
+Mesh make_mesh(MeshKind kind, int tess) {
+  tess = std::max(tess, 1);
+  switch (kind) {
+    case MeshKind::UvSphere: return make_uv_sphere(1.0, std::max(tess, 3), std::max(tess / 2, 2));
+    case MeshKind::IcoSphere: return make_icosphere(1.0, std::clamp(tess, 0, 7));
+    case MeshKind::Torus: return make_torus(0.7, std::max(tess, 3), 0.3, std::max(tess / 2, 3));
+    case MeshKind::Cube: return make_cube(0.7, tess);
+    case MeshKind::Plane: return make_plane(1.0, tess);
+  }
+  return {};
+}
+
+// Poles are rows of coincident vertices (one per segment) so texture-free UV layout stays
+// simple; the degenerate triangles there have zero area and are never rasterized.
+Mesh make_uv_sphere(double radius, int segments, int rings) {
+  Mesh m;
+  m.name = "uvsphere";
+  for (int r = 0; r <= rings; ++r) {
+    double theta = kPi * r / rings;  // 0 at +Y
+    for (int s = 0; s <= segments; ++s) {
+      double phi = 2 * kPi * s / segments;
+      double nx = std::sin(theta) * std::cos(phi), ny = std::cos(theta), nz = -std::sin(theta) * std::sin(phi);
+      push_vertex(m, radius * nx, radius * ny, radius * nz, nx, ny, nz);
+    }
+  }
+  uint32_t row = segments + 1;
+  for (int r = 0; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      uint32_t a = r * row + s, b = (r + 1) * row + s, c = (r + 1) * row + s + 1, d = r * row + s + 1;
+      push_quad(m, a, b, c, d);
+    }
+  return m;
+}
+
+Mesh make_icosphere(double radius, int subdivisions) {
+  const double t = (1 + std::sqrt(5.0)) / 2;
+  std::vector<std::array<double, 3>> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
+                                          {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
+                                          {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<uint32_t, 3>> f = {
+      {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},  {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  auto project = [](std::array<double, 3> v) {
+    double l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    return std::array<double, 3>{v[0] / l, v[1] / l, v[2] / l};
+  };
+  for (auto& v : p) v = project(v);
+  for (int level = 0; level < subdivisions; ++level) {
+    std::map<std::pair<uint32_t, uint32_t>, uint32_t> midpoint;
+    auto mid = [&](uint32_t a, uint32_t b) {
+      auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      p.push_back(project({(p[a][0] + p[b][0]) / 2, (p[a][1] + p[b][1]) / 2, (p[a][2] + p[b][2]) / 2}));
+      uint32_t id = static_cast<uint32_t>(p.size() - 1);
+      midpoint[key] = id;
+      return id;
+    };
+    std::vector<std::array<uint32_t, 3>> next;
+    for (auto& tri : f) {
+      uint32_t ab = mid(tri[0], tri[1]), bc = mid(tri[1], tri[2]), ca = mid(tri[2], tri[0]);
+      next.push_back({tri[0], ab, ca});
+      next.push_back({tri[1], bc, ab});
+      next.push_back({tri[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    f = std::move(next);
+  }
+  Mesh m;
+  m.name = "icosphere";
+  for (auto& v : p) push_vertex(m, radius * v[0], radius * v[1], radius * v[2], v[0], v[1], v[2]);
+  for (auto& tri : f) m.indices.insert(m.indices.end(), {tri[0], tri[1], tri[2]});
+  return m;
+}
+
+Mesh make_torus(double R, int segments, double r, int sides) {
+  Mesh m;
+  m.name = "torus";
+  for (int i = 0; i <= segments; ++i) {
+    double u = 2 * kPi * i / segments;
+    for (int j = 0; j <= sides; ++j) {
+      double v = 2 * kPi * j / sides;
+      double nx = std::cos(v) * std::cos(u), ny = std::sin(v), nz = -std::cos(v) * std::sin(u);
+      double cx = R * std::cos(u), cz = -R * std::sin(u);
+      push_vertex(m, cx + r * nx, r * ny, cz + r * nz, nx, ny, nz);
+    }
+  }
+  uint32_t row = sides + 1;
+  for (int i = 0; i < segments; ++i)
+    for (int j = 0; j < sides; ++j) {
+      uint32_t a = i * row + j, b = (i + 1) * row + j, c = (i + 1) * row + j + 1, d = i * row + j + 1;
+      push_quad(m, a, b, c, d);
+    }
+  return m;
+}
+
+// One face: a grid of (n+1)^2 vertices spanning origin + s*u + t*v for s, t in [-1, 1], with
+// u x v pointing along the outward normal so the quads come out counter-clockwise.
+static void push_grid(Mesh& m, const double origin[3], const double u[3], const double v[3], int n) {
+  double nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  uint32_t base = static_cast<uint32_t>(m.vertices.size());
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      double s = -1 + 2.0 * i / n, t = -1 + 2.0 * j / n;
+      push_vertex(m, origin[0] + s * u[0] + t * v[0], origin[1] + s * u[1] + t * v[1],
+                  origin[2] + s * u[2] + t * v[2], nrm[0], nrm[1], nrm[2]);
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      uint32_t a = base + j * (n + 1) + i;
+      push_quad(m, a, a + 1, a + n + 2, a + n + 1);
+    }
+}
+
+Mesh make_cube(double h, int n) {
+  Mesh m;
+  m.name = "cube";
+  n = std::max(n, 1);
+  struct Face { double o[3], u[3], v[3]; };
+  const Face faces[] = {
+      {{h, 0, 0}, {0, 0, -h}, {0, h, 0}},  {{-h, 0, 0}, {0, 0, h}, {0, h, 0}},
+      {{0, h, 0}, {h, 0, 0}, {0, 0, -h}},  {{0, -h, 0}, {h, 0, 0}, {0, 0, h}},
+      {{0, 0, h}, {h, 0, 0}, {0, h, 0}},   {{0, 0, -h}, {-h, 0, 0}, {0, h, 0}}};
+  for (auto& f : faces) push_grid(m, f.o, f.u, f.v, n);
+  return m;
+}
+
+Mesh make_plane(double h, int n) {
+  Mesh m;
+  m.name = "plane";
+  const double o[3] = {0, 0, 0}, u[3] = {h, 0, 0}, v[3] = {0, 0, -h};
+  push_grid(m, o, u, v, std::max(n, 1));
+  return m;
+}
+
+Mesh smooth_normals_for_hull(const Mesh& mesh) {
+  Mesh out = mesh;
+  std::map<std::tuple<float, float, float>, std::array<double, 3>> sums;
+  for (auto& v : mesh.vertices) {
+    auto& s = sums[{v.position[0], v.position[1], v.position[2]}];
+    for (int k = 0; k < 3; ++k) s[k] += v.normal[k];
+  }
+  out.vertices.clear();
+  for (auto& v : mesh.vertices) {
+    auto& s = sums[{v.position[0], v.position[1], v.position[2]}];
+    push_vertex(out, v.position[0], v.position[1], v.position[2], s[0], s[1], s[2]);
+  }
+  return out;
+}
+
+}  // namespace toonc::render

@@ -1,0 +1,50 @@
+// Procedural meshes for test renders, each with a tessellation parameter so that the bench can
+// trade geometric error for time. Triangles wind counter-clockwise seen from outside (front
+// faces, as docs/shader-interface.md's pipeline state expects). Normals are unit length.
+//
+// The cube has hard edges: each face has its own vertices with the face normal, for both the
+// shading and the outline hull. Extruding along those normals splits the hull at every edge,
+// which is the known "outline gap" of inverted-hull outlines on hard-edged meshes; the cube is
+// here to show it. `smooth_normals_for_hull` gives the fix (averaged normals at shared positions).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace toonc::render {
+
+struct Vertex {
+  float position[3];
+  float normal[3];
+};
+
+struct Mesh {
+  std::string name;
+  std::vector<Vertex> vertices;
+  std::vector<uint32_t> indices;  // triangle list
+};
+
+enum class MeshKind { UvSphere, IcoSphere, Torus, Cube, Plane };
+
+// Parses "uvsphere", "icosphere", "torus", "cube", "plane"; false when unknown.
+bool parse_mesh_kind(const std::string& text, MeshKind* kind);
+const char* mesh_kind_name(MeshKind kind);
+
+// `tess` means, by kind: uvsphere: segments around (rings = tess / 2); icosphere: subdivision
+// level (clamped to 0..7); torus: segments around the ring (tube sides = tess / 2);
+// cube: quads per edge; plane: quads per edge. Sizes: unit radius sphere, torus R = 0.7,
+// r = 0.3, cube of half-size 0.7, plane of half-size 1 in the XZ plane facing +Y.
+Mesh make_mesh(MeshKind kind, int tess);
+
+Mesh make_uv_sphere(double radius, int segments, int rings);
+Mesh make_icosphere(double radius, int subdivisions);
+Mesh make_torus(double major_radius, int segments, double minor_radius, int sides);
+Mesh make_cube(double half_size, int quads_per_edge);
+Mesh make_plane(double half_size, int quads_per_edge);
+
+// A copy whose normals are averaged over all vertices at the same position: a closed hull for
+// outlines on hard-edged meshes.
+Mesh smooth_normals_for_hull(const Mesh& mesh);
+
+}  // namespace toonc::render

@@ -1,0 +1,63 @@
+#include "render/preset_input.h"
+
+namespace toonc::render {
+
+std::vector<BlockValue> material_values(const PassPlan& pass) {
+  std::vector<BlockValue> values;
+  for (const UniformSpec& u : pass.uniforms) {
+    BlockValue v;
+    v.member = u.name;
+    for (double d : u.shader_value()) v.values.push_back(static_cast<float>(d));
+    values.push_back(std::move(v));
+  }
+  return values;
+}
+
+namespace {
+
+bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput* pass, std::string* error) {
+  const PassPlan* plan = build.plan.pass(kind);
+  if (!plan) {
+    pass->enabled = false;
+    return true;
+  }
+  const char* fragment_stage = target == Target::Hlsl ? "pixel" : "fragment";
+  const StageResult* vs = build.find_stage(target, kind, "vertex");
+  const StageResult* fs = build.find_stage(target, kind, fragment_stage);
+  std::string where = std::string(target_name(target)) + " " + pass_name(kind) + " pass";
+  if (!vs || !fs) {
+    *error = "the " + where + " has no vertex and " + fragment_stage + " stage (was the target built?)";
+    return false;
+  }
+  if (vs->spirv.empty() || fs->spirv.empty() || !vs->valid || !fs->valid) {
+    *error = "the " + where + " did not compile to valid SPIR-V";
+    return false;
+  }
+  pass->enabled = true;
+  pass->vertex = {vs->spirv, vs->reflection};
+  pass->fragment = {fs->spirv, fs->reflection};
+  pass->material_block = plan->material_block;
+  pass->material = material_values(*plan);
+  return true;
+}
+
+}  // namespace
+
+bool make_render_input(const BuildResult& build, Target target, RenderInput* input, std::string* error) {
+  if (target == Target::Godot) {
+    *error = "the renderer draws GLSL or HLSL, not Godot shaders";
+    return false;
+  }
+  *input = {};
+  if (!fill_pass(build, target, PassKind::Toon, &input->toon, error) ||
+      !fill_pass(build, target, PassKind::Outline, &input->outline, error))
+    return false;
+  if (!input->toon.enabled) {
+    *error = "the preset's plan has no toon pass";
+    return false;
+  }
+  input->band_lut = build.plan.band_lut;
+  return true;
+}
+
+}  // namespace toonc::render

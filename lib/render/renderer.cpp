@@ -1,0 +1,1048 @@
+// The Vulkan side of the renderer. One Renderer holds an instance, a device and a queue; each
+// render() creates its targets, buffers and pipelines, records one command buffer, waits for it
+// and frees everything again (a Cleanup list runs the vkDestroy calls in reverse order), so a
+// failed render leaks nothing and renders do not influence each other.
+#include "render/renderer.h"
+
+// Vulkan create-info structs are initialized as `T x{sType}` with the rest zeroed, the usual
+// idiom; -Wextra would flag every one of them.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+
+#include <vulkan/vulkan.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <optional>
+
+namespace toonc::render {
+
+const char* const kNoVulkanDeviceMessage =
+    "environment missing: no Vulkan device (install mesa-vulkan-drivers for lavapipe)";
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+// Runs destroy calls in reverse order of registration when it goes out of scope.
+struct Cleanup {
+  std::vector<std::function<void()>> steps;
+  void add(std::function<void()> f) { steps.push_back(std::move(f)); }
+  ~Cleanup() {
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) (*it)();
+  }
+};
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  void* mapped = nullptr;
+  VkDeviceSize size = 0;
+};
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+};
+
+std::string vk_error(const char* what, VkResult r) {
+  return std::string(what) + " failed (VkResult " + std::to_string(static_cast<int>(r)) + ")";
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queue_family = 0;
+  std::string name;
+  VkPhysicalDeviceMemoryProperties memory_props{};
+  VkPhysicalDeviceLimits limits{};
+
+  ~Impl() {
+    if (device) vkDestroyDevice(device, nullptr);
+    if (instance) vkDestroyInstance(instance, nullptr);
+  }
+
+  std::optional<uint32_t> memory_type(uint32_t bits, VkMemoryPropertyFlags want) const {
+    for (uint32_t i = 0; i < memory_props.memoryTypeCount; ++i)
+      if ((bits & (1u << i)) && (memory_props.memoryTypes[i].propertyFlags & want) == want) return i;
+    return std::nullopt;
+  }
+};
+
+namespace {
+
+// --- resource helpers ----------------------------------------------------------------------
+
+bool make_buffer(Renderer::Impl& vk, Cleanup& cleanup, VkDeviceSize size, VkBufferUsageFlags usage,
+                 Buffer* out, RenderError* error) {
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = std::max<VkDeviceSize>(size, 16);
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkResult r = vkCreateBuffer(vk.device, &info, nullptr, &out->buffer);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateBuffer", r)};
+    return false;
+  }
+  VkDevice dev = vk.device;
+  VkBuffer buf = out->buffer;
+  cleanup.add([dev, buf] { vkDestroyBuffer(dev, buf, nullptr); });
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(vk.device, out->buffer, &req);
+  auto type = vk.memory_type(req.memoryTypeBits,
+                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  if (!type) {
+    *error = {RenderErrorKind::VulkanFailure, "no host-visible coherent memory type for a buffer"};
+    return false;
+  }
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = *type;
+  r = vkAllocateMemory(vk.device, &alloc, nullptr, &out->memory);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkAllocateMemory", r)};
+    return false;
+  }
+  VkDeviceMemory mem = out->memory;
+  cleanup.add([dev, mem] { vkFreeMemory(dev, mem, nullptr); });
+  vkBindBufferMemory(vk.device, out->buffer, out->memory, 0);
+  r = vkMapMemory(vk.device, out->memory, 0, VK_WHOLE_SIZE, 0, &out->mapped);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkMapMemory", r)};
+    return false;
+  }
+  std::memset(out->mapped, 0, static_cast<size_t>(info.size));
+  out->size = info.size;
+  return true;
+}
+
+bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, VkFormat format,
+                VkSampleCountFlagBits samples, VkImageUsageFlags usage, VkImageAspectFlags aspect,
+                Image* out, RenderError* error) {
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {w, h, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = samples;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  VkResult r = vkCreateImage(vk.device, &info, nullptr, &out->image);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImage", r)};
+    return false;
+  }
+  VkDevice dev = vk.device;
+  VkImage img = out->image;
+  cleanup.add([dev, img] { vkDestroyImage(dev, img, nullptr); });
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(vk.device, out->image, &req);
+  auto type = vk.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (!type) type = vk.memory_type(req.memoryTypeBits, 0);
+  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  alloc.allocationSize = req.size;
+  alloc.memoryTypeIndex = type.value_or(0);
+  r = vkAllocateMemory(vk.device, &alloc, nullptr, &out->memory);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkAllocateMemory (image)", r)};
+    return false;
+  }
+  VkDeviceMemory mem = out->memory;
+  cleanup.add([dev, mem] { vkFreeMemory(dev, mem, nullptr); });
+  vkBindImageMemory(vk.device, out->image, out->memory, 0);
+  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+  view.image = out->image;
+  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.format = format;
+  view.subresourceRange = {aspect, 0, 1, 0, 1};
+  r = vkCreateImageView(vk.device, &view, nullptr, &out->view);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImageView", r)};
+    return false;
+  }
+  VkImageView v = out->view;
+  cleanup.add([dev, v] { vkDestroyImageView(dev, v, nullptr); });
+  return true;
+}
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                   VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
+                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.srcAccessMask = src_access;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+// --- uniform block filling by reflected member name -------------------------------------------
+
+const BlockMember* find_member(const ResourceBinding& block, const std::string& name) {
+  for (auto& m : block.members)
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+// std140 / HLSL cbuffer array stride of the element types the interface uses (vec4, ivec4,
+// float arrays are padded to 16 as well).
+uint32_t array_stride(const std::string&) { return 16; }
+
+// Writes floats (or ints) into member `name` of a block; element `index` of an array member.
+bool write_member(uint8_t* base, uint32_t block_size, const ResourceBinding& block, const std::string& name,
+                  const void* data, uint32_t bytes, uint32_t index, RenderError* error) {
+  const BlockMember* m = find_member(block, name);
+  if (!m) {
+    *error = {RenderErrorKind::BadInput, "uniform block `" + block.name + "` has no member `" + name + "`"};
+    return false;
+  }
+  uint32_t offset = m->offset + index * array_stride(m->type);
+  if (offset + bytes > block_size) {
+    *error = {RenderErrorKind::BadInput, "member `" + name + "` of `" + block.name + "` lies outside the block"};
+    return false;
+  }
+  std::memcpy(base + offset, data, bytes);
+  return true;
+}
+
+// A mat4 as std140 column-major floats.
+std::array<float, 16> mat_floats(const Mat4& m) {
+  std::array<float, 16> f{};
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) f[c * 4 + r] = static_cast<float>(m.at(r, c));
+  return f;
+}
+
+// The Frame block for one object (docs/shader-interface.md, binding 0).
+bool fill_frame(uint8_t* base, const ResourceBinding& block, const Scene& scene, const SceneObject& obj,
+                RenderError* error) {
+  Mat4 view = scene.view();
+  Mat4 model_view = view * scene.model(obj);
+  Mat4 normal_matrix = transpose(inverse(model_view));
+  normal_matrix.at(0, 3) = normal_matrix.at(1, 3) = normal_matrix.at(2, 3) = 0;
+  normal_matrix.at(3, 0) = normal_matrix.at(3, 1) = normal_matrix.at(3, 2) = 0;
+  normal_matrix.at(3, 3) = 1;
+  auto mv = mat_floats(model_view), pr = mat_floats(scene.projection()), nm = mat_floats(normal_matrix);
+  float viewport[4] = {float(scene.width), float(scene.height), 1.0f / scene.width, 1.0f / scene.height};
+  uint32_t size = block.size;
+  if (!write_member(base, size, block, "model_view", mv.data(), 64, 0, error) ||
+      !write_member(base, size, block, "projection", pr.data(), 64, 0, error) ||
+      !write_member(base, size, block, "normal_matrix", nm.data(), 64, 0, error) ||
+      !write_member(base, size, block, "viewport", viewport, 16, 0, error))
+    return false;
+  size_t count = std::min<size_t>(scene.lights.size(), 4);
+  for (size_t i = 0; i < count; ++i) {
+    const Light& l = scene.lights[i];
+    float pos[4], col[4];
+    if (l.directional) {
+      Vec3 d = normalize(transform_direction(view, normalize(l.direction)));
+      pos[0] = float(d.x); pos[1] = float(d.y); pos[2] = float(d.z); pos[3] = 0;
+    } else {
+      Vec3 p = transform_point(view, l.position);
+      pos[0] = float(p.x); pos[1] = float(p.y); pos[2] = float(p.z); pos[3] = 1;
+    }
+    col[0] = float(l.color.x); col[1] = float(l.color.y); col[2] = float(l.color.z); col[3] = float(l.range);
+    if (!write_member(base, size, block, "light_position", pos, 16, uint32_t(i), error) ||
+        !write_member(base, size, block, "light_color", col, 16, uint32_t(i), error))
+      return false;
+  }
+  int32_t light_count[4] = {int32_t(count), 0, 0, 0};
+  return write_member(base, size, block, "light_count", light_count, 16, 0, error);
+}
+
+bool fill_material(uint8_t* base, const ResourceBinding& block, const PassInput& pass, RenderError* error) {
+  for (const BlockValue& v : pass.material) {
+    const BlockMember* m = find_member(block, v.member);
+    if (!m) {
+      *error = {RenderErrorKind::BadInput, "material block `" + block.name + "` has no member `" + v.member + "`"};
+      return false;
+    }
+    if (!write_member(base, block.size, block, v.member, v.values.data(),
+                      uint32_t(v.values.size() * sizeof(float)), 0, error))
+      return false;
+  }
+  return true;
+}
+
+// --- pipeline state -------------------------------------------------------------------------
+
+VkDescriptorType descriptor_type(const std::string& kind) {
+  if (kind == "uniform_buffer") return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  if (kind == "texture") return VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE;
+  if (kind == "sampler") return VK_DESCRIPTOR_TYPE_SAMPLER;
+  return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+}
+
+// The union of both stages' set-0 resources, keyed by binding, with the stages that use each.
+struct BindingUse {
+  ResourceBinding resource;
+  VkShaderStageFlags stages = 0;
+};
+
+bool collect_bindings(const PassInput& pass, std::map<uint32_t, BindingUse>* out, RenderError* error) {
+  auto add = [&](const Reflection& r, VkShaderStageFlags stage) {
+    for (const ResourceBinding& res : r.resources) {
+      if (res.set != 0) {
+        *error = {RenderErrorKind::BadInput, "resource `" + res.name + "` is in set " + std::to_string(res.set) +
+                                                 "; the interface puts everything in set 0"};
+        return false;
+      }
+      auto it = out->find(res.binding);
+      if (it == out->end()) {
+        (*out)[res.binding] = {res, stage};
+      } else {
+        if (it->second.resource.kind != res.kind) {
+          *error = {RenderErrorKind::BadInput, "binding " + std::to_string(res.binding) +
+                                                   " has different kinds in the vertex and fragment stage"};
+          return false;
+        }
+        it->second.stages |= stage;
+        if (it->second.resource.members.size() < res.members.size()) it->second.resource = res;
+      }
+    }
+    return true;
+  };
+  return add(pass.vertex.reflection, VK_SHADER_STAGE_VERTEX_BIT) &&
+         add(pass.fragment.reflection, VK_SHADER_STAGE_FRAGMENT_BIT);
+}
+
+bool make_shader(Renderer::Impl& vk, Cleanup& cleanup, const ShaderModuleInput& in, VkShaderModule* out,
+                 RenderError* error) {
+  if (in.spirv.empty()) {
+    *error = {RenderErrorKind::BadInput, "a shader stage has no SPIR-V (it did not compile)"};
+    return false;
+  }
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = in.spirv.size() * 4;
+  info.pCode = in.spirv.data();
+  VkResult r = vkCreateShaderModule(vk.device, &info, nullptr, out);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateShaderModule", r)};
+    return false;
+  }
+  VkDevice dev = vk.device;
+  VkShaderModule m = *out;
+  cleanup.add([dev, m] { vkDestroyShaderModule(dev, m, nullptr); });
+  return true;
+}
+
+struct PipelineDesc {
+  VkRenderPass render_pass;
+  VkPipelineLayout layout;
+  VkShaderModule vs, fs;
+  std::string vs_entry, fs_entry;
+  VkCullModeFlags cull;
+  VkSampleCountFlagBits samples;
+  uint32_t width, height;
+};
+
+bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, VkPipeline* out,
+                   RenderError* error) {
+  VkPipelineShaderStageCreateInfo stages[2]{};
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
+  stages[0].module = d.vs;
+  stages[0].pName = d.vs_entry.c_str();
+  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
+  stages[1].module = d.fs;
+  stages[1].pName = d.fs_entry.c_str();
+
+  VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+  VkVertexInputAttributeDescription attrs[2] = {
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)}};
+  VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vin.vertexBindingDescriptionCount = 1;
+  vin.pVertexBindingDescriptions = &binding;
+  vin.vertexAttributeDescriptionCount = 2;
+  vin.pVertexAttributeDescriptions = attrs;
+
+  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+  VkViewport viewport{0, 0, float(d.width), float(d.height), 0, 1};
+  VkRect2D scissor{{0, 0}, {d.width, d.height}};
+  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  vp.viewportCount = 1;
+  vp.pViewports = &viewport;
+  vp.scissorCount = 1;
+  vp.pScissors = &scissor;
+
+  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  rs.polygonMode = VK_POLYGON_MODE_FILL;
+  rs.cullMode = d.cull;
+  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  rs.lineWidth = 1;
+
+  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  ms.rasterizationSamples = d.samples;
+
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = VK_TRUE;
+  ds.depthWriteEnable = VK_TRUE;
+  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+
+  VkPipelineColorBlendAttachmentState blend{};
+  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                         VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  cb.attachmentCount = 1;
+  cb.pAttachments = &blend;
+
+  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  info.stageCount = 2;
+  info.pStages = stages;
+  info.pVertexInputState = &vin;
+  info.pInputAssemblyState = &ia;
+  info.pViewportState = &vp;
+  info.pRasterizationState = &rs;
+  info.pMultisampleState = &ms;
+  info.pDepthStencilState = &ds;
+  info.pColorBlendState = &cb;
+  info.layout = d.layout;
+  info.renderPass = d.render_pass;
+  VkResult r = vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &info, nullptr, out);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateGraphicsPipelines", r)};
+    return false;
+  }
+  VkDevice dev = vk.device;
+  VkPipeline p = *out;
+  cleanup.add([dev, p] { vkDestroyPipeline(dev, p, nullptr); });
+  return true;
+}
+
+VkSampleCountFlagBits sample_bits(int n) {
+  switch (n) {
+    case 2: return VK_SAMPLE_COUNT_2_BIT;
+    case 4: return VK_SAMPLE_COUNT_4_BIT;
+    case 8: return VK_SAMPLE_COUNT_8_BIT;
+    default: return VK_SAMPLE_COUNT_1_BIT;
+  }
+}
+
+}  // namespace
+
+// --- device selection ---------------------------------------------------------------------------
+
+std::unique_ptr<Renderer> Renderer::create(const std::string& device_filter, RenderError* error) {
+  auto vk = std::make_unique<Impl>();
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "toonc";
+  app.apiVersion = VK_API_VERSION_1_1;
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  VkResult r = vkCreateInstance(&ici, nullptr, &vk->instance);
+  if (r != VK_SUCCESS) {
+    // VK_ERROR_INCOMPATIBLE_DRIVER is what the loader says when it finds no ICD at all.
+    vk->instance = VK_NULL_HANDLE;
+    *error = {RenderErrorKind::EnvironmentMissing, kNoVulkanDeviceMessage};
+    return nullptr;
+  }
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(vk->instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  if (count) vkEnumeratePhysicalDevices(vk->instance, &count, devices.data());
+  if (count == 0) {
+    *error = {RenderErrorKind::EnvironmentMissing, kNoVulkanDeviceMessage};
+    return nullptr;
+  }
+  std::vector<std::string> names;
+  int chosen = -1;
+  for (uint32_t i = 0; i < count; ++i) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(devices[i], &p);
+    names.push_back(p.deviceName);
+  }
+  auto pick = [&](const std::string& needle) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i].find(needle) != std::string::npos) return int(i);
+    return -1;
+  };
+  if (!device_filter.empty()) {
+    chosen = pick(device_filter);
+    if (chosen < 0) {
+      std::string list;
+      for (auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      *error = {RenderErrorKind::EnvironmentMissing,
+                "environment missing: no Vulkan device named `" + device_filter + "` (found: " + list + ")"};
+      return nullptr;
+    }
+  } else {
+    chosen = pick("llvmpipe");
+    if (chosen < 0) chosen = 0;
+  }
+  vk->physical = devices[chosen];
+  vk->name = names[chosen];
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(vk->physical, &props);
+  vk->limits = props.limits;
+  vkGetPhysicalDeviceMemoryProperties(vk->physical, &vk->memory_props);
+
+  uint32_t qcount = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(vk->physical, &qcount, nullptr);
+  std::vector<VkQueueFamilyProperties> families(qcount);
+  vkGetPhysicalDeviceQueueFamilyProperties(vk->physical, &qcount, families.data());
+  bool found = false;
+  for (uint32_t i = 0; i < qcount; ++i)
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) {
+      vk->queue_family = i;
+      found = true;
+      break;
+    }
+  if (!found) {
+    *error = {RenderErrorKind::EnvironmentMissing,
+              "environment missing: Vulkan device `" + vk->name + "` has no graphics queue"};
+    return nullptr;
+  }
+  float priority = 1;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = vk->queue_family;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &priority;
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  r = vkCreateDevice(vk->physical, &dci, nullptr, &vk->device);
+  if (r != VK_SUCCESS) {
+    vk->device = VK_NULL_HANDLE;
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateDevice", r)};
+    return nullptr;
+  }
+  vkGetDeviceQueue(vk->device, vk->queue_family, 0, &vk->queue);
+  return std::unique_ptr<Renderer>(new Renderer(std::move(vk)));
+}
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() = default;
+const std::string& Renderer::device_name() const { return impl_->name; }
+
+// --- one render ---------------------------------------------------------------------------------
+
+namespace {
+
+// Per-pass objects that outlive recording.
+struct PassObjects {
+  const PassInput* input = nullptr;
+  std::map<uint32_t, BindingUse> bindings;
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  Buffer material;
+  std::vector<VkDescriptorSet> sets;  // one per scene object
+};
+
+}  // namespace
+
+bool Renderer::render(const Scene& scene, const RenderInput& input, const RenderOptions& options,
+                      RenderOutput* output, RenderError* error) {
+  Impl& vk = *impl_;
+  auto start = Clock::now();
+  *error = {};
+  if (!input.toon.enabled) {
+    *error = {RenderErrorKind::BadInput, "nothing to render: the toon pass is missing"};
+    return false;
+  }
+  const uint32_t W = uint32_t(scene.width), H = uint32_t(scene.height);
+  if (scene.width < 1 || scene.height < 1 || W > vk.limits.maxFramebufferWidth ||
+      H > vk.limits.maxFramebufferHeight) {
+    *error = {RenderErrorKind::BadInput, "image size " + std::to_string(scene.width) + "x" +
+                                             std::to_string(scene.height) + " is outside the device's limits"};
+    return false;
+  }
+  int samples = options.samples;
+  if (samples != 1 && samples != 2 && samples != 4 && samples != 8) {
+    *error = {RenderErrorKind::BadInput, "MSAA samples must be 1, 2, 4 or 8"};
+    return false;
+  }
+  VkSampleCountFlagBits sbits = sample_bits(samples);
+  if (!(vk.limits.framebufferColorSampleCounts & sbits) || !(vk.limits.framebufferDepthSampleCounts & sbits)) {
+    *error = {RenderErrorKind::BadInput, std::to_string(samples) + "x MSAA is not supported by " + vk.name};
+    return false;
+  }
+  Cleanup cleanup;
+  VkDevice dev = vk.device;
+  const VkFormat color_format = options.float_target ? VK_FORMAT_R32G32B32A32_SFLOAT : VK_FORMAT_R8G8B8A8_SRGB;
+  const VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
+  const uint32_t texel_bytes = options.float_target ? 16 : 4;
+
+  // Targets: the (multisampled) color and depth, and a single-sample resolve image when MSAA.
+  Image color, depth, resolve;
+  VkImageUsageFlags color_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                  (samples == 1 ? VK_IMAGE_USAGE_TRANSFER_SRC_BIT : 0);
+  if (!make_image(vk, cleanup, W, H, color_format, sbits, color_usage, VK_IMAGE_ASPECT_COLOR_BIT, &color, error) ||
+      !make_image(vk, cleanup, W, H, depth_format, sbits, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                  VK_IMAGE_ASPECT_DEPTH_BIT, &depth, error))
+    return false;
+  if (samples > 1 &&
+      !make_image(vk, cleanup, W, H, color_format, VK_SAMPLE_COUNT_1_BIT,
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                  &resolve, error))
+    return false;
+  const Image& final_image = samples > 1 ? resolve : color;
+
+  // Render pass: clear color and depth, toon then outline in one subpass, resolve at the end.
+  VkAttachmentDescription atts[3]{};
+  atts[0].format = color_format;
+  atts[0].samples = sbits;
+  atts[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  atts[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  atts[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  atts[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  atts[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  atts[0].finalLayout = samples > 1 ? VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  atts[1] = atts[0];
+  atts[1].format = depth_format;
+  atts[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  atts[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  atts[2] = atts[0];
+  atts[2].samples = VK_SAMPLE_COUNT_1_BIT;
+  atts[2].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  atts[2].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  VkAttachmentReference color_ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference depth_ref{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+  VkAttachmentReference resolve_ref{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = 1;
+  subpass.pColorAttachments = &color_ref;
+  subpass.pDepthStencilAttachment = &depth_ref;
+  subpass.pResolveAttachments = samples > 1 ? &resolve_ref : nullptr;
+  // Make the color writes (and the resolve) visible to the readback copy after the pass.
+  VkSubpassDependency dep{};
+  dep.srcSubpass = 0;
+  dep.dstSubpass = VK_SUBPASS_EXTERNAL;
+  dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  dep.dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+  dep.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  dep.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  VkRenderPassCreateInfo rpi{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  rpi.attachmentCount = samples > 1 ? 3 : 2;
+  rpi.pAttachments = atts;
+  rpi.subpassCount = 1;
+  rpi.pSubpasses = &subpass;
+  rpi.dependencyCount = 1;
+  rpi.pDependencies = &dep;
+  VkRenderPass render_pass;
+  VkResult r = vkCreateRenderPass(dev, &rpi, nullptr, &render_pass);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateRenderPass", r)};
+    return false;
+  }
+  cleanup.add([dev, render_pass] { vkDestroyRenderPass(dev, render_pass, nullptr); });
+  VkImageView fb_views[3] = {color.view, depth.view, resolve.view};
+  VkFramebufferCreateInfo fbi{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fbi.renderPass = render_pass;
+  fbi.attachmentCount = rpi.attachmentCount;
+  fbi.pAttachments = fb_views;
+  fbi.width = W;
+  fbi.height = H;
+  fbi.layers = 1;
+  VkFramebuffer framebuffer;
+  r = vkCreateFramebuffer(dev, &fbi, nullptr, &framebuffer);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateFramebuffer", r)};
+    return false;
+  }
+  cleanup.add([dev, framebuffer] { vkDestroyFramebuffer(dev, framebuffer, nullptr); });
+
+  // Meshes: one vertex + index buffer per object and per hull variant.
+  struct MeshBuffers {
+    Buffer vertices, indices, hull_vertices;
+    uint32_t index_count = 0;
+  };
+  std::vector<MeshBuffers> meshes(scene.objects.size());
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    const SceneObject& obj = scene.objects[i];
+    Mesh mesh = make_mesh(obj.mesh, obj.tess);
+    Mesh hull = obj.smooth_hull ? smooth_normals_for_hull(mesh) : mesh;
+    MeshBuffers& mb = meshes[i];
+    size_t vbytes = mesh.vertices.size() * sizeof(Vertex), ibytes = mesh.indices.size() * 4;
+    if (!make_buffer(vk, cleanup, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, &mb.vertices, error) ||
+        !make_buffer(vk, cleanup, ibytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, &mb.indices, error) ||
+        !make_buffer(vk, cleanup, vbytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, &mb.hull_vertices, error))
+      return false;
+    std::memcpy(mb.vertices.mapped, mesh.vertices.data(), vbytes);
+    std::memcpy(mb.hull_vertices.mapped, hull.vertices.data(), vbytes);
+    std::memcpy(mb.indices.mapped, mesh.indices.data(), ibytes);
+    mb.index_count = uint32_t(mesh.indices.size());
+  }
+
+  // Shared sampled resources, created only when some shader declares them.
+  std::vector<PassObjects> passes;
+  passes.push_back({&input.toon});
+  if (input.outline.enabled) passes.push_back({&input.outline});
+  bool need_lut = false, need_shadow = false;
+  uint32_t frame_size = 0, shadow_block_size = 0;
+  for (PassObjects& p : passes) {
+    if (!collect_bindings(*p.input, &p.bindings, error)) return false;
+    for (auto& [b, use] : p.bindings) {
+      const std::string& n = use.resource.name;
+      if (n == "band_curve" || n == "band_curve_sampler") need_lut = true;
+      if (n == "shadow_map" || n == "shadow_sampler") need_shadow = true;
+      if (n == "Frame") frame_size = std::max(frame_size, use.resource.size);
+      if (n == "Shadow") shadow_block_size = std::max(shadow_block_size, use.resource.size);
+    }
+  }
+  if (need_lut && input.band_lut.size() < 2) {
+    *error = {RenderErrorKind::BadInput, "the shader samples `band_curve` but no band LUT was given"};
+    return false;
+  }
+
+  // Frame blocks: one per object, shared by both passes (the same values in every pass).
+  std::vector<Buffer> frames(scene.objects.size());
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    if (!make_buffer(vk, cleanup, frame_size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &frames[i], error)) return false;
+  }
+
+  Image lut, shadow_map;
+  Buffer lut_staging, shadow_block;
+  VkSampler lut_sampler = VK_NULL_HANDLE, shadow_sampler = VK_NULL_HANDLE;
+  auto make_sampler = [&](VkFilter filter, VkSampler* out) {
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = filter;
+    si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    si.maxLod = 0;
+    VkResult sr = vkCreateSampler(dev, &si, nullptr, out);
+    if (sr != VK_SUCCESS) {
+      *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateSampler", sr)};
+      return false;
+    }
+    VkSampler s = *out;
+    cleanup.add([dev, s] { vkDestroySampler(dev, s, nullptr); });
+    return true;
+  };
+  if (need_lut) {
+    uint32_t n = uint32_t(input.band_lut.size());
+    if (!make_image(vk, cleanup, n, 1, VK_FORMAT_R32_SFLOAT, VK_SAMPLE_COUNT_1_BIT,
+                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT, &lut,
+                    error) ||
+        !make_buffer(vk, cleanup, n * 4, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &lut_staging, error) ||
+        !make_sampler(VK_FILTER_LINEAR, &lut_sampler))
+      return false;
+    std::memcpy(lut_staging.mapped, input.band_lut.data(), n * 4);
+  }
+  if (need_shadow) {
+    // Placeholder shadow map (documented in docs/rendering.md): 1x1 depth 1.0 = nothing is
+    // nearer to the light, so every fragment is lit; view_to_shadow = identity.
+    if (!make_image(vk, cleanup, 1, 1, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT,
+                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
+                    &shadow_map, error) ||
+        !make_sampler(VK_FILTER_NEAREST, &shadow_sampler))
+      return false;
+  }
+  if (shadow_block_size > 0) {
+    if (!make_buffer(vk, cleanup, shadow_block_size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &shadow_block, error))
+      return false;
+  }
+
+  // Descriptor pool big enough for every pass x object.
+  uint32_t set_count = uint32_t(passes.size() * std::max<size_t>(scene.objects.size(), 1));
+  VkDescriptorPoolSize pool_sizes[4] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, set_count * 4},
+                                        {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, set_count * 4},
+                                        {VK_DESCRIPTOR_TYPE_SAMPLER, set_count * 4},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, set_count * 4}};
+  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpi.maxSets = set_count;
+  dpi.poolSizeCount = 4;
+  dpi.pPoolSizes = pool_sizes;
+  VkDescriptorPool pool;
+  r = vkCreateDescriptorPool(dev, &dpi, nullptr, &pool);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateDescriptorPool", r)};
+    return false;
+  }
+  cleanup.add([dev, pool] { vkDestroyDescriptorPool(dev, pool, nullptr); });
+
+  for (size_t pi = 0; pi < passes.size(); ++pi) {
+    PassObjects& p = passes[pi];
+    const PassInput& in = *p.input;
+    // Layout from the reflection.
+    std::vector<VkDescriptorSetLayoutBinding> lbs;
+    for (auto& [b, use] : p.bindings)
+      lbs.push_back({b, descriptor_type(use.resource.kind), 1, use.stages, nullptr});
+    VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    li.bindingCount = uint32_t(lbs.size());
+    li.pBindings = lbs.data();
+    r = vkCreateDescriptorSetLayout(dev, &li, nullptr, &p.set_layout);
+    if (r != VK_SUCCESS) {
+      *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateDescriptorSetLayout", r)};
+      return false;
+    }
+    VkDescriptorSetLayout sl = p.set_layout;
+    cleanup.add([dev, sl] { vkDestroyDescriptorSetLayout(dev, sl, nullptr); });
+    VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pli.setLayoutCount = 1;
+    pli.pSetLayouts = &p.set_layout;
+    r = vkCreatePipelineLayout(dev, &pli, nullptr, &p.layout);
+    if (r != VK_SUCCESS) {
+      *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreatePipelineLayout", r)};
+      return false;
+    }
+    VkPipelineLayout pl = p.layout;
+    cleanup.add([dev, pl] { vkDestroyPipelineLayout(dev, pl, nullptr); });
+
+    VkShaderModule vs, fs;
+    if (!make_shader(vk, cleanup, in.vertex, &vs, error) || !make_shader(vk, cleanup, in.fragment, &fs, error))
+      return false;
+    PipelineDesc desc{render_pass, p.layout, vs, fs, spirv_entry_point(in.vertex.spirv),
+                      spirv_entry_point(in.fragment.spirv),
+                      VkCullModeFlags(pi == 0 ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_FRONT_BIT), sbits, W, H};
+    if (!make_pipeline(vk, cleanup, desc, &p.pipeline, error)) return false;
+
+    // The material block, filled by member name.
+    const ResourceBinding* material_res = nullptr;
+    for (auto& [b, use] : p.bindings)
+      if (use.resource.kind == "uniform_buffer" && use.resource.name == in.material_block) material_res = &use.resource;
+    if (!in.material.empty() && !material_res) {
+      *error = {RenderErrorKind::BadInput, "the shaders declare no uniform block `" + in.material_block + "`"};
+      return false;
+    }
+    if (material_res) {
+      if (!make_buffer(vk, cleanup, material_res->size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &p.material, error) ||
+          !fill_material(static_cast<uint8_t*>(p.material.mapped), *material_res, in, error))
+        return false;
+    }
+
+    // One descriptor set per object; every declared binding is written, unknown names refused.
+    for (size_t oi = 0; oi < scene.objects.size(); ++oi) {
+      VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+      ai.descriptorPool = pool;
+      ai.descriptorSetCount = 1;
+      ai.pSetLayouts = &p.set_layout;
+      VkDescriptorSet set;
+      r = vkAllocateDescriptorSets(dev, &ai, &set);
+      if (r != VK_SUCCESS) {
+        *error = {RenderErrorKind::VulkanFailure, vk_error("vkAllocateDescriptorSets", r)};
+        return false;
+      }
+      p.sets.push_back(set);
+      std::vector<VkDescriptorBufferInfo> buffer_infos;
+      std::vector<VkDescriptorImageInfo> image_infos;
+      buffer_infos.reserve(p.bindings.size());
+      image_infos.reserve(p.bindings.size());
+      std::vector<VkWriteDescriptorSet> writes;
+      for (auto& [b, use] : p.bindings) {
+        const ResourceBinding& res = use.resource;
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set;
+        w.dstBinding = b;
+        w.descriptorCount = 1;
+        w.descriptorType = descriptor_type(res.kind);
+        if (res.kind == "uniform_buffer") {
+          const Buffer* buf = nullptr;
+          if (res.name == "Frame") {
+            buf = &frames[oi];
+            if (!fill_frame(static_cast<uint8_t*>(frames[oi].mapped), res, scene, scene.objects[oi], error))
+              return false;
+          } else if (res.name == in.material_block) {
+            buf = &p.material;
+          } else if (res.name == "Shadow") {
+            buf = &shadow_block;
+            auto id = mat_floats(Mat4::identity());
+            uint8_t* base = static_cast<uint8_t*>(shadow_block.mapped);
+            if (find_member(res, "view_to_shadow") &&
+                !write_member(base, res.size, res, "view_to_shadow", id.data(), 64, 0, error))
+              return false;
+          } else {
+            *error = {RenderErrorKind::BadInput, "unknown uniform block `" + res.name + "` at binding " +
+                                                     std::to_string(b) + " (docs/shader-interface.md lists them)"};
+            return false;
+          }
+          buffer_infos.push_back({buf->buffer, 0, VK_WHOLE_SIZE});
+          w.pBufferInfo = &buffer_infos.back();
+        } else {
+          VkDescriptorImageInfo ii{};
+          bool is_lut = res.name.rfind("band_curve", 0) == 0, is_shadow = res.name.rfind("shadow", 0) == 0;
+          if (!is_lut && !is_shadow) {
+            *error = {RenderErrorKind::BadInput,
+                      "unknown " + res.kind + " `" + res.name + "` at binding " + std::to_string(b)};
+            return false;
+          }
+          if (res.kind != "sampler") {
+            ii.imageView = is_lut ? lut.view : shadow_map.view;
+            ii.imageLayout = is_lut ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
+                                    : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
+          }
+          if (res.kind != "texture") ii.sampler = is_lut ? lut_sampler : shadow_sampler;
+          image_infos.push_back(ii);
+          w.pImageInfo = &image_infos.back();
+        }
+        writes.push_back(w);
+      }
+      vkUpdateDescriptorSets(dev, uint32_t(writes.size()), writes.data(), 0, nullptr);
+    }
+  }
+
+  // Readback buffer.
+  Buffer readback;
+  if (!make_buffer(vk, cleanup, VkDeviceSize(W) * H * texel_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, &readback,
+                   error))
+    return false;
+
+  // Command buffer.
+  VkCommandPoolCreateInfo cpi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  cpi.queueFamilyIndex = vk.queue_family;
+  VkCommandPool cmd_pool;
+  r = vkCreateCommandPool(dev, &cpi, nullptr, &cmd_pool);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateCommandPool", r)};
+    return false;
+  }
+  cleanup.add([dev, cmd_pool] { vkDestroyCommandPool(dev, cmd_pool, nullptr); });
+  VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  cai.commandPool = cmd_pool;
+  cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  cai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  vkAllocateCommandBuffers(dev, &cai, &cmd);
+  VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  cbi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  vkBeginCommandBuffer(cmd, &cbi);
+
+  if (need_lut) {
+    image_barrier(cmd, lut.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkBufferImageCopy copy{};
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.imageExtent = {uint32_t(input.band_lut.size()), 1, 1};
+    vkCmdCopyBufferToImage(cmd, lut_staging.buffer, lut.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+    image_barrier(cmd, lut.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
+                  VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+  }
+  if (need_shadow) {
+    image_barrier(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+    VkClearDepthStencilValue one{1.0f, 0};
+    VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+    vkCmdClearDepthStencilImage(cmd, shadow_map.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
+    image_barrier(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
+                  VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                  VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+  }
+
+  VkClearValue clears[2]{};
+  clears[0].color = {{float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f}};
+  clears[1].depthStencil = {1.0f, 0};
+  VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rbi.renderPass = render_pass;
+  rbi.framebuffer = framebuffer;
+  rbi.renderArea = {{0, 0}, {W, H}};
+  rbi.clearValueCount = 2;
+  rbi.pClearValues = clears;
+  vkCmdBeginRenderPass(cmd, &rbi, VK_SUBPASS_CONTENTS_INLINE);
+  for (size_t pi = 0; pi < passes.size(); ++pi) {
+    PassObjects& p = passes[pi];
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+    for (size_t oi = 0; oi < scene.objects.size(); ++oi) {
+      if (pi == 1 && !scene.objects[oi].outline) continue;
+      const MeshBuffers& mb = meshes[oi];
+      VkDeviceSize zero = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, pi == 0 ? &mb.vertices.buffer : &mb.hull_vertices.buffer, &zero);
+      vkCmdBindIndexBuffer(cmd, mb.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &p.sets[oi], 0, nullptr);
+      vkCmdDrawIndexed(cmd, mb.index_count, 1, 0, 0, 0);
+    }
+  }
+  vkCmdEndRenderPass(cmd);
+
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {W, H, 1};
+  vkCmdCopyImageToBuffer(cmd, final_image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.buffer, 1, &copy);
+  VkBufferMemoryBarrier host_barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+  host_barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  host_barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  host_barrier.srcQueueFamilyIndex = host_barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  host_barrier.buffer = readback.buffer;
+  host_barrier.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
+                       &host_barrier, 0, nullptr);
+  vkEndCommandBuffer(cmd);
+
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  vkCreateFence(dev, &fci, nullptr, &fence);
+  cleanup.add([dev, fence] { vkDestroyFence(dev, fence, nullptr); });
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  auto gpu_start = Clock::now();
+  r = vkQueueSubmit(vk.queue, 1, &submit, fence);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkQueueSubmit", r)};
+    return false;
+  }
+  r = vkWaitForFences(dev, 1, &fence, VK_TRUE, 60ull * 1000 * 1000 * 1000);
+  if (r != VK_SUCCESS) {
+    vkDeviceWaitIdle(dev);
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkWaitForFences", r)};
+    return false;
+  }
+  output->gpu_ms = ms_since(gpu_start);
+
+  // Readback.
+  output->image = ImageRGBA8(scene.width, scene.height);
+  output->linear.clear();
+  if (options.float_target) {
+    const float* f = static_cast<const float*>(readback.mapped);
+    output->linear.assign(f, f + size_t(W) * H * 4);
+    for (size_t i = 0; i < size_t(W) * H; ++i) {
+      for (int c = 0; c < 3; ++c) output->image.pixels[i * 4 + c] = linear_to_srgb8(f[i * 4 + c]);
+      float a = std::isfinite(f[i * 4 + 3]) ? std::clamp(f[i * 4 + 3], 0.0f, 1.0f) : 0.0f;
+      output->image.pixels[i * 4 + 3] = uint8_t(std::lround(a * 255));
+    }
+  } else {
+    std::memcpy(output->image.pixels.data(), readback.mapped, size_t(W) * H * 4);
+  }
+  output->total_ms = ms_since(start);
+  return true;
+}
+
+std::string spirv_entry_point(const std::vector<uint32_t>& spirv) {
+  // Header is 5 words; each instruction starts with (word count << 16) | opcode.
+  size_t i = 5;
+  while (i < spirv.size()) {
+    uint32_t words = spirv[i] >> 16, opcode = spirv[i] & 0xffff;
+    if (words == 0) break;
+    if (opcode == 15 && words > 3) {  // OpEntryPoint: model, id, name (literal string), interface...
+      const char* s = reinterpret_cast<const char*>(&spirv[i + 3]);
+      size_t max_len = (words - 3) * 4;
+      return std::string(s, strnlen(s, max_len));
+    }
+    i += words;
+  }
+  return "main";
+}
+
+uint8_t linear_to_srgb8(float v) {
+  if (!(v > 0)) return 0;  // also NaN
+  if (v >= 1) return 255;
+  double s = v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(double(v), 1 / 2.4) - 0.055;
+  return uint8_t(std::lround(s * 255));
+}
+
+}  // namespace toonc::render

@@ -1,0 +1,99 @@
+// A headless Vulkan renderer for toonc's emitted shaders (docs/rendering.md). It draws a Scene
+// with a toon pass and an outline pass (inverted hull, front faces culled) into an offscreen
+// R8G8B8A8_SRGB (or RGBA32F) color target with a D32 depth buffer, optional MSAA, and reads the
+// picture back. Resources are bound by the names the shaders' reflection declares, so the
+// renderer follows the interface in docs/shader-interface.md rather than a member list of its own.
+//
+// What it does not do: cast shadows (a shadow-receiving shader gets a 1x1 depth map cleared to
+// 1.0 and an identity view_to_shadow, so nothing is shadowed), textures other than the band LUT,
+// or windows. It never reports success without a real device: when the Vulkan loader finds no
+// instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "render/scene.h"
+#include "validate/reflection.h"
+
+namespace toonc::render {
+
+enum class RenderErrorKind { None, EnvironmentMissing, BadInput, VulkanFailure };
+
+struct RenderError {
+  RenderErrorKind kind = RenderErrorKind::None;
+  std::string message;  // one sentence
+  explicit operator bool() const { return kind != RenderErrorKind::None; }
+};
+
+// The exact message for a machine without a Vulkan device (the CLI maps it to exit code 5).
+extern const char* const kNoVulkanDeviceMessage;
+
+// One compiled shader stage. The entry point is read from the SPIR-V itself.
+struct ShaderModuleInput {
+  std::vector<uint32_t> spirv;
+  Reflection reflection;
+};
+
+// A value for a member of a uniform block, looked up by name in the block's reflection.
+struct BlockValue {
+  std::string member;
+  std::vector<float> values;  // float: 1; color: 3 (linear), written into a vec3/vec4 member
+};
+
+struct PassInput {
+  bool enabled = false;
+  ShaderModuleInput vertex;
+  ShaderModuleInput fragment;
+  std::string material_block;          // "ToonMaterial" / "OutlineMaterial"
+  std::vector<BlockValue> material;
+};
+
+struct RenderInput {
+  PassInput toon;
+  PassInput outline;
+  std::vector<float> band_lut;  // bound at `band_curve` when a shader declares it
+};
+
+struct RenderOptions {
+  int samples = 1;            // MSAA sample count: 1, 2, 4 or 8
+  bool float_target = false;  // RGBA32F linear target instead of R8G8B8A8_SRGB (NaN/Inf checks)
+};
+
+struct RenderOutput {
+  ImageRGBA8 image;            // sRGB-encoded (float target: encoded on the CPU from `linear`)
+  std::vector<float> linear;   // float target only: RGBA linear, as the shader wrote it
+  double gpu_ms = 0;           // queue submit to fence signal (lavapipe: CPU rasterization time)
+  double total_ms = 0;         // including resource creation and readback
+};
+
+class Renderer {
+ public:
+  // Opens a Vulkan instance and device: the one whose name contains `device_filter` when it is
+  // not empty, otherwise lavapipe ("llvmpipe") when present, otherwise the first device.
+  static std::unique_ptr<Renderer> create(const std::string& device_filter, RenderError* error);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  const std::string& device_name() const;
+  bool render(const Scene& scene, const RenderInput& input, const RenderOptions& options,
+              RenderOutput* output, RenderError* error);
+
+  struct Impl;
+
+ private:
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// The entry point name of a SPIR-V module (the first OpEntryPoint); "main" when none is found.
+std::string spirv_entry_point(const std::vector<uint32_t>& spirv);
+
+// Linear float -> 8-bit sRGB, rounding like a UNORM_SRGB store (NaN -> 0, clamped to [0, 1]).
+uint8_t linear_to_srgb8(float linear);
+
+}  // namespace toonc::render

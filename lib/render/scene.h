@@ -1,0 +1,65 @@
+// What a test render shows: camera, lights, objects and image size. The GPU renderer and the CPU
+// reference read the same Scene, so a comparison differs only in how the picture is computed.
+// Scenes come from code (the two built-in scenes) or from a small JSON file (--scene).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/mesh.h"
+#include "render/vecmath.h"
+
+namespace toonc::render {
+
+struct Camera {
+  Vec3 eye{0, 0, 4};
+  Vec3 target{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  double fov_y_degrees = 40;
+  double near_z = 0.1;
+  double far_z = 100;
+};
+
+struct Light {
+  bool directional = true;
+  Vec3 direction{0.5, 0.6, 0.8};  // world space, TOWARD the light (directional); normalized on use
+  Vec3 position{0, 0, 0};         // world space (point lights)
+  Vec3 color{1, 1, 1};            // linear RGB radiance; may exceed 1 (HDR)
+  double range = 5;               // point lights: attenuation reaches 0 here
+};
+
+struct SceneObject {
+  MeshKind mesh = MeshKind::UvSphere;
+  int tess = 64;
+  Vec3 translate{0, 0, 0};
+  double scale = 1;       // uniform, so normal_matrix stays a rotation and outlines stay even
+  double rotate_y_degrees = 0;
+  bool outline = true;    // draw the outline pass for this object (a ground plane has none)
+  bool smooth_hull = false;  // outline hull with averaged normals (closes hard-edge gaps)
+};
+
+struct Scene {
+  std::string name = "sphere";
+  Camera camera;
+  std::vector<Light> lights{Light{}};   // at most 4 reach the shader (Frame has 4 slots)
+  std::vector<SceneObject> objects{SceneObject{}};
+  int width = 128;
+  int height = 128;
+  Vec3 background{0.18, 0.18, 0.2};     // linear clear color
+
+  Mat4 view() const { return look_at(camera.eye, camera.target, camera.up); }
+  Mat4 projection() const;
+  Mat4 model(const SceneObject& o) const;
+};
+
+// The lone unit sphere at the origin, seen from +Z, key light from the upper right.
+Scene make_sphere_scene(int size);
+// A sphere, a cube and a torus on a ground plane.
+Scene make_objects_scene(int size);
+
+// Reads a scene JSON (see docs/rendering.md for the fields); missing fields keep the defaults of
+// `base`. Returns false with *error set (one sentence) on a bad file.
+bool load_scene_json(const std::string& path, const Scene& base, Scene* scene, std::string* error);
+bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, std::string* error);
+
+}  // namespace toonc::render

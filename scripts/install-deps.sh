@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package toonc needs to build, test and render.
+# Idempotent: packages already present are skipped by apt-get.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  glslang-dev glslang-tools          # in-process compiler; the CLI only for the bench comparison
+  spirv-tools                        # validator + optimizer (libs, headers and CLIs)
+  libspirv-cross-c-shared-dev spirv-cross   # reflection libs; the CLI only for the bench comparison
+  nlohmann-json3-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libvulkan-dev mesa-vulkan-drivers vulkan-tools   # Vulkan loader + lavapipe (CPU device)
+  libpng-dev
+  python3-jsonschema                 # tests: bundled presets against the published schema
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,49 @@
+// ---- toonc host interface (templates/common/toon_host.glsl) ----
+// GLSL and HLSL only: reads the lights of the Frame block (docs/shader-interface.md) and runs
+// the toon model for each. Godot's engine does this part itself and calls light().
+
+// Direction toward light i from view-space point p, and the light's radiance there.
+void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
+	vec4 light = light_position[i];
+	// w = 0: xyz is the direction toward the light; w = 1: xyz is the light's position.
+	vec3 to_light = light.xyz - p * light.w;
+	float dist = length(to_light);
+	L = toon_safe_normalize(to_light);
+	float range = max(light_color[i].w, 0.0001);
+	float falloff = clamp(1.0 - (dist / range) * (dist / range), 0.0, 1.0);
+	radiance = light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
+}
+
+// The toon color of a fragment at view-space position p with interpolated normal n.
+vec3 toon_shade(vec3 p, vec3 n) {
+	vec3 N = toon_safe_normalize(n);
+	vec3 V = toon_safe_normalize(-p);
+	vec3 diffuse = vec3(0.0, 0.0, 0.0);
+{{#specular}}
+	vec3 specular = vec3(0.0, 0.0, 0.0);
+{{/specular}}
+{{#lights_accumulate}}
+	vec4 sum = vec4(0.0, 0.0, 0.0, 0.0);
+{{/lights_accumulate}}
+{{#shadow}}
+	// Only light 0, the key light, receives shadows.
+	float key_shadow = toon_received_shadow(p);
+{{/shadow}}
+	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	int count = min(light_count.x, 4);
+	for (int i = 0; i < count; ++i) {
+		vec3 L;
+		vec3 radiance;
+		toon_light_at(i, p, L, radiance);
+{{^lights_accumulate}}
+		toon_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+{{/lights_accumulate}}
+{{#lights_accumulate}}
+		toon_accumulate_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}, sum{{#specular}}, specular{{/specular}});
+{{/lights_accumulate}}
+	}
+{{#lights_accumulate}}
+	diffuse = toon_resolve_accumulated(N, V, sum);
+{{/lights_accumulate}}
+	return base_color * (ambient_color + diffuse){{#specular}} + specular{{/specular}};
+}

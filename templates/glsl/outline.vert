@@ -1,0 +1,26 @@
+#version 450
+// {{header}}
+// Outline pass, vertex stage: the inverted hull. Draw with front faces culled.
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+
+{{frame_block}}
+
+{{material_block}}
+{{#outline_pixels}}
+{{outline_math}}
+
+{{/outline_pixels}}
+void main() {
+{{#outline_model}}
+	// Width in object units.
+	gl_Position = projection * model_view * vec4(position + normal * outline_width, 1.0);
+{{/outline_model}}
+{{#outline_pixels}}
+	// Width in screen pixels: offset in clip space along the projected normal.
+	vec4 clip = projection * model_view * vec4(position, 1.0);
+	vec4 normal_clip = projection * vec4(mat3(normal_matrix) * normal, 0.0);
+	gl_Position = outline_offset_clip(clip, normal_clip.xy, viewport.xy);
+{{/outline_pixels}}
+}

@@ -1,0 +1,18 @@
+#version 450
+// {{header}}
+// Toon pass, vertex stage. Interface: docs/shader-interface.md.
+
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+
+layout(location = 0) out vec3 view_position;
+layout(location = 1) out vec3 view_normal;
+
+{{frame_block}}
+
+void main() {
+	vec4 p = model_view * vec4(position, 1.0);
+	view_position = p.xyz;
+	view_normal = mat3(normal_matrix) * normal;
+	gl_Position = projection * p;
+}

@@ -1,0 +1,46 @@
+// {{header}}
+// Toon pass for Godot 4.3+. Edit the look in the inspector: every uniform below has a range.
+// Lighting runs in light(), once per light; ambient comes from ambient_color (the scene's
+// environment ambient is disabled for this material so it does not add an unstyled term).
+shader_type spatial;
+render_mode ambient_light_disabled;
+
+{{uniforms}}
+{{#diffuse_curve}}
+// The band curve (a CurveTexture in the material), sampled at texel centres only.
+uniform sampler2D band_curve : filter_linear, repeat_disable;
+
+{{/diffuse_curve}}
+{{helpers}}
+{{#diffuse_curve}}
+float toon_sample_band_curve(float x) {
+	float size = float(textureSize(band_curve, 0).x);
+	return textureLod(band_curve, vec2(toon_lut_uv(x, size), 0.5), 0.0).r;
+}
+
+{{/diffuse_curve}}
+{{lighting}}
+
+void fragment() {
+	ALBEDO = base_color;
+	EMISSION = base_color * ambient_color;
+}
+
+void light() {
+	// LIGHT_COLOR includes a factor of PI; the toon model wants the light's plain color.
+	vec3 radiance = LIGHT_COLOR / PI;
+{{#shadow}}
+	// ATTENUATION is distance falloff x received shadow.
+	float shadow = ATTENUATION;
+{{/shadow}}
+	vec3 diffuse = vec3(0.0, 0.0, 0.0);
+{{#specular}}
+	vec3 specular = vec3(0.0, 0.0, 0.0);
+{{/specular}}
+	toon_light(NORMAL, VIEW, LIGHT, radiance{{#shadow}}, shadow{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
+	DIFFUSE_LIGHT += diffuse;
+{{#specular}}
+	SPECULAR_LIGHT += specular;
+{{/specular}}
+}
