@@ -5,6 +5,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "preset/json_document.h"
 
@@ -101,7 +102,8 @@ class PresetReader {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
       if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
       std::string best;
-      size_t best_distance = 3;
+      // Suggest only a near miss: at most a third of the name wrong (and at most 2 edits).
+      size_t best_distance = std::min<size_t>(3, it.key().size() / 3 + 1);
       for (const auto& a : allowed) {
         size_t dist = edit_distance(it.key(), a);
         if (dist < best_distance) best_distance = dist, best = a;
@@ -242,7 +244,7 @@ class PresetReader {
       return;
     }
     m.name = string_value(root, "", "name", "");
-    if (!m.name.empty() && !is_safe_identifier(m.name)) {
+    if (member(root, "name")->is_string() && !is_safe_identifier(m.name)) {
       error("/name", "`name` must be an identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters, not a "
                      "reserved word), got \"" + m.name + "\"");
     }
@@ -423,7 +425,12 @@ std::optional<StyleModel> read_preset_text(const std::string& text, const std::s
   Diagnostics local;
   PresetReader reader(doc, local);
   auto model = reader.read();
-  diags.append(local);
+  // The reader visits keys in sorted order; report in the order a person reads the file.
+  std::vector<Diagnostic> sorted = local.all();
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.pos.line, a.pos.col) < std::tie(b.pos.line, b.pos.col);
+  });
+  for (const auto& d : sorted) diags.error(d.file, d.pos, d.message);
   return model;
 }
 

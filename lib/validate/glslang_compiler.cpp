@@ -28,6 +28,7 @@ std::vector<std::string> positioned_messages(const std::string& log, const std::
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
+    if (line.find("compilation terminated") != std::string::npos) continue;  // follows a real error
     if (std::regex_match(line, m, line_re)) {
       std::string severity = m[1] == "ERROR" ? "error" : "warning";
       out.push_back(display_path + ":" + m[2].str() + ":1: " + severity + ": " + m[3].str());
@@ -73,6 +74,12 @@ CompileOutput compile_to_spirv(const std::string& source, SourceLanguage languag
   if (!program.link(messages)) {
     result.messages = positioned_messages(program.getInfoLog(), display_path);
     if (result.messages.empty()) result.messages.push_back(display_path + ": error: link failed: " + program.getInfoLog());
+    return result;
+  }
+  // glslang only warns when the HLSL entry point does not exist, and then emits an empty one.
+  std::string link_log = program.getInfoLog();
+  if (link_log.find("Entry point not found") != std::string::npos) {
+    result.messages.push_back(display_path + ": error: entry point `" + entry + "` not found");
     return result;
   }
   glslang::SpvOptions options;

@@ -200,10 +200,17 @@ std::vector<std::string> lint_godot_shader(const std::string& text, const std::s
   check_header(lines, display_path, out);
   auto functions = find_functions(lines);
   check_builtins(lines, functions, display_path, out);
+  // glslang does not know Godot's built-ins: on a line already flagged above, its
+  // "undeclared identifier" would only repeat the same problem in worse words.
+  std::set<std::string> flagged_lines;
+  for (const auto& m : out) flagged_lines.insert(m.substr(0, m.find(':', display_path.size() + 1)));
   auto compiled = compile_to_spirv(library_as_glsl(lines, functions), SourceLanguage::Glsl, ShaderStage::Fragment,
                                    "main", display_path);
-  for (const auto& m : compiled.messages)
-    if (m.find(": error: ") != std::string::npos) out.push_back(m);
+  for (const auto& m : compiled.messages) {
+    if (m.find(": error: ") == std::string::npos) continue;
+    if (flagged_lines.count(m.substr(0, m.find(':', display_path.size() + 1)))) continue;
+    out.push_back(m);
+  }
   return out;
 }
 

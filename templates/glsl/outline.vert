@@ -8,6 +8,7 @@ layout(location = 1) in vec3 normal;
 {{frame_block}}
 
 {{material_block}}
+
 {{#outline_pixels}}
 {{outline_math}}
 

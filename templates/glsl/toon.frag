@@ -10,6 +10,7 @@ layout(location = 0) out vec4 out_color;
 {{frame_block}}
 
 {{material_block}}
+
 {{#diffuse_curve}}
 // The band curve LUT: lut_size x 1, red channel.
 layout(set = 0, binding = 2) uniform texture2D band_curve;
@@ -27,6 +28,7 @@ layout(std140, set = 0, binding = 6) uniform Shadow {
 
 {{/shadow}}
 {{helpers}}
+
 {{#diffuse_curve}}
 float toon_sample_band_curve(float x) {
 	float size = float(textureSize(sampler2D(band_curve, band_curve_sampler), 0).x);

@@ -5,6 +5,7 @@ shader_type spatial;
 render_mode unshaded, cull_front;
 
 {{uniforms}}
+
 {{#outline_pixels}}
 {{outline_math}}
 

@@ -6,12 +6,14 @@ shader_type spatial;
 render_mode ambient_light_disabled;
 
 {{uniforms}}
+
 {{#diffuse_curve}}
 // The band curve (a CurveTexture in the material), sampled at texel centres only.
 uniform sampler2D band_curve : filter_linear, repeat_disable;
 
 {{/diffuse_curve}}
 {{helpers}}
+
 {{#diffuse_curve}}
 float toon_sample_band_curve(float x) {
 	float size = float(textureSize(band_curve, 0).x);

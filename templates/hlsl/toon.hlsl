@@ -6,6 +6,7 @@
 {{frame_block}}
 
 {{material_block}}
+
 {{#diffuse_curve}}
 // The band curve LUT: lut_size x 1, red channel.
 [[vk::binding(2, 0)]] Texture2D band_curve : register(t2);
@@ -34,6 +35,7 @@ struct ToonVaryings {
 };
 
 {{helpers}}
+
 {{#diffuse_curve}}
 float toon_sample_band_curve(float x) {
 	uint width, height;

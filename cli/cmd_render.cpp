@@ -1,0 +1,136 @@
+// `toonc render PRESET -o sphere.png [--target glsl|hlsl] [--compare] ...`: draws a preset's
+// emitted GLSL or HLSL with the headless Vulkan renderer and, with --compare, checks the picture
+// against the CPU reference (docs/rendering.md).
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command_registry.h"
+#include "compare/render_check.h"
+#include "exit_codes.h"
+#include "image/image.h"
+#include "render/preset_input.h"
+#include "render_setup.h"
+
+namespace toonc::cli {
+namespace {
+
+struct RenderArgs {
+  std::string preset;
+  std::string out = "render.png";
+  std::string target = "glsl";
+  int aa = 1;
+  std::string device;
+  bool compare = false;
+  std::string diff;
+  std::string reference_out;
+  double probe_tolerance = compare::kProbeTolerance;
+  SceneArgs scene;
+};
+
+nlohmann::json report_json(const compare::RenderCheck& c) {
+  const compare::CompareReport& r = c.report;
+  nlohmann::json probes = nlohmann::json::array();
+  for (auto& p : c.probes)
+    probes.push_back({{"name", p.probe.name}, {"x", p.probe.x}, {"y", p.probe.y}, {"error", p.error}, {"pass", p.pass}});
+  return {{"max_abs", r.max_abs},
+          {"mean_abs", r.mean_abs},
+          {"psnr_db", std::isinf(r.psnr) ? nlohmann::json("inf") : nlohmann::json(r.psnr)},
+          {"fraction_over_tolerance", r.fraction_over},
+          {"max_abs_shifted", r.max_abs_shifted},
+          {"edge_displacement_mean_px", r.edge_mean_px},
+          {"edge_displacement_max_px", r.edge_max_px},
+          {"passed_by", r.passed_by()},
+          {"probes", probes},
+          {"pass", c.pass()},
+          {"reference_ms", c.reference.ms}};
+}
+
+int run_render(const RenderArgs& a, const GlobalOptions& global) {
+  int code = kOk;
+  render::Scene scene;
+  std::string error;
+  if (!make_scene(a.scene, &scene, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return a.scene.scene == "sphere" || a.scene.scene == "objects" ? kUsageError : kBadPreset;
+  }
+  BuildResult build;
+  if (!compile_for_render(a.preset, &build, &code)) return code;
+  auto renderer = open_renderer(a.device, &code);
+  if (!renderer) return code;
+  Target target = parse_render_target(a.target);
+  render::RenderOptions options;
+  options.samples = a.aa;
+  render::RenderError rerr;
+  compare::RenderCheck check;
+  bool ok;
+  if (a.compare) {
+    ok = compare::check_against_reference(*renderer, build, target, scene, options, compare::CompareOptions{},
+                                          a.probe_tolerance, &check, &rerr);
+  } else {
+    render::RenderInput input;
+    ok = render::make_render_input(build, target, &input, &error);
+    if (!ok) rerr = {render::RenderErrorKind::BadInput, error};
+    if (ok) ok = renderer->render(scene, input, options, &check.gpu, &rerr);
+  }
+  if (!ok) {
+    std::cerr << "toonc: error: " << rerr.message << "\n";
+    return rerr.kind == render::RenderErrorKind::EnvironmentMissing ? kEnvironmentMissing : kInternalError;
+  }
+  if (!write_png(a.out, check.gpu.image, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (a.compare && !a.diff.empty() &&
+      !write_png(a.diff, compare::diff_image(check.gpu.image, check.reference.srgb, {}), &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, check.reference.srgb, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (a.compare && !check.pass()) code = kCompareFailed;
+  if (global.json) {
+    nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", renderer->device_name()},
+                        {"output", a.out},         {"width", scene.width},        {"height", scene.height},
+                        {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
+                        {"exit_code", code}};
+    if (a.compare) j["compare"] = report_json(check);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", " << a.target << ", "
+              << renderer->device_name() << ", " << check.gpu.gpu_ms << " ms)\n";
+    if (a.compare) {
+      std::cout << "compare: " << check.report.summary() << "\n";
+      for (auto& p : check.probes)
+        std::cout << "probe " << p.probe.name << " (" << p.probe.x << "," << p.probe.y << "): error " << p.error
+                  << (p.pass ? " ok" : " FAIL") << "\n";
+      std::cout << (check.pass() ? "matches the CPU reference" : "does NOT match the CPU reference") << " ("
+                << check.reference.ms << " ms reference)\n";
+    }
+  }
+  return code;
+}
+
+CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& global) -> CommandRun {
+  auto a = std::make_shared<RenderArgs>();
+  auto* cmd = app.add_subcommand("render", "Render a preset's GLSL or HLSL with Vulkan (lavapipe) to a PNG");
+  cmd->add_option("preset", a->preset, "Preset file (JSON)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", a->out, "Output PNG")->capture_default_str();
+  cmd->add_option("--target", a->target, "Shader language to render")
+      ->check(CLI::IsMember({"glsl", "hlsl"}))
+      ->capture_default_str();
+  cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+  cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
+  cmd->add_flag("--compare", a->compare, "Compare against the CPU reference (lone-sphere scene); exit 6 on mismatch");
+  cmd->add_option("--diff", a->diff, "With --compare: write a diff image here");
+  cmd->add_option("--reference-out", a->reference_out, "With --compare: write the reference image here");
+  cmd->add_option("--probe-tolerance", a->probe_tolerance, "With --compare: probe tolerance in 8-bit levels")
+      ->capture_default_str();
+  add_scene_options(cmd, a->scene);
+  return [a, &global] { return run_render(*a, global); };
+});
+
+}  // namespace
+}  // namespace toonc::cli

@@ -1,0 +1,109 @@
+#include "render_setup.h"
+
+#include <iostream>
+#include <sstream>
+
+#include "exit_codes.h"
+
+namespace toonc::cli {
+
+void add_scene_options(CLI::App* cmd, SceneArgs& a) {
+  cmd->add_option("--scene", a.scene, "Scene: sphere, objects, or a scene JSON file")->capture_default_str();
+  cmd->add_option("--mesh", a.mesh, "Mesh of the lone-sphere scene's object")
+      ->check(CLI::IsMember({"uvsphere", "icosphere", "torus", "cube", "plane"}))
+      ->capture_default_str();
+  cmd->add_option("--tess", a.tess, "Tessellation (uvsphere/torus: segments; icosphere: subdivisions)")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
+  cmd->add_option("--size", a.size, "Image width and height in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
+  cmd->add_option("--eye", a.eye, "Camera position x y z (looks at the scene's target)")->expected(3);
+  cmd->add_option("--fov", a.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0, 170.0));
+  cmd->add_option("--light-dir", a.light_dir, "Key light direction x y z (toward the light, world space)")->expected(3);
+  cmd->add_option("--light-color", a.light_color, "Key light color r g b (linear; HDR allowed)")->expected(3);
+  cmd->add_option("--point-light", a.point_lights, "Extra point light x,y,z,r,g,b,range (repeatable)");
+}
+
+bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
+  render::Scene s;
+  bool from_file = false;
+  if (a.scene == "sphere") {
+    s = render::make_sphere_scene(a.size);
+  } else if (a.scene == "objects") {
+    s = render::make_objects_scene(a.size);
+  } else {
+    if (!render::load_scene_json(a.scene, render::make_sphere_scene(a.size), &s, error)) return false;
+    from_file = true;
+  }
+  if (a.scene == "sphere") {
+    render::MeshKind kind;
+    render::parse_mesh_kind(a.mesh, &kind);
+    s.objects[0].mesh = kind;
+    s.objects[0].tess = a.tess;
+  }
+  if (!from_file) s.width = s.height = a.size;
+  if (a.eye.size() == 3) s.camera.eye = {a.eye[0], a.eye[1], a.eye[2]};
+  if (a.fov > 0) s.camera.fov_y_degrees = a.fov;
+  if (s.lights.empty()) s.lights.push_back(render::Light{});
+  if (a.light_dir.size() == 3) s.lights[0].direction = {a.light_dir[0], a.light_dir[1], a.light_dir[2]};
+  if (a.light_color.size() == 3) s.lights[0].color = {a.light_color[0], a.light_color[1], a.light_color[2]};
+  for (const std::string& text : a.point_lights) {
+    std::vector<double> v;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try {
+        v.push_back(std::stod(item));
+      } catch (...) {
+        *error = "--point-light wants 7 numbers x,y,z,r,g,b,range";
+        return false;
+      }
+    }
+    if (v.size() != 7) {
+      *error = "--point-light wants 7 numbers x,y,z,r,g,b,range";
+      return false;
+    }
+    render::Light l;
+    l.directional = false;
+    l.position = {v[0], v[1], v[2]};
+    l.color = {v[3], v[4], v[5]};
+    l.range = v[6];
+    s.lights.push_back(l);
+  }
+  if (s.lights.size() > 4) {
+    *error = "at most 4 lights (the Frame block has 4 slots)";
+    return false;
+  }
+  *scene = s;
+  return true;
+}
+
+std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code) {
+  render::RenderError error;
+  auto renderer = render::Renderer::create(device, &error);
+  if (!renderer) {
+    std::cerr << "toonc: error: " << error.message << "\n";
+    *exit_code = error.kind == render::RenderErrorKind::EnvironmentMissing ? kEnvironmentMissing : kInternalError;
+  }
+  return renderer;
+}
+
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code) {
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Hlsl};
+  *result = compile_preset_file(preset, options);
+  if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
+  if (!result->preset_ok) {
+    *exit_code = kBadPreset;
+    return false;
+  }
+  if (!result->shaders_ok) {
+    std::cerr << "toonc: error: " << preset << ": emitted shaders did not validate\n";
+    *exit_code = kValidationFailed;
+    return false;
+  }
+  return true;
+}
+
+Target parse_render_target(const std::string& name) { return name == "hlsl" ? Target::Hlsl : Target::Glsl; }
+
+}  // namespace toonc::cli

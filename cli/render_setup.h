@@ -1,0 +1,43 @@
+// What `render`, `bench` and `sheet` share: building a Scene from flags, opening the renderer
+// with the documented "environment missing" exit, and compiling one preset for rendering.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "build/pipeline.h"
+#include "render/renderer.h"
+#include "render/scene.h"
+
+namespace toonc::cli {
+
+struct SceneArgs {
+  std::string scene = "sphere";     // "sphere", "objects" or a scene JSON file
+  std::string mesh = "uvsphere";
+  int tess = 64;
+  int size = 128;
+  std::vector<double> eye;          // x y z
+  double fov = 0;                   // 0: the scene's
+  std::vector<double> light_dir;    // x y z, toward the light
+  std::vector<double> light_color;  // r g b (linear, may exceed 1)
+  std::vector<std::string> point_lights;  // "x,y,z,r,g,b,range"
+};
+
+void add_scene_options(CLI::App* cmd, SceneArgs& args);
+
+// Builds the scene; on a bad flag or scene file prints the reason and returns false.
+bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error);
+
+// Opens the Vulkan device. On failure prints `toonc: error: ...` and sets *exit_code
+// (kEnvironmentMissing when there is no device).
+std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
+
+// Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code);
+
+Target parse_render_target(const std::string& name);  // "glsl" / "hlsl"
+
+}  // namespace toonc::cli

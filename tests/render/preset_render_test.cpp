@@ -1,0 +1,87 @@
+// Every bundled preset, rendered from its emitted GLSL and from its emitted HLSL on lavapipe,
+// against the independent CPU reference; and GLSL against HLSL (docs/rendering.md states the
+// tolerances). Images are 96 px with a 128-segment sphere: the tessellation at which the
+// geometric error of the mesh stays inside the tolerances (see the bench table in the doc).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "compare/render_check.h"
+#include "render/preset_input.h"
+#include "render_test_util.h"
+#include "test_support.h"
+
+namespace toonc {
+namespace {
+
+constexpr int kSize = 96;
+constexpr int kTess = 128;
+
+render::Scene test_scene() {
+  render::Scene s = render::make_sphere_scene(kSize);
+  s.objects[0].tess = kTess;
+  return s;
+}
+
+std::string preset_name(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+class PresetRender : public ::testing::TestWithParam<std::string> {};
+
+// Renders once per (preset, target) per process; the parity test reuses the images.
+const compare::RenderCheck& checked(const std::string& preset, Target target) {
+  static std::map<std::pair<std::string, int>, compare::RenderCheck> cache;
+  auto key = std::make_pair(preset, int(target));
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  compare::RenderCheck check;
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  if (!renderer) throw std::runtime_error(why);
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Hlsl};
+  BuildResult build = compile_preset_file(preset, options);
+  if (!build.shaders_ok) throw std::runtime_error(preset + ": shaders did not validate:\n" + build.diagnostics.format());
+  render::RenderError error;
+  if (!compare::check_against_reference(*renderer, build, target, test_scene(), {}, {}, compare::kProbeTolerance,
+                                        &check, &error))
+    throw std::runtime_error(error.message);
+  std::string base = testing::test_output_dir() + "/" + preset_name(preset) + "-" + target_name(target);
+  write_png(base + ".png", check.gpu.image, nullptr);
+  write_png(base + "-reference.png", check.reference.srgb, nullptr);
+  write_png(base + "-diff.png", compare::diff_image(check.gpu.image, check.reference.srgb, {}), nullptr);
+  std::printf("%s %s: %s; probes %s; gpu %.1f ms, reference %.1f ms\n", preset_name(preset).c_str(),
+              target_name(target), check.report.summary().c_str(), check.probes_pass ? "ok" : "FAIL", check.gpu.gpu_ms,
+              check.reference.ms);
+  return cache.emplace(key, std::move(check)).first->second;
+}
+
+void expect_matches_reference(const std::string& preset, Target target) {
+  const compare::RenderCheck& c = checked(preset, target);
+  EXPECT_TRUE(c.report.pass) << preset << " " << target_name(target) << ": " << c.report.summary();
+  // Beyond the OR of tolerances: the picture as a whole must be close (PSNR) and band edges
+  // must sit where the reference puts them (sub-pixel on average).
+  EXPECT_GT(c.report.psnr, 30.0) << c.report.summary();
+  EXPECT_LT(c.report.edge_mean_px, 0.25) << c.report.summary();
+  EXPECT_GE(c.probes.size(), 4u) << "too few probe regions found";
+  for (auto& p : c.probes)
+    EXPECT_TRUE(p.pass) << preset << " " << target_name(target) << " probe " << p.probe.name << " at (" << p.probe.x
+                        << "," << p.probe.y << "): error " << p.error << " levels";
+}
+
+TEST_P(PresetRender, GlslMatchesReference) { expect_matches_reference(GetParam(), Target::Glsl); }
+TEST_P(PresetRender, HlslMatchesReference) { expect_matches_reference(GetParam(), Target::Hlsl); }
+
+TEST_P(PresetRender, GlslAndHlslAgreeWithin1) {
+  const compare::RenderCheck& g = checked(GetParam(), Target::Glsl);
+  const compare::RenderCheck& h = checked(GetParam(), Target::Hlsl);
+  compare::CompareReport r = compare::compare_images(h.gpu.image, g.gpu.image, {});
+  EXPECT_LE(r.max_abs, 1) << "GLSL and HLSL renders differ: " << r.summary();
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, PresetRender, ::testing::ValuesIn(test::bundled_presets()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return preset_name(info.param); });
+
+}  // namespace
+}  // namespace toonc
