@@ -106,9 +106,9 @@ std::vector<Probe> find_probes(const reference::ReferenceImage& ref) {
   };
   add("lit", lit, nullptr, 0);
   add("shade", shade, nullptr, 0);
-  // The terminator: just on either side of the first band edge (3 to 5 pixels from it).
-  add("terminator_shade", shade, &first_lit, kMargin + 3);
-  add("terminator_lit", first_lit, &shade, kMargin + 3);
+  // The terminator: just on either side of the first band edge (the box 1 to 4 pixels from it).
+  add("terminator_shade", shade, &first_lit, kMargin + 1);
+  add("terminator_lit", first_lit, &shade, kMargin + 1);
   add("rim", rim, nullptr, 0);
   add("specular", spec, nullptr, 0);
   add("outline", outline, nullptr, 0);

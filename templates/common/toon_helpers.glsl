@@ -21,12 +21,14 @@ float toon_hard_step(float edge, float x) {
 
 {{/any_hard_step}}
 {{#diffuse_curve}}
+{{^godot}}
 // Texture coordinate of x in a LUT of `size` texels, clamped to the first and last texel
 // centres so that sampling at 0 or 1 never blends with the opposite end.
 float toon_lut_uv(float x, float size) {
 	return clamp(x, 0.0, 1.0) * (size - 1.0) / size + 0.5 / size;
 }
 
+{{/godot}}
 {{/diffuse_curve}}
 {{#lights_accumulate}}
 // Perceived brightness of a linear color (ITU-R BT.709 weights).

@@ -22,15 +22,12 @@ vec3 toon_safe_normalize(vec3 v) {
 	return v * inversesqrt(max(dot(v, v), 0.000000000001));
 }
 
-// Texture coordinate of x in a LUT of `size` texels, clamped to the first and last texel
-// centres so that sampling at 0 or 1 never blends with the opposite end.
-float toon_lut_uv(float x, float size) {
-	return clamp(x, 0.0, 1.0) * (size - 1.0) / size + 0.5 / size;
-}
-
+// A CurveTexture of width w holds curve(i / w) in texel i (not i / (w - 1)), so x maps to
+// u = x + 0.5 / w, clamped to the first and last texel centres: the ends never wrap.
 float toon_sample_band_curve(float x) {
 	float size = float(textureSize(band_curve, 0).x);
-	return textureLod(band_curve, vec2(toon_lut_uv(x, size), 0.5), 0.0).r;
+	float u = clamp(x + 0.5 / size, 0.5 / size, 1.0 - 0.5 / size);
+	return textureLod(band_curve, vec2(u, 0.5), 0.0).r;
 }
 
 // ---- toonc shading library: one light (templates/common/toon_lighting.glsl) ----

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Quick start, part 1: install, build, and run the main job: every bundled preset compiled to
+# Godot 4, GLSL and HLSL, validated, and written to out/<preset name>/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+presets=()
+for p in style_presets/*.json; do
+  [ "$(basename "$p")" = toonc.schema.json ] || presets+=("$p")
+done
+"${TOONC_BUILD_DIR:-build}/toonc" build "${presets[@]}" -o out "$@"
