@@ -10,6 +10,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -46,6 +48,22 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// This thread's CPU time in seconds: the per-piece breakdowns use it, so that other processes
+// competing for the cores inflate them less than wall time.
+double thread_cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+// CPU time (user + system) of this process's waited-for children, in seconds.
+double children_cpu_now() {
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  auto sec = [](const timeval& t) { return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_usec) * 1e-6; };
+  return sec(ru.ru_utime) + sec(ru.ru_stime);
 }
 
 // The bundled presets measured. (style_presets/toonc.schema.json is the schema, not a preset.)
@@ -126,27 +144,27 @@ void BM_ValidateBreakdown(benchmark::State& state, const char* preset) {
   auto stages = gpu_stages(r);
   double glslang_glsl = 0, glslang_hlsl = 0, val = 0, reflect = 0, godot = 0;
   for (auto _ : state) {
-    auto tg = Clock::now();
+    auto tg = thread_cpu_now();
     for (const auto& f : r.files)
       if (f.language == toonc::Target::Godot && f.kind == "shader")
         benchmark::DoNotOptimize(toonc::lint_godot_shader(f.text, f.path).data());
-    godot += seconds_since(tg);
+    godot += thread_cpu_now() - tg;
     for (const auto& [f, s] : stages) {
       bool hlsl = f->language == toonc::Target::Hlsl;
-      auto t0 = Clock::now();
+      auto t0 = thread_cpu_now();
       auto out = toonc::compile_to_spirv(f->text, hlsl ? toonc::SourceLanguage::Hlsl : toonc::SourceLanguage::Glsl,
                                          toonc::stage_from_name(s->stage), s->entry, f->path);
-      (hlsl ? glslang_hlsl : glslang_glsl) += seconds_since(t0);
+      (hlsl ? glslang_hlsl : glslang_glsl) += thread_cpu_now() - t0;
       if (!out.ok) {
         state.SkipWithError(("glslang failed: " + f->path).c_str());
         return;
       }
-      t0 = Clock::now();
+      t0 = thread_cpu_now();
       auto msgs = toonc::validate_spirv(out.spirv, f->path);
-      val += seconds_since(t0);
-      t0 = Clock::now();
+      val += thread_cpu_now() - t0;
+      t0 = thread_cpu_now();
       auto refl = toonc::reflect_spirv(out.spirv);
-      reflect += seconds_since(t0);
+      reflect += thread_cpu_now() - t0;
       benchmark::DoNotOptimize(msgs.data());
       benchmark::DoNotOptimize(refl.resources.data());
     }
@@ -160,16 +178,18 @@ void BM_ValidateBreakdown(benchmark::State& state, const char* preset) {
 }
 
 // 2d. What-if: the same per-stage work (glslang -> spirv-val -> reflection) with the stages
-// spread over std::thread::hardware_concurrency() threads. Not what toonc does today; it shows
+// spread over state.range(0) threads (1, and hardware_concurrency()). Not what toonc does today; it shows
 // what running the independent stages in parallel would buy on this machine.
 void BM_ValidateStagesParallel(benchmark::State& state, const char* preset) {
   auto stages = gpu_stages(emitted(preset));
-  size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  size_t threads = static_cast<size_t>(state.range(0));
   std::vector<char> ok(stages.size());
+  std::vector<double> cpu(threads, 0.0);
   for (auto _ : state) {
     std::vector<std::thread> pool;
     for (size_t t = 0; t < threads; ++t)
       pool.emplace_back([&, t] {
+        double c0 = thread_cpu_now();
         for (size_t i = t; i < stages.size(); i += threads) {
           const auto& [f, s] = stages[i];
           bool hlsl = f->language == toonc::Target::Hlsl;
@@ -178,6 +198,7 @@ void BM_ValidateStagesParallel(benchmark::State& state, const char* preset) {
           ok[i] = out.ok && toonc::validate_spirv(out.spirv, f->path).empty() &&
                   !toonc::reflect_spirv(out.spirv).resources.empty();
         }
+        cpu[t] += thread_cpu_now() - c0;
       });
     for (auto& th : pool) th.join();
     for (char v : ok)
@@ -187,6 +208,9 @@ void BM_ValidateStagesParallel(benchmark::State& state, const char* preset) {
       }
   }
   state.counters["threads"] = static_cast<double>(threads);
+  double total = 0;
+  for (double c : cpu) total += c;
+  state.counters["worker_cpu_ms"] = benchmark::Counter(total * 1e3, benchmark::Counter::kAvgIterations);
 }
 
 // 2c. The floor's shader (study's toon fragment) the way toonc validates it: the GLSL fragment
@@ -253,31 +277,31 @@ void BM_SingleShaderFloor(benchmark::State& state) {
   }
   double t_glsl = 0, t_val = 0, t_cross = 0, t_hlsl = 0;
   for (auto _ : state) {
-    auto t0 = Clock::now();
+    auto t0 = thread_cpu_now();
     auto spirv = raw_glslang(frag->text, false, EShLangFragment);
-    t_glsl += seconds_since(t0);
+    t_glsl += thread_cpu_now() - t0;
     if (!spirv) {
       state.SkipWithError("glslang (GLSL) failed");
       break;
     }
-    t0 = Clock::now();
+    t0 = thread_cpu_now();
     spvtools::SpirvTools tools(SPV_ENV_VULKAN_1_1);
     bool valid = tools.Validate(*spirv);
-    t_val += seconds_since(t0);
+    t_val += thread_cpu_now() - t0;
     if (!valid) {
       state.SkipWithError("spirv-val failed");
       break;
     }
-    t0 = Clock::now();
+    t0 = thread_cpu_now();
     spirv_cross::CompilerHLSL cross(*spirv);
     spirv_cross::CompilerHLSL::Options hlsl_opts;
     hlsl_opts.shader_model = 50;
     cross.set_hlsl_options(hlsl_opts);
     std::string hlsl = cross.compile();
-    t_cross += seconds_since(t0);
-    t0 = Clock::now();
+    t_cross += thread_cpu_now() - t0;
+    t0 = thread_cpu_now();
     auto back = raw_glslang(hlsl, true, EShLangFragment);
-    t_hlsl += seconds_since(t0);
+    t_hlsl += thread_cpu_now() - t0;
     if (!back) {
       state.SkipWithError("glslang (HLSL from SPIRV-Cross) failed");
       break;
@@ -337,6 +361,7 @@ void BM_CliPipeline(benchmark::State& state, const char* preset) {
   std::string log = (tmp.path / "log.txt").string();
   int processes = 0;
   double t_tool[3] = {0, 0, 0};  // glslangValidator, spirv-val, spirv-cross
+  double child_cpu0 = children_cpu_now();
   for (auto _ : state) {
     auto r = toonc::compile_preset_file(path, options(false));
     processes = 0;
@@ -374,6 +399,7 @@ void BM_CliPipeline(benchmark::State& state, const char* preset) {
     }
   }
   auto ms = [](double s) { return benchmark::Counter(s * 1e3, benchmark::Counter::kAvgIterations); };
+  state.counters["child_cpu_ms"] = ms(children_cpu_now() - child_cpu0);
   state.counters["glslangValidator_ms"] = ms(t_tool[0]);
   state.counters["spirv-val_ms"] = ms(t_tool[1]);
   state.counters["spirv-cross_ms"] = ms(t_tool[2]);
@@ -382,6 +408,8 @@ void BM_CliPipeline(benchmark::State& state, const char* preset) {
 }
 
 // ---------------------------------------------------------------------------------------------
+int hardware_threads() { return static_cast<int>(std::max(2u, std::thread::hardware_concurrency())); }
+
 // Registration. Real (wall) time throughout: the CLI route's work is in child processes.
 void register_benchmarks() {
   for (const char* p : kPresets) {
@@ -393,6 +421,7 @@ void register_benchmarks() {
     benchmark::RegisterBenchmark(("BM_ValidateBreakdown/" + name).c_str(), BM_ValidateBreakdown, p)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
     benchmark::RegisterBenchmark(("BM_ValidateStagesParallel/" + name).c_str(), BM_ValidateStagesParallel, p)
+        ->ArgName("threads")->Arg(1)->Arg(hardware_threads())
         ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
   }
   benchmark::RegisterBenchmark("BM_ToonFragmentInProcess/study", BM_ToonFragmentInProcess, "study")
@@ -406,7 +435,8 @@ void register_benchmarks() {
 
 // Keeps each finished run's time per iteration (seconds) and counters, by benchmark family name.
 struct Measured {
-  double seconds = 0;
+  double seconds = 0;      // wall
+  double cpu_seconds = 0;  // this process's CPU time
   benchmark::UserCounters counters;
 };
 
@@ -420,11 +450,12 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(reports);
     for (const auto& r : reports) {
       if (r.error_occurred || r.iterations == 0) continue;
-      const std::string& name = r.run_name.function_name;
+      std::string name = r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args);
       bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
       if (r.run_type == Run::RT_Aggregate && !median) continue;
       if (!median && from_median[name]) continue;
-      runs[name] = {r.real_accumulated_time / static_cast<double>(r.iterations), r.counters};
+      runs[name] = {r.real_accumulated_time / static_cast<double>(r.iterations),
+                    r.cpu_accumulated_time / static_cast<double>(r.iterations), r.counters};
       from_median[name] = median;
     }
   }
@@ -440,80 +471,107 @@ void print_summary(const SummaryReporter& rep) {
     auto it = rep.runs.find(name);
     return it == rep.runs.end() ? nullptr : &it->second;
   };
+  auto ms = [](const Measured* m) { return m ? m->seconds * 1e3 : 0.0; };
+  auto cpu_ms = [](const Measured* m) { return m ? m->cpu_seconds * 1e3 : 0.0; };
   const Measured* floor = find("BM_SingleShaderFloor");
-  std::printf("\n== toonc in-process vs CLI pipeline (wall time, one run, this machine) ==\n");
-  std::printf("%-10s %6s %10s %12s %10s %9s %12s %10s\n", "preset", "stages", "emit ms", "in-proc ms", "CLI ms",
-              "CLI/in", "ms/stage", "vs floor");
-  bool all_run = true;
-  double worst_ratio = 1e300, worst_floor = 0;
+  const Measured* pair = find("BM_ToonFragmentInProcess/study");
+
+  std::printf("\n== toonc summary: in-process pipeline vs CLI pipeline vs single-shader floor (one run) ==\n");
+  std::printf("wall = elapsed time; cpu = CPU time (CLI: this process + its glslangValidator/spirv-val/spirv-cross children)\n");
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3)
+    std::printf("%u hardware threads; load average now %.2f %.2f %.2f (other processes inflate wall times)\n\n",
+                std::thread::hardware_concurrency(), load[0], load[1], load[2]);
+  std::printf("%-10s %6s %8s %15s %17s %13s %13s\n", "preset", "stages", "emit", "in-process", "CLI pipeline",
+              "CLI/in-proc", "per stage");
+  std::printf("%-10s %6s %8s %15s %17s %13s %13s\n", "", "", "ms", "ms wall (cpu)", "ms wall (cpu)", "wall (cpu)",
+              "ms / floor");
+  bool all_run = floor && pair;
+  double worst_wall = 1e300, worst_cpu = 1e300, worst_floor = 0;
   for (const char* p : kPresets) {
     std::string name = p;
     const Measured* emit = find("BM_EmitOnly/" + name);
     const Measured* inproc = find("BM_EmitAndValidate/" + name);
     const Measured* cli = find("BM_CliPipeline/" + name);
     double stages = static_cast<double>(stage_count(name));
-    auto ms = [](const Measured* m) { return m ? m->seconds * 1e3 : 0.0; };
-    double per_stage = inproc && stages > 0 ? inproc->seconds / stages : 0;
-    std::printf("%-10s %6.0f %10.3f %12.2f %10.1f", p, stages, ms(emit), ms(inproc), ms(cli));
+    double cli_cpu = cli ? cpu_ms(cli) + counter(*cli, "child_cpu_ms") : 0;
+    std::printf("%-10s %6.0f %8.2f %7.2f (%5.2f) %8.0f (%6.0f)", p, stages, ms(emit), ms(inproc), cpu_ms(inproc), ms(cli),
+                cli_cpu);
     if (inproc && cli) {
-      double ratio = cli->seconds / inproc->seconds;
-      worst_ratio = std::min(worst_ratio, ratio);
-      std::printf(" %8.1fx", ratio);
+      double wall = cli->seconds / inproc->seconds, cpu = cli_cpu / cpu_ms(inproc);
+      worst_wall = std::min(worst_wall, wall);
+      worst_cpu = std::min(worst_cpu, cpu);
+      std::printf(" %5.0fx (%4.0fx)", wall, cpu);
     } else {
       all_run = false;
-      std::printf(" %9s", "n/a");
+      std::printf(" %13s", "n/a");
     }
-    std::printf(" %12.2f", per_stage * 1e3);
-    if (floor && per_stage > 0) {
-      double vs = per_stage / floor->seconds;
-      worst_floor = std::max(worst_floor, vs);
-      std::printf(" %9.2fx\n", vs);
+    if (inproc && floor) {
+      double per_stage = inproc->seconds / stages;
+      worst_floor = std::max(worst_floor, per_stage / floor->seconds);
+      std::printf(" %5.2f / %.2fx\n", per_stage * 1e3, per_stage / floor->seconds);
     } else {
       all_run = false;
-      std::printf(" %10s\n", "n/a");
+      std::printf(" %13s\n", "n/a");
     }
   }
   if (floor)
-    std::printf("single-shader floor (glslang GLSL + spirv-val + SPIRV-Cross HLSL sm50 + glslang HLSL): %.2f ms\n"
-                "  = glslang GLSL %.2f + spirv-val %.2f + SPIRV-Cross %.2f + glslang HLSL %.2f ms\n",
-                floor->seconds * 1e3, counter(*floor, "glslang_glsl_ms"), counter(*floor, "spirv_val_ms"),
+    std::printf("\nsingle-shader floor, study toon.frag: glslang GLSL + spirv-val + SPIRV-Cross HLSL sm50 + glslang HLSL\n"
+                "  %.2f ms wall (%.2f cpu) = %.2f + %.2f + %.2f + %.2f ms cpu\n",
+                ms(floor), cpu_ms(floor), counter(*floor, "glslang_glsl_ms"), counter(*floor, "spirv_val_ms"),
                 counter(*floor, "spirv_cross_ms"), counter(*floor, "glslang_hlsl_ms"));
-  const Measured* pair = find("BM_ToonFragmentInProcess/study");
   if (pair && floor)
-    std::printf("same shader in toonc (study toon: GLSL fragment + HLSL pixel, each glslang + spirv-val + reflection): "
-                "%.2f ms = %.2fx floor\n",
-                pair->seconds * 1e3, pair->seconds / floor->seconds);
+    std::printf("same shader in toonc, study toon GLSL fragment + HLSL pixel (each glslang + spirv-val + reflection)\n"
+                "  %.2f ms wall (%.2f cpu) = %.2fx floor wall (%.2fx cpu)\n",
+                ms(pair), cpu_ms(pair), pair->seconds / floor->seconds, pair->cpu_seconds / floor->cpu_seconds);
   for (const char* p : kPresets) {
-    const Measured* b = find(std::string("BM_ValidateBreakdown/") + p);
+    std::string name = p;
+    const Measured* b = find("BM_ValidateBreakdown/" + name);
     if (!b) continue;
-    double parts = counter(*b, "glslang_glsl_ms") + counter(*b, "glslang_hlsl_ms") + counter(*b, "spirv_val_ms") +
-                   counter(*b, "reflect_ms") + counter(*b, "godot_lint_ms");
-    std::printf("breakdown %-10s glslang GLSL %.2f + glslang HLSL %.2f + spirv-val %.2f + reflection %.2f"
-                " + Godot lint %.2f = %.2f ms per preset\n",
-                p, counter(*b, "glslang_glsl_ms"), counter(*b, "glslang_hlsl_ms"), counter(*b, "spirv_val_ms"),
-                counter(*b, "reflect_ms"), counter(*b, "godot_lint_ms"), parts);
-    const Measured* inproc = find(std::string("BM_EmitAndValidate/") + p);
-    const Measured* emit = find(std::string("BM_EmitOnly/") + p);
+    double parts[5] = {counter(*b, "glslang_glsl_ms"), counter(*b, "glslang_hlsl_ms"), counter(*b, "spirv_val_ms"),
+                       counter(*b, "reflect_ms"), counter(*b, "godot_lint_ms")};
+    double sum = parts[0] + parts[1] + parts[2] + parts[3] + parts[4];
+    auto pct = [&](double v) { return sum > 0 ? 100 * v / sum : 0; };
+    std::printf("\nwhere validation time goes, %s (ms cpu per preset, %% of the parts):\n"
+                "  glslang GLSL %.2f (%.0f%%), glslang HLSL %.2f (%.0f%%), spirv-val %.2f (%.0f%%), "
+                "reflection %.2f (%.0f%%), Godot lint %.2f (%.0f%%); sum %.2f\n",
+                p, parts[0], pct(parts[0]), parts[1], pct(parts[1]), parts[2], pct(parts[2]), parts[3], pct(parts[3]),
+                parts[4], pct(parts[4]), sum);
+    const Measured* inproc = find("BM_EmitAndValidate/" + name);
+    const Measured* emit = find("BM_EmitOnly/" + name);
     if (inproc && emit)
-      std::printf("          %-10s emit %.2f + those parts %.2f; the rest of the pipeline (messages, cross-check) ~%.2f ms\n",
-                  p, emit->seconds * 1e3, parts, inproc->seconds * 1e3 - emit->seconds * 1e3 - parts);
-    const Measured* par = find(std::string("BM_ValidateStagesParallel/") + p);
-    if (par)
-      std::printf("          %-10s what-if: GLSL/HLSL stages on %.0f threads: %.2f ms (serial parts above, no Godot lint: %.2f)\n",
-                  p, counter(*par, "threads"), par->seconds * 1e3, parts - counter(*b, "godot_lint_ms"));
+      std::printf("  pipeline %.2f ms cpu = emit %.2f + parts %.2f + rest (messages, cross-check, manifest) %.2f\n",
+                  cpu_ms(inproc), cpu_ms(emit), sum, cpu_ms(inproc) - cpu_ms(emit) - sum);
+    const Measured* one = find("BM_ValidateStagesParallel/" + name + "/threads:1");
+    const Measured* par = find("BM_ValidateStagesParallel/" + name + "/threads:" + std::to_string(hardware_threads()));
+    if (one && par)
+      std::printf("  what-if: the %.0f GLSL/HLSL stages (no Godot lint) on 1 thread %.2f ms wall, on %d threads %.2f ms"
+                  " wall (%.2fx)\n",
+                  static_cast<double>(stage_count(name)), ms(one), hardware_threads(), ms(par), one->seconds / par->seconds);
   }
+  const Measured* cli = find("BM_CliPipeline/study");
+  if (cli) {
+    double procs = counter(*cli, "processes");
+    std::printf("\nCLI route, study: %.0f processes; glslangValidator %.0f + spirv-val %.0f + spirv-cross %.0f ms wall"
+                " (%.1f ms per process)\n",
+                procs, counter(*cli, "glslangValidator_ms"), counter(*cli, "spirv-val_ms"),
+                counter(*cli, "spirv-cross_ms"), procs > 0 ? ms(cli) / procs : 0.0);
+  }
+  std::printf("\n");
   if (!all_run) {
     std::printf("targets: not all benchmarks ran (filtered or failed); run without --benchmark_filter for the verdict\n");
     return;
   }
   auto verdict = [](bool ok) { return ok ? "MET" : "MISSED"; };
-  std::printf("target (issue):  CLI / in-process >= 20x   worst %.1fx  %s\n", worst_ratio, verdict(worst_ratio >= 20));
-  std::printf("goal:            CLI / in-process >= 30x   worst %.1fx  %s\n", worst_ratio, verdict(worst_ratio >= 30));
-  std::printf("goal:            per stage <= 1.3x floor   worst %.2fx  %s\n", worst_floor, verdict(worst_floor <= 1.3));
-  if (pair && floor) {
-    double vs = pair->seconds / floor->seconds;
-    std::printf("goal:            same shader <= 1.3x floor %.2fx  %s\n", vs, verdict(vs <= 1.3));
-  }
+  double same = pair->seconds / floor->seconds;
+  std::printf("target (issue 2)  CLI / in-process >= 20x        worst preset %5.1fx wall (%.1fx cpu)  %s\n", worst_wall,
+              worst_cpu, verdict(worst_wall >= 20));
+  std::printf("goal             CLI / in-process >= 30x        worst preset %5.1fx wall (%.1fx cpu)  %s\n", worst_wall,
+              worst_cpu, verdict(worst_wall >= 30));
+  std::printf("goal             per stage <= 1.3x floor        worst preset %5.2fx wall             %s\n", worst_floor,
+              verdict(worst_floor <= 1.3));
+  std::printf("goal             same shader <= 1.3x floor      study toon   %5.2fx wall             %s\n", same,
+              verdict(same <= 1.3));
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   }
   if (!ok) {
     std::cerr << "toonc: error: " << rerr.message << "\n";
-    return rerr.kind == render::RenderErrorKind::EnvironmentMissing ? kEnvironmentMissing : kInternalError;
+    return render_error_exit_code(rerr);
   }
   if (!write_png(a.out, check.gpu.image, &error)) {
     std::cerr << "toonc: error: " << error << "\n";

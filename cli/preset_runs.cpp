@@ -55,7 +55,7 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
     p["name"] = r.result.style.name;
     p["preset_ok"] = r.result.preset_ok;
     p["shaders_ok"] = r.result.shaders_ok;
-    if (!out_dir.empty() && r.result.preset_ok) p["output"] = out_dir + "/" + r.result.style.name;
+    if (!out_dir.empty() && exit_code == 0) p["output"] = out_dir + "/" + r.result.style.name;
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});
     p["files"] = files;

@@ -104,6 +104,15 @@ bool compile_for_render(const std::string& preset, BuildResult* result, int* exi
   return true;
 }
 
+int render_error_exit_code(const render::RenderError& error) {
+  switch (error.kind) {
+    case render::RenderErrorKind::EnvironmentMissing: return kEnvironmentMissing;
+    case render::RenderErrorKind::Unsupported: return kUsageError;
+    case render::RenderErrorKind::BadInput: return kValidationFailed;
+    default: return kInternalError;
+  }
+}
+
 Target parse_render_target(const std::string& name) { return name == "hlsl" ? Target::Hlsl : Target::Glsl; }
 
 }  // namespace toonc::cli

@@ -38,6 +38,10 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
 // Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code);
 
+// kEnvironmentMissing (no device), kUsageError (the device cannot do what was asked),
+// kValidationFailed (shaders do not match the interface), kInternalError (Vulkan failed).
+int render_error_exit_code(const render::RenderError& error);
+
 Target parse_render_target(const std::string& name);  // "glsl" / "hlsl"
 
 }  // namespace toonc::cli

@@ -13,7 +13,7 @@ bool check_input_against_reference(render::Renderer& renderer, const render::Ren
   ref_options.samples = options.samples;
   std::string ref_error;
   if (!reference::render_reference(style, scene, ref_options, &out->reference, &ref_error)) {
-    *error = {render::RenderErrorKind::BadInput, ref_error};
+    *error = {render::RenderErrorKind::Unsupported, ref_error};  // e.g. not a lone-sphere scene
     return false;
   }
   out->report = compare_images(out->gpu.image, out->reference.srgb, compare_options);

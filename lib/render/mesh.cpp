@@ -46,10 +46,11 @@ const char* mesh_kind_name(MeshKind kind) {
 }
 
 Mesh make_mesh(MeshKind kind, int tess) {
+  if (kind == MeshKind::IcoSphere) return make_icosphere(1.0, std::clamp(tess, 0, 7));
   tess = std::max(tess, 1);
   switch (kind) {
     case MeshKind::UvSphere: return make_uv_sphere(1.0, std::max(tess, 3), std::max(tess / 2, 2));
-    case MeshKind::IcoSphere: return make_icosphere(1.0, std::clamp(tess, 0, 7));
+    case MeshKind::IcoSphere: break;
     case MeshKind::Torus: return make_torus(0.7, std::max(tess, 3), 0.3, std::max(tess / 2, 3));
     case MeshKind::Cube: return make_cube(0.7, tess);
     case MeshKind::Plane: return make_plane(1.0, tess);

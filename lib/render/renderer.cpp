@@ -564,7 +564,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   const uint32_t W = uint32_t(scene.width), H = uint32_t(scene.height);
   if (scene.width < 1 || scene.height < 1 || W > vk.limits.maxFramebufferWidth ||
       H > vk.limits.maxFramebufferHeight) {
-    *error = {RenderErrorKind::BadInput, "image size " + std::to_string(scene.width) + "x" +
+    *error = {RenderErrorKind::Unsupported, "image size " + std::to_string(scene.width) + "x" +
                                              std::to_string(scene.height) + " is outside the device's limits"};
     return false;
   }
@@ -575,7 +575,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   }
   VkSampleCountFlagBits sbits = sample_bits(samples);
   if (!(vk.limits.framebufferColorSampleCounts & sbits) || !(vk.limits.framebufferDepthSampleCounts & sbits)) {
-    *error = {RenderErrorKind::BadInput, std::to_string(samples) + "x MSAA is not supported by " + vk.name};
+    *error = {RenderErrorKind::Unsupported, std::to_string(samples) + "x MSAA is not supported by " + vk.name};
     return false;
   }
   Cleanup cleanup;

@@ -21,7 +21,8 @@
 
 namespace toonc::render {
 
-enum class RenderErrorKind { None, EnvironmentMissing, BadInput, VulkanFailure };
+// Unsupported: the request is valid but this device cannot do it (e.g. 8x MSAA on lavapipe).
+enum class RenderErrorKind { None, EnvironmentMissing, BadInput, Unsupported, VulkanFailure };
 
 struct RenderError {
   RenderErrorKind kind = RenderErrorKind::None;

@@ -29,7 +29,7 @@ Scene make_objects_scene(int size) {
   Scene s;
   s.name = "objects";
   s.width = s.height = size;
-  s.camera.eye = {0, 2.2, 4.2};
+  s.camera.eye = {0, 2.6, 5.6};
   s.camera.target = {0, 0.3, 0};
   s.camera.fov_y_degrees = 45;
   s.objects.clear();

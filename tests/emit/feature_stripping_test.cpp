@@ -79,8 +79,9 @@ std::vector<StripCase> cases() {
       {"outline_fade", [](json& p) { p["outline"].erase("fade_distance"); }, {"outline_fade_distance"}, {}},
       {"received_shadows", [](json& p) { p["shadows"]["received"] = "none"; },
        {"shadow_map", "shadow_sampler", "Shadow", "view_to_shadow", "toon_received_shadow", "key_shadow", "shadow",
-        "ATTENUATION"},
-       {}},
+},
+       {},
+       {"float shadow = LIGHT_IS_DIRECTIONAL ? ATTENUATION : 1.0"}},
       {"every_feather",
        [](json& p) {
          p["diffuse"]["feather_px"] = 0;

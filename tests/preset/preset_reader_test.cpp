@@ -1,7 +1,10 @@
 // The preset reader: values, defaults, and every diagnostic with its position.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "preset/preset_reader.h"
+#include "test_support.h"
 
 namespace toonc {
 namespace {
@@ -95,8 +98,8 @@ TEST(PresetReader, EveryErrorAtOnceInFileOrder) {
       "}\n");
   EXPECT_FALSE(r.model);
   EXPECT_EQ(r.text(),
-            "p.json:2:11: error: `name` must be an identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters, not a "
-            "reserved word), got \"bad name\"\n"
+            "p.json:2:11: error: `name` must be an identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters, no `gl_` "
+            "prefix or `__`, not a reserved word), got \"bad name\"\n"
             "p.json:3:17: error: `base_color` must be a color as \"#rrggbb\" or [r, g, b], got \"red\"\n"
             "p.json:4:23: error: `mode` is `stepped`; expected one of `step`, `bands`, `curve`\n"
             "p.json:4:47: error: `threshold` is 1.5, outside its range [0, 1]\n"
@@ -121,6 +124,13 @@ TEST(PresetReader, NamesThatCouldInjectCodeAreRefused) {
   }
   EXPECT_TRUE(is_safe_identifier("anime_cel_2"));
   EXPECT_FALSE(is_safe_identifier(std::string(65, 'a')));
+}
+
+TEST(PresetReader, SchemaRefusesTheSameReservedNames) {
+  auto schema = nlohmann::json::parse(test::read_text(test::source_path("style_presets/toonc.schema.json")));
+  const auto& reserved = schema["properties"]["name"]["not"]["anyOf"][2]["enum"];
+  ASSERT_GT(reserved.size(), 10u);
+  for (const auto& word : reserved) EXPECT_FALSE(is_safe_identifier(word.get<std::string>())) << word;
 }
 
 TEST(PresetReader, BandThresholdsMustIncrease) {

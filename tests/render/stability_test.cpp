@@ -23,7 +23,7 @@ struct Case {
   std::string uniform;
   float value = 0;
   std::function<void(StyleModel&)> style_change;
-  int size = 64;
+  int size = 96;
 };
 
 // A pixel that differs strongly from all 8 neighbours while they agree with each other.
@@ -48,6 +48,9 @@ std::vector<std::pair<int, int>> speckles(const ImageRGBA8& img) {
   return out;
 }
 
+// gtest prints the case by name instead of dumping its bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class Stability : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Stability, FiniteSpeckleFreeAndMatchesReference) {
@@ -57,7 +60,7 @@ TEST_P(Stability, FiniteSpeckleFreeAndMatchesReference) {
   ASSERT_NE(renderer, nullptr) << why;
   BuildOptions options;
   options.targets = {Target::Glsl};
-  BuildResult build = compile_preset_file(test::source_path("style_presets/" + c.preset), options);
+  BuildResult build = compile_preset_file(test::source_path("style_presets/" + c.preset + ".json"), options);
   ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
   render::RenderInput input;
   std::string error;

@@ -107,9 +107,11 @@ void fragment() {
 
 void light() {
 	// LIGHT_COLOR includes a factor of PI; the toon model wants the light's plain color.
-	vec3 radiance = LIGHT_COLOR / PI;
-	// ATTENUATION is distance falloff x received shadow.
-	float shadow = ATTENUATION;
+	// ATTENUATION is distance falloff x received shadow: for a directional light that is the
+	// shadow alone; for omni and spot lights the two cannot be told apart, so it is used as
+	// their falloff (as GLSL/HLSL do, where only light 0, the key light, receives shadows).
+	vec3 radiance = LIGHT_COLOR / PI * (LIGHT_IS_DIRECTIONAL ? 1.0 : ATTENUATION);
+	float shadow = LIGHT_IS_DIRECTIONAL ? ATTENUATION : 1.0;
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
 	vec3 specular = vec3(0.0, 0.0, 0.0);
 	toon_light(NORMAL, VIEW, LIGHT, radiance, shadow, diffuse, specular);

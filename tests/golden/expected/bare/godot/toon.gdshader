@@ -56,7 +56,10 @@ void fragment() {
 
 void light() {
 	// LIGHT_COLOR includes a factor of PI; the toon model wants the light's plain color.
-	vec3 radiance = LIGHT_COLOR / PI;
+	// ATTENUATION is distance falloff x received shadow: for a directional light that is the
+	// shadow alone; for omni and spot lights the two cannot be told apart, so it is used as
+	// their falloff (as GLSL/HLSL do, where only light 0, the key light, receives shadows).
+	vec3 radiance = LIGHT_COLOR / PI * (LIGHT_IS_DIRECTIONAL ? 1.0 : ATTENUATION);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
 	toon_light(NORMAL, VIEW, LIGHT, radiance, diffuse);
 	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
