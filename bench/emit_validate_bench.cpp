@@ -98,7 +98,8 @@ std::vector<StageRef> gpu_stages(const toonc::BuildResult& r) {
 const toonc::BuildResult& emitted(const std::string& preset) {
   static std::map<std::string, toonc::BuildResult> cache;
   auto it = cache.find(preset);
-  if (it == cache.end()) it = cache.emplace(preset, toonc::compile_preset_file(preset_path(preset), options(false))).first;
+  if (it == cache.end())
+    it = cache.emplace(preset, toonc::compile_preset_file(preset_path(preset), options(false))).first;
   return it->second;
 }
 
@@ -132,9 +133,9 @@ void BM_EmitAndValidate(benchmark::State& state, const char* preset) {
     benchmark::DoNotOptimize(r.files.data());
   }
   state.counters["stages"] = static_cast<double>(stages);
-  // Seconds per GLSL/HLSL stage (printed as e.g. "2.9m" = 2.9 ms).
-  state.counters["per_stage"] = benchmark::Counter(static_cast<double>(stages), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                     benchmark::Counter::kInvert);
+  // Seconds per GLSL/HLSL stage (the console prints e.g. "1.55ms").
+  state.counters["per_stage"] = benchmark::Counter(
+      static_cast<double>(stages), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 // 2b. Where the validation time goes: each stage's pieces timed on their own (the same library
@@ -177,9 +178,9 @@ void BM_ValidateBreakdown(benchmark::State& state, const char* preset) {
   state.counters["godot_lint_ms"] = ms(godot);
 }
 
-// 2d. What-if: the same per-stage work (glslang -> spirv-val -> reflection) with the stages
-// spread over state.range(0) threads (1, and hardware_concurrency()). Not what toonc does today; it shows
-// what running the independent stages in parallel would buy on this machine.
+// 2c. What-if: the same per-stage work (glslang -> spirv-val -> reflection) with the stages
+// spread over state.range(0) threads (1, and hardware_concurrency()). Not what toonc does today;
+// it shows what running the independent stages in parallel would buy on this machine.
 void BM_ValidateStagesParallel(benchmark::State& state, const char* preset) {
   auto stages = gpu_stages(emitted(preset));
   size_t threads = static_cast<size_t>(state.range(0));
@@ -213,7 +214,7 @@ void BM_ValidateStagesParallel(benchmark::State& state, const char* preset) {
   state.counters["worker_cpu_ms"] = benchmark::Counter(total * 1e3, benchmark::Counter::kAvgIterations);
 }
 
-// 2c. The floor's shader (study's toon fragment) the way toonc validates it: the GLSL fragment
+// 2d. The floor's shader (study's toon fragment) the way toonc validates it: the GLSL fragment
 // stage and the HLSL pixel stage of the toon pass, each glslang -> spirv-val -> reflection.
 void BM_ToonFragmentInProcess(benchmark::State& state, const char* preset) {
   std::vector<StageRef> pair;
@@ -236,6 +237,37 @@ void BM_ToonFragmentInProcess(benchmark::State& state, const char* preset) {
       }
       auto refl = toonc::reflect_spirv(out.spirv);
       benchmark::DoNotOptimize(refl.resources.data());
+    }
+  }
+}
+
+// 2e. What-if for spirv-val, on the SPIR-V of every GLSL/HLSL stage of the preset:
+//   arg 0: as toonc calls it today (a new SpirvTools per module, default options)
+//   arg 1: one SpirvTools reused for all modules, default options
+//   arg 2: one SpirvTools reused, ValidatorOptions::SetFriendlyNames(false) (ids print as %N)
+void BM_SpirvValVariants(benchmark::State& state, const char* preset) {
+  std::vector<std::vector<uint32_t>> modules;
+  for (const auto& [f, s] : gpu_stages(emitted(preset))) {
+    bool hlsl = f->language == toonc::Target::Hlsl;
+    auto out = toonc::compile_to_spirv(f->text, hlsl ? toonc::SourceLanguage::Hlsl : toonc::SourceLanguage::Glsl,
+                                       toonc::stage_from_name(s->stage), s->entry, f->path);
+    if (!out.ok) {
+      state.SkipWithError(("glslang failed: " + f->path).c_str());
+      return;
+    }
+    modules.push_back(std::move(out.spirv));
+  }
+  const int variant = static_cast<int>(state.range(0));
+  spvtools::SpirvTools shared(SPV_ENV_VULKAN_1_1);
+  spvtools::ValidatorOptions opts;
+  opts.SetFriendlyNames(variant != 2);
+  for (auto _ : state) {
+    for (const auto& m : modules) {
+      bool ok = variant == 0 ? toonc::validate_spirv(m, "x").empty() : shared.Validate(m.data(), m.size(), opts);
+      if (!ok) {
+        state.SkipWithError("spirv-val failed");
+        return;
+      }
     }
   }
 }
@@ -270,8 +302,10 @@ std::optional<std::vector<uint32_t>> raw_glslang(const std::string& source, bool
 void BM_SingleShaderFloor(benchmark::State& state) {
   const toonc::EmittedFile* frag = nullptr;
   for (const auto& f : emitted("study").files)
-    if (f.language == toonc::Target::Glsl && f.pass == toonc::PassKind::Toon && f.kind == "shader") frag = &f;
-  if (!frag || frag->stages.empty() || frag->stages[0].stage != "fragment") {
+    if (f.language == toonc::Target::Glsl && f.pass == toonc::PassKind::Toon && f.kind == "shader" &&
+        !f.stages.empty() && f.stages[0].stage == "fragment")
+      frag = &f;
+  if (!frag) {
     state.SkipWithError("no GLSL toon fragment shader in study");
     return;
   }
@@ -391,7 +425,8 @@ void BM_CliPipeline(benchmark::State& state, const char* preset) {
         int rc = spawn_wait(cmd, log);
         t_tool[tool] += seconds_since(t0);
         if (rc != 0) {
-          std::string msg = cmd[0] + " " + f->path + " (" + s->stage + ") exited " + std::to_string(rc) + ": " + read_text(log);
+          std::string msg = cmd[0] + " " + f->path + " (" + s->stage + ") exited " + std::to_string(rc) + ": " +
+                            read_text(log);
           state.SkipWithError(msg.c_str());
           return;
         }
@@ -412,25 +447,26 @@ int hardware_threads() { return static_cast<int>(std::max(2u, std::thread::hardw
 
 // Registration. Real (wall) time throughout: the CLI route's work is in child processes.
 void register_benchmarks() {
+  auto ms = [](benchmark::internal::Benchmark* b) { return b->Unit(benchmark::kMillisecond)->UseRealTime(); };
+  // The benchmarks, and the brief's floor.
   for (const char* p : kPresets) {
     std::string name = p;
-    benchmark::RegisterBenchmark(("BM_EmitOnly/" + name).c_str(), BM_EmitOnly, p)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
-    benchmark::RegisterBenchmark(("BM_EmitAndValidate/" + name).c_str(), BM_EmitAndValidate, p)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-    benchmark::RegisterBenchmark(("BM_ValidateBreakdown/" + name).c_str(), BM_ValidateBreakdown, p)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-    benchmark::RegisterBenchmark(("BM_ValidateStagesParallel/" + name).c_str(), BM_ValidateStagesParallel, p)
-        ->ArgName("threads")->Arg(1)->Arg(hardware_threads())
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+    ms(benchmark::RegisterBenchmark(("BM_EmitOnly/" + name).c_str(), BM_EmitOnly, p))->MinTime(0.3);
+    ms(benchmark::RegisterBenchmark(("BM_EmitAndValidate/" + name).c_str(), BM_EmitAndValidate, p))->MinTime(1.5);
   }
-  benchmark::RegisterBenchmark("BM_ToonFragmentInProcess/study", BM_ToonFragmentInProcess, "study")
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
-  benchmark::RegisterBenchmark("BM_SingleShaderFloor", BM_SingleShaderFloor)
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+  ms(benchmark::RegisterBenchmark("BM_SingleShaderFloor", BM_SingleShaderFloor))->MinTime(1.5);
+  ms(benchmark::RegisterBenchmark("BM_ToonFragmentInProcess/study", BM_ToonFragmentInProcess, "study"))->MinTime(1.0);
   for (const char* p : kPresets)
-    benchmark::RegisterBenchmark((std::string("BM_CliPipeline/") + p).c_str(), BM_CliPipeline, p)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+    ms(benchmark::RegisterBenchmark((std::string("BM_CliPipeline/") + p).c_str(), BM_CliPipeline, p))->Iterations(2);
+  // Where the time goes, and what-ifs for the library's owners.
+  for (const char* p : kPresets) {
+    std::string name = p;
+    ms(benchmark::RegisterBenchmark(("BM_ValidateBreakdown/" + name).c_str(), BM_ValidateBreakdown, p))->MinTime(0.5);
+    ms(benchmark::RegisterBenchmark(("BM_ValidateStagesParallel/" + name).c_str(), BM_ValidateStagesParallel, p))
+        ->ArgName("threads")->Arg(1)->Arg(hardware_threads())->MinTime(0.5);
+  }
+  benchmark::RegisterBenchmark("BM_SpirvValVariants/study", BM_SpirvValVariants, "study")
+      ->ArgName("variant")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->MinTime(0.3);
 }
 
 // Keeps each finished run's time per iteration (seconds) and counters, by benchmark family name.
@@ -477,7 +513,8 @@ void print_summary(const SummaryReporter& rep) {
   const Measured* pair = find("BM_ToonFragmentInProcess/study");
 
   std::printf("\n== toonc summary: in-process pipeline vs CLI pipeline vs single-shader floor (one run) ==\n");
-  std::printf("wall = elapsed time; cpu = CPU time (CLI: this process + its glslangValidator/spirv-val/spirv-cross children)\n");
+  std::printf("wall = elapsed time; cpu = CPU time "
+              "(CLI: this process + its glslangValidator/spirv-val/spirv-cross children)\n");
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) == 3)
     std::printf("%u hardware threads; load average now %.2f %.2f %.2f (other processes inflate wall times)\n\n",
@@ -495,8 +532,8 @@ void print_summary(const SummaryReporter& rep) {
     const Measured* cli = find("BM_CliPipeline/" + name);
     double stages = static_cast<double>(stage_count(name));
     double cli_cpu = cli ? cpu_ms(cli) + counter(*cli, "child_cpu_ms") : 0;
-    std::printf("%-10s %6.0f %8.2f %7.2f (%5.2f) %8.0f (%6.0f)", p, stages, ms(emit), ms(inproc), cpu_ms(inproc), ms(cli),
-                cli_cpu);
+    std::printf("%-10s %6.0f %8.2f %7.2f (%5.2f) %8.0f (%6.0f)", p, stages, ms(emit), ms(inproc), cpu_ms(inproc),
+                ms(cli), cli_cpu);
     if (inproc && cli) {
       double wall = cli->seconds / inproc->seconds, cpu = cli_cpu / cpu_ms(inproc);
       worst_wall = std::min(worst_wall, wall);
@@ -516,7 +553,8 @@ void print_summary(const SummaryReporter& rep) {
     }
   }
   if (floor)
-    std::printf("\nsingle-shader floor, study toon.frag: glslang GLSL + spirv-val + SPIRV-Cross HLSL sm50 + glslang HLSL\n"
+    std::printf("\nsingle-shader floor, study toon.frag: "
+                "glslang GLSL + spirv-val + SPIRV-Cross HLSL sm50 + glslang HLSL\n"
                 "  %.2f ms wall (%.2f cpu) = %.2f + %.2f + %.2f + %.2f ms cpu\n",
                 ms(floor), cpu_ms(floor), counter(*floor, "glslang_glsl_ms"), counter(*floor, "spirv_val_ms"),
                 counter(*floor, "spirv_cross_ms"), counter(*floor, "glslang_hlsl_ms"));
@@ -547,8 +585,16 @@ void print_summary(const SummaryReporter& rep) {
     if (one && par)
       std::printf("  what-if: the %.0f GLSL/HLSL stages (no Godot lint) on 1 thread %.2f ms wall, on %d threads %.2f ms"
                   " wall (%.2fx)\n",
-                  static_cast<double>(stage_count(name)), ms(one), hardware_threads(), ms(par), one->seconds / par->seconds);
+                  static_cast<double>(stage_count(name)), ms(one), hardware_threads(), ms(par),
+                  one->seconds / par->seconds);
   }
+  const Measured* v0 = find("BM_SpirvValVariants/study/variant:0");
+  const Measured* v1 = find("BM_SpirvValVariants/study/variant:1");
+  const Measured* v2 = find("BM_SpirvValVariants/study/variant:2");
+  if (v0 && v1 && v2)
+    std::printf("\nspirv-val what-if, study (8 modules, ms cpu): as toonc calls it %.2f; SpirvTools reused %.2f;"
+                " reused + friendly names off %.2f (%.0f%% less)\n",
+                cpu_ms(v0), cpu_ms(v1), cpu_ms(v2), 100 * (1 - v2->cpu_seconds / v0->cpu_seconds));
   const Measured* cli = find("BM_CliPipeline/study");
   if (cli) {
     double procs = counter(*cli, "processes");
@@ -559,7 +605,8 @@ void print_summary(const SummaryReporter& rep) {
   }
   std::printf("\n");
   if (!all_run) {
-    std::printf("targets: not all benchmarks ran (filtered or failed); run without --benchmark_filter for the verdict\n");
+    std::printf("targets: not all benchmarks ran (filtered or failed); "
+                "run without --benchmark_filter for the verdict\n");
     return;
   }
   auto verdict = [](bool ok) { return ok ? "MET" : "MISSED"; };

@@ -5,6 +5,7 @@
 #include "command_registry.h"
 #include "exit_codes.h"
 #include "preset_runs.h"
+#include "scene/scene_model.h"
 
 namespace toonc::cli {
 namespace {
@@ -13,17 +14,32 @@ struct BuildArgs {
   std::vector<std::string> presets;
   std::string out_dir = "out";
   std::vector<std::string> targets;
+  std::string scene;
+  bool bake = false;
 };
 
 void add_common_options(CLI::App* cmd, BuildArgs& args) {
   cmd->add_option("presets", args.presets, "Preset files (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--target", args.targets, "Only these targets (repeatable)")
       ->check(CLI::IsMember({"godot", "glsl", "hlsl"}));
+  cmd->add_option("--scene", args.scene, "Scene description (JSON) to specialize for; see docs/scene.md")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--bake", args.bake, "Fold the preset's values into constants (no uniforms; same image)");
 }
 
 int run_build(const BuildArgs& args, const GlobalOptions& global, bool write) {
   BuildOptions options;
   options.targets = parse_targets(args.targets);
+  options.plan.bake = args.bake;
+  if (!args.scene.empty()) {
+    Diagnostics scene_diags;
+    auto scene = read_scene_file(args.scene, scene_diags);
+    if (!scene) {
+      std::cerr << scene_diags.format() << "toonc: nothing written\n";
+      return kBadPreset;
+    }
+    options.plan.scene = *scene;
+  }
   auto runs = compile_presets(args.presets, options, write ? args.out_dir : "");
   int code = exit_code_for(runs);
   std::string write_error;

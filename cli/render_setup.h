@@ -17,7 +17,7 @@ namespace toonc::cli {
 struct SceneArgs {
   std::string scene = "sphere";     // "sphere", "objects" or a scene JSON file
   std::string mesh = "uvsphere";
-  int tess = 64;
+  int tess = 128;
   int size = 128;
   std::vector<double> eye;          // x y z
   double fov = 0;                   // 0: the scene's

@@ -12,7 +12,10 @@ using reference::Region;
 
 namespace {
 
-constexpr int kMargin = 2;  // the class must hold in a (2*kMargin+1)^2 window around the probe
+// The class must hold in a (2*margin+1)^2 window around the probe: margin 2 with a 3x3 box, or
+// for thin regions (rim, outline) margin 1 with a single-pixel box. Either way a region boundary
+// that moves by one pixel does not reach the box.
+constexpr int kMargin = 2;
 
 using Predicate = std::function<bool(const PixelInfo&)>;
 
@@ -44,7 +47,7 @@ int variation(const ImageRGBA8& img, int cx, int cy, int r) {
 // The steadiest pixel whose whole window satisfies `inside` and, when given, that lies within
 // `near_radius` of a pixel satisfying `near`; ties go to the pixel nearest the class centroid.
 bool pick(const reference::ReferenceImage& ref, const Predicate& inside, const Predicate* near, int near_radius,
-          int* px, int* py) {
+          int margin, int* px, int* py) {
   const int W = ref.width, H = ref.height;
   auto info = [&](int x, int y) -> const PixelInfo& { return ref.info[size_t(y) * W + x]; };
   double cx = 0, cy = 0;
@@ -56,11 +59,11 @@ bool pick(const reference::ReferenceImage& ref, const Predicate& inside, const P
   cx /= count;
   cy /= count;
   double best = std::numeric_limits<double>::infinity();
-  for (int y = kMargin; y < H - kMargin; ++y)
-    for (int x = kMargin; x < W - kMargin; ++x) {
+  for (int y = margin; y < H - margin; ++y)
+    for (int x = margin; x < W - margin; ++x) {
       bool ok = true;
-      for (int dy = -kMargin; dy <= kMargin && ok; ++dy)
-        for (int dx = -kMargin; dx <= kMargin && ok; ++dx) ok = inside(info(x + dx, y + dy));
+      for (int dy = -margin; dy <= margin && ok; ++dy)
+        for (int dx = -margin; dx <= margin && ok; ++dx) ok = inside(info(x + dx, y + dy));
       if (!ok) continue;
       if (near) {
         bool close = false;
@@ -99,7 +102,10 @@ std::vector<Probe> find_probes(const reference::ReferenceImage& ref) {
   std::vector<Probe> probes;
   auto add = [&](const char* name, const Predicate& inside, const Predicate* near, int near_radius) {
     Probe p;
-    if (!pick(ref, inside, near, near_radius, &p.x, &p.y)) return;
+    if (!pick(ref, inside, near, near_radius, kMargin, &p.x, &p.y)) {
+      if (!pick(ref, inside, near, near_radius, 1, &p.x, &p.y)) return;
+      p.radius = 0;
+    }
     p.name = name;
     box_mean(ref.srgb, p.x, p.y, p.radius, p.expected);
     probes.push_back(p);

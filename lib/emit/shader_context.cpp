@@ -45,7 +45,7 @@ TemplateContext make_shader_context(const Plan& plan, Target target) {
       "diffuse.step", "diffuse.bands", "diffuse.curve", "diffuse.curve.log2_remap", "diffuse.graded",
       "diffuse.feather", "specular", "specular.feather", "rim", "rim.graded", "rim.feather", "shadows.fold",
       "shadows.after", "lights.accumulate", "lights.clamp", "outline", "outline.pixels", "outline.model",
-      "outline.fade"};
+      "outline.fade", "ambient", "lights.point", "lights.single"};
   for (const char* f : kAllFeatures) {
     std::string flag = f;
     for (char& c : flag)
@@ -62,6 +62,7 @@ TemplateContext make_shader_context(const Plan& plan, Target target) {
   ctx.set_flag("any_feather", feather);
   ctx.set_flag("any_hard_step", hard);
   ctx.set_flag("shadow", plan.has("shadows.fold") || plan.has("shadows.after"));
+  ctx.set_flag("baked", plan.baked);
   ctx.set_flag("godot", target == Target::Godot);
   ctx.set_flag("glsl", target == Target::Glsl);
   ctx.set_flag("hlsl", target == Target::Hlsl);

@@ -49,7 +49,26 @@ std::string frame_block(Target target) {
   return out;
 }
 
-std::string material_block(const PassPlan& pass, Target target) {
+// `const vec3 name = vec3(...);  // comment` in the target's spelling, with the linear value.
+std::string baked_constants(const PassPlan& pass, Target target) {
+  std::string out = "// The look, baked from the preset (toonc build --bake): constants, not uniforms.\n";
+  for (const auto& u : pass.uniforms) {
+    std::vector<double> v = u.shader_value();
+    std::string value = u.type == UniformType::Color ? format_vec3(v) : format_float(v[0]);
+    std::string type = u.type == UniformType::Color ? "vec3" : "float";
+    if (target == Target::Hlsl) {
+      if (u.type == UniformType::Color) value = "float3" + value.substr(4);
+      type = u.type == UniformType::Color ? "float3" : "float";
+    }
+    out += std::string(target == Target::Hlsl ? "static const " : "const ") + type + " " + u.name + " = " + value +
+           ";  // " + uniform_comment(u) + "\n";
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
+std::string material_block(const PassPlan& pass, Target target, bool baked) {
+  if (baked) return baked_constants(pass, target);
   std::string out = "// The look: the preset's values, set by the host (defaults in manifest.json).\n";
   out += block_open(target, pass.material_block, 1);
   for (const auto& u : pass.uniforms) {
@@ -60,7 +79,8 @@ std::string material_block(const PassPlan& pass, Target target) {
   return out;
 }
 
-std::string godot_uniforms(const PassPlan& pass) {
+std::string godot_uniforms(const PassPlan& pass, bool baked) {
+  if (baked) return baked_constants(pass, Target::Godot);
   std::string out;
   for (const auto& u : pass.uniforms) {
     out += "// " + u.comment + "\n";

@@ -9,7 +9,9 @@
 namespace toonc {
 
 std::string frame_block(Target target);
-std::string material_block(const PassPlan& pass, Target target);
-std::string godot_uniforms(const PassPlan& pass);
+// With `baked`, the uniforms become constants holding the preset's (linear) values: no block,
+// nothing for the host to bind, and the compiler folds the math.
+std::string material_block(const PassPlan& pass, Target target, bool baked);
+std::string godot_uniforms(const PassPlan& pass, bool baked);
 
 }  // namespace toonc

@@ -124,8 +124,11 @@ PassPlan plan_toon_pass(const StyleModel& s, Plan& plan) {
   u.push_back(color_uniform("base_color", s.base_color, "the surface's own color (albedo)", "base", "/base_color"));
   u.push_back(color_uniform("shade_color", s.shade_color,
                             "light multiplier in the unlit band: the color of shadows", "base", "/shade_color"));
-  u.push_back(color_uniform("ambient_color", s.ambient_color, "light that reaches every side, times albedo",
-                            "base", "/ambient_color"));
+  if (!(s.ambient_color == Color{0, 0, 0})) {  // black ambient adds nothing: no term, no uniform
+    plan.features.insert("ambient");
+    u.push_back(color_uniform("ambient_color", s.ambient_color, "light that reaches every side, times albedo",
+                              "ambient", "/ambient_color"));
+  }
   plan_diffuse(s, plan, u);
   plan_specular(s.specular, plan, u);
   plan_rim(s.rim, plan, u);
@@ -197,9 +200,63 @@ std::vector<float> bake_band_curve(const std::vector<CurvePoint>& points, int si
   return lut;
 }
 
-Plan make_plan(const StyleModel& style) {
+// A curve that only jumps from 0 to 1 once, within one LUT texel, is a step: its rise's middle
+// becomes the threshold. Returns a negative value for any other curve.
+double curve_as_step(const DiffuseStyle& d) {
+  double rise_start = -1, rise_end = -1;
+  for (size_t i = 0; i + 1 < d.curve.size(); ++i) {
+    const CurvePoint& a = d.curve[i];
+    const CurvePoint& b = d.curve[i + 1];
+    bool ends_binary = (a.y == 0 || a.y == 1) && (b.y == 0 || b.y == 1);
+    if (!ends_binary || (a.y == 1 && b.y == 0)) return -1;
+    if (a.y == 0 && b.y == 1) {
+      if (rise_start >= 0) return -1;
+      rise_start = a.x, rise_end = b.x;
+    }
+  }
+  if (rise_start < 0 || rise_end - rise_start > 1.0 / (d.lut_size - 1)) return -1;
+  return (rise_start + rise_end) / 2;
+}
+
+StyleModel specialize(const StyleModel& style, const SceneModel& scene, std::vector<std::string>& notes) {
+  StyleModel s = style;
+  if (!scene.receives_shadows && s.shadows != ShadowMode::None) {
+    s.shadows = ShadowMode::None;
+    notes.push_back("shadows: the scene receives no shadows (receives_shadows: false); received-shadow code left out");
+  }
+  if (s.specular.enabled && s.specular.strength == 0) {
+    s.specular.enabled = false;
+    notes.push_back("specular: strength is 0, so the highlight is left out");
+  }
+  if (s.rim.enabled && s.rim.strength == 0) {
+    s.rim.enabled = false;
+    notes.push_back("rim: strength is 0, so the rim light is left out");
+  }
+  if (s.outline.enabled && s.outline.width == 0) {
+    s.outline.enabled = false;
+    notes.push_back("outline: width is 0, so the outline pass is left out");
+  }
+  if (s.diffuse.mode == BandMode::Curve) {  // log2(1 + c) keeps 0 and 1, so the remap changes nothing here
+    double threshold = curve_as_step(s.diffuse);
+    if (threshold >= 0) {
+      s.diffuse.mode = BandMode::Step;
+      s.diffuse.threshold = threshold;
+      s.diffuse.feather_px = 0;
+      notes.push_back("diffuse: the band curve is a single step, so it is emitted as a step at " +
+                      std::to_string(threshold) + " with no texture");
+    }
+  }
+  return s;
+}
+
+Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   Plan plan;
+  plan.scene = options.scene;
+  plan.baked = options.bake;
+  StyleModel style = specialize(input, options.scene, plan.notes);
   plan.preset_name = style.name;
+  if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert("lights.point");
+  if (options.scene.total_lights() == 1) plan.features.insert("lights.single");
   plan.passes.push_back(plan_toon_pass(style, plan));
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
   return plan;

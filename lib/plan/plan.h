@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/scene_model.h"
 #include "style/style_model.h"
 
 namespace toonc {
@@ -46,12 +47,24 @@ struct Plan {
   std::vector<PassPlan> passes;       // toon first, then outline when enabled
   std::vector<std::string> notes;     // what was adapted per target, for the manifest
   std::vector<float> band_lut;        // curve mode: the baked LUT, lut_size texels
+  bool baked = false;                 // uniforms folded into constants (--bake)
+  SceneModel scene;                   // the scene it was specialized for
 
   bool has(const std::string& feature) const { return features.count(feature) != 0; }
   const PassPlan* pass(PassKind kind) const;
 };
 
-Plan make_plan(const StyleModel& style);
+struct PlanOptions {
+  SceneModel scene = default_scene();
+  bool bake = false;  // fold every uniform into a constant: no material block, same image
+};
+
+// Specializes the style for the scene (docs/scene.md): features the scene cannot run, or whose
+// parameters make them a no-op, are switched off, each with a note saying why.
+Plan make_plan(const StyleModel& style, const PlanOptions& options = {});
+
+// The style as the plan sees it: `style` with the scene's and the no-op specializations applied.
+StyleModel specialize(const StyleModel& style, const SceneModel& scene, std::vector<std::string>& notes);
 
 // Bakes a piecewise-linear curve to `size` texels; texel i holds curve(i / (size - 1)).
 std::vector<float> bake_band_curve(const std::vector<CurvePoint>& points, int size);

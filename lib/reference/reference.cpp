@@ -79,14 +79,18 @@ std::optional<double> intersect(const Vec3& dir, const Vec3& center, double radi
 }
 
 // "Per light", "Specular" and "Rim light": the unstepped terms at one point.
-Raw raw_terms(const Context& c, double px, double py) {
+// With `extend`, a ray that misses the sphere still gets terms: at its point of closest
+// approach, whose normal is perpendicular to the ray. That stands in for what a GPU does at an
+// MSAA edge pixel whose center lies off the mesh: it shades there with interpolated attributes
+// extrapolated past the silhouette (no `centroid` qualifier), so N.V <= 0 and the rim is full.
+Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
   Raw r;
   Vec3 dir = ray_direction(c, px, py);
   auto t = intersect(dir, c.center, c.radius);
-  if (!t) return r;
+  if (!t && !extend) return r;
   const StyleModel& s = *c.style;
   r.hit = true;
-  Vec3 p = dir * *t;
+  Vec3 p = t ? dir * *t : dir * dot(dir, c.center);
   r.n = normalize(p - c.center);
   r.v = -dir;
   double r0 = 1 - clamp01(dot(r.v, r.n));
@@ -424,7 +428,8 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
         bool on_sphere = samples.size() == 1 ? center.hit : intersect(ray_direction(c, px, py), c.center, c.radius).has_value();
         if (on_sphere) {
           // shading runs once per pixel (at its center) and covers every sample it owns
-          sum = sum + (center_color ? *center_color : shade(c, raw_terms(c, px, py), no_width, nullptr));
+          if (!center_color) center_color = shade(c, raw_terms(c, x + 0.5, y + 0.5, true), no_width, nullptr);
+          sum = sum + *center_color;
         } else if (samples.size() == 1 ? info.region == Region::Outline : in_outline(c, px, py)) {
           sum = sum + c.outline_color;
         } else {

@@ -8,7 +8,8 @@
 // - fwidth(x) for feathered edges is a finite difference between the two pixels of the same
 //   2x2 quad column/row (as GPU fine derivatives are); where the partner pixel misses the
 //   sphere the difference toward the other neighbour is used instead of the GPU's extrapolation.
-// - MSAA is modelled as the GPU does it: coverage per sample, shading once per pixel.
+// - MSAA is modelled as the GPU does it: coverage per sample, shading once per pixel at its
+//   center (off the sphere: at the ray's closest approach, like extrapolated attributes).
 // - Outlines: `model` units are exact (the hull of radius r extruded by w is a sphere of radius
 //   r + w, drawn where the toon sphere is not). `pixels` units draw a ring of the given pixel
 //   width around the projected silhouette (distance to the silhouette polygon), which is what

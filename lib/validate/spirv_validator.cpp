@@ -11,7 +11,15 @@ std::vector<std::string> validate_spirv(const std::vector<uint32_t>& spirv, cons
     messages.push_back(display_path + ": error: spirv-val: " + message + " (instruction " +
                        std::to_string(pos.index) + ")");
   });
-  if (!tools.Validate(spirv) && messages.empty()) messages.push_back(display_path + ": error: spirv-val failed");
+  // Friendly names (ids printed as names) cost about a third of spirv-val's time and matter only
+  // in messages: validate without them, and again with them only when the module fails.
+  spvtools::ValidatorOptions fast;
+  fast.SetFriendlyNames(false);
+  if (tools.Validate(spirv.data(), spirv.size(), fast)) return {};
+  messages.clear();
+  spvtools::ValidatorOptions readable;
+  if (!tools.Validate(spirv.data(), spirv.size(), readable) && messages.empty())
+    messages.push_back(display_path + ": error: spirv-val failed");
   return messages;
 }
 

@@ -4,6 +4,7 @@
 
 // Direction toward light i from view-space point p, and the light's radiance there.
 void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
+{{#lights_point}}
 	vec4 light = light_position[i];
 	// w = 0: xyz is the direction toward the light; w = 1: xyz is the light's position.
 	vec3 to_light = light.xyz - p * light.w;
@@ -12,6 +13,12 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 	float range = max(light_color[i].w, 0.0001);
 	float falloff = clamp(1.0 - (dist / range) * (dist / range), 0.0, 1.0);
 	radiance = light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
+{{/lights_point}}
+{{^lights_point}}
+	// The scene has directional lights only: xyz is the direction toward the light.
+	L = toon_safe_normalize(light_position[i].xyz);
+	radiance = light_color[i].rgb;
+{{/lights_point}}
 }
 
 // The toon color of a fragment at view-space position p with interpolated normal n.
@@ -29,6 +36,19 @@ vec3 toon_shade(vec3 p, vec3 n) {
 	// Only light 0, the key light, receives shadows.
 	float key_shadow = toon_received_shadow(p);
 {{/shadow}}
+{{#lights_single}}
+	// The scene has one light: light 0, no loop.
+	vec3 L;
+	vec3 radiance;
+	toon_light_at(0, p, L, radiance);
+{{^lights_accumulate}}
+	toon_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+{{/lights_accumulate}}
+{{#lights_accumulate}}
+	toon_accumulate_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}, sum{{#specular}}, specular{{/specular}});
+{{/lights_accumulate}}
+{{/lights_single}}
+{{^lights_single}}
 	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
@@ -42,8 +62,9 @@ vec3 toon_shade(vec3 p, vec3 n) {
 		toon_accumulate_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}, sum{{#specular}}, specular{{/specular}});
 {{/lights_accumulate}}
 	}
+{{/lights_single}}
 {{#lights_accumulate}}
 	diffuse = toon_resolve_accumulated(N, V, sum);
 {{/lights_accumulate}}
-	return base_color * (ambient_color + diffuse){{#specular}} + specular{{/specular}};
+	return base_color * ({{#ambient}}ambient_color + {{/ambient}}diffuse){{#specular}} + specular{{/specular}};
 }

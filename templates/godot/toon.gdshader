@@ -1,6 +1,6 @@
 // {{header}}
 // Toon pass for Godot 4.3+. Edit the look in the inspector: every uniform below has a range.
-// Lighting runs in light(), once per light; ambient comes from ambient_color (the scene's
+// Lighting runs in light(), once per light; ambient comes from the preset (the scene's
 // environment ambient is disabled for this material so it does not add an unstyled term).
 shader_type spatial;
 render_mode ambient_light_disabled;
@@ -28,7 +28,9 @@ float toon_sample_band_curve(float x) {
 
 void fragment() {
 	ALBEDO = base_color;
+{{#ambient}}
 	EMISSION = base_color * ambient_color;
+{{/ambient}}
 }
 
 void light() {

@@ -78,6 +78,35 @@ TEST_P(PresetRender, GlslAndHlslAgreeWithin1) {
   const compare::RenderCheck& h = checked(GetParam(), Target::Hlsl);
   compare::CompareReport r = compare::compare_images(h.gpu.image, g.gpu.image, {});
   EXPECT_LE(r.max_abs, 1) << "GLSL and HLSL renders differ: " << r.summary();
+  std::printf("%s glsl vs hlsl: max %d levels\n", preset_name(GetParam()).c_str(), r.max_abs);
+}
+
+// MSAA on: the reference models coverage per sample with shading once per pixel. At 128 px:
+// the silhouette pixels where MSAA edge shading differs from the reference's model are about
+// 0.6% of a 96 px image and 0.3-0.5% of a 128 px one (docs/rendering.md).
+TEST_P(PresetRender, Msaa4MatchesReference) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  BuildOptions options;
+  options.targets = {Target::Glsl};
+  BuildResult build = compile_preset_file(GetParam(), options);
+  ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  render::RenderOptions ro;
+  ro.samples = 4;
+  compare::RenderCheck check;
+  render::RenderError error;
+  render::Scene scene = test_scene();
+  scene.width = scene.height = 128;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, build, Target::Glsl, scene, ro, {},
+                                               compare::kProbeTolerance, &check, &error))
+      << error.message;
+  EXPECT_TRUE(check.pass()) << check.report.summary();
+  // Antialiasing must actually change the silhouette (coverage blends), not be ignored.
+  compare::RenderCheck aliased;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, build, Target::Glsl, scene, {}, {},
+                                               compare::kProbeTolerance, &aliased, &error));
+  EXPECT_GT(compare::compare_images(check.gpu.image, aliased.gpu.image, {}).max_abs, 8);
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, PresetRender, ::testing::ValuesIn(test::bundled_presets()),

@@ -16,14 +16,14 @@ struct Fixture {
   render::Scene scene;
 };
 
-Fixture load(const std::string& preset) {
+Fixture load(const std::string& preset, int size = 96) {
   Fixture f;
   BuildOptions options;
   options.targets = {Target::Glsl};
   f.build = compile_preset_file(test::source_path("style_presets/" + preset), options);
   std::string error;
   EXPECT_TRUE(render::make_render_input(f.build, Target::Glsl, &f.input, &error)) << error;
-  f.scene = render::make_sphere_scene(96);
+  f.scene = render::make_sphere_scene(size);
   f.scene.objects[0].tess = 128;
   return f;
 }
@@ -93,6 +93,17 @@ TEST(Probes, WrongLitColorFailsTheLitProbe) {
   (*base)[1] *= 0.9f;
   auto failing = failing_probes(f, wrong);
   EXPECT_TRUE(contains(failing, "lit"));
+}
+
+// The rim band is 2-3 pixels wide at 96 px, too thin for a probe box; at 192 px it has one.
+TEST(Probes, WeakerRimFailsTheRimProbe) {
+  Fixture f = load("study.json", 192);
+  render::RenderInput wrong = f.input;
+  std::vector<float>* strength = member(wrong, "rim_strength");
+  ASSERT_NE(strength, nullptr);
+  EXPECT_TRUE(failing_probes(f, f.input).empty());
+  (*strength)[0] *= 0.1f;  // the study clamps each light to 1, so a mildly weaker white rim still saturates
+  EXPECT_TRUE(contains(failing_probes(f, wrong), "rim"));
 }
 
 }  // namespace

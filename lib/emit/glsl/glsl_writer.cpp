@@ -15,7 +15,7 @@ std::vector<EmittedFile> write_glsl(const Plan& plan) {
 
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {
-    ctx.values["material_block"] = material_block(pass, Target::Glsl);
+    ctx.values["material_block"] = material_block(pass, Target::Glsl, plan.baked);
     for (const char* stage : {"vert", "frag"}) {
       EmittedFile f;
       f.language = Target::Glsl;

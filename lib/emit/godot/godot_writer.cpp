@@ -7,7 +7,7 @@ namespace toonc {
 namespace {
 
 std::string render_skeleton(const std::string& name, TemplateContext ctx, const PassPlan& pass) {
-  ctx.values["uniforms"] = godot_uniforms(pass);
+  ctx.values["uniforms"] = godot_uniforms(pass, ctx.flags.count("baked") != 0);
   std::string path = "templates/godot/" + name;
   return render_template(embedded_file(path), ctx, path);
 }
@@ -16,7 +16,8 @@ std::string godot_color(const std::vector<double>& v) {
   return "Color(" + format_float(v[0]) + ", " + format_float(v[1]) + ", " + format_float(v[2]) + ", 1)";
 }
 
-std::string shader_parameters(const PassPlan& pass) {
+std::string shader_parameters(const PassPlan& pass, bool baked) {
+  if (baked) return "";  // the values are constants in the shader
   std::string out;
   for (const auto& u : pass.uniforms) {
     out += "shader_parameter/" + u.name + " = " +
@@ -57,11 +58,11 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
   }
   if (outline) {
     out += "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_outline\"]\nrender_priority = 0\n"
-           "shader = ExtResource(\"2_outline\")\n" + shader_parameters(*outline) + "\n";
+           "shader = ExtResource(\"2_outline\")\n" + shader_parameters(*outline, plan.baked) + "\n";
   }
   out += "[resource]\nrender_priority = 0\n";
   if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
-  out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon);
+  out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon, plan.baked);
   if (curve) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
   return out;
 }

@@ -23,7 +23,7 @@ std::vector<EmittedFile> write_hlsl(const Plan& plan) {
 
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {
-    ctx.values["material_block"] = material_block(pass, Target::Hlsl);
+    ctx.values["material_block"] = material_block(pass, Target::Hlsl, plan.baked);
     std::string name = pass_name(pass.kind);
     EmittedFile f;
     f.language = Target::Hlsl;

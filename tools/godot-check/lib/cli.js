@@ -6,6 +6,7 @@ const path = require('node:path');
 const { GodotChecker } = require('./driver');
 
 const USAGE = `usage: godot-check [options] file1.gdshader [file2.gdshader ...]
+       godot-check [options] --jobs jobs.json
 
 Boots Godot 4.6 once (headless Chromium, compatibility/WebGL2 renderer) and
 compiles each file. Prints "OK file" or "ERROR file: <Godot's messages>".

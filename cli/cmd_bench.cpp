@@ -1,0 +1,92 @@
+// `toonc bench PRESET`: error against run time over tessellation, image size, LUT size and AA
+// (lib/compare/bench.h), printed as a table with the Pareto front marked; --csv, --json and
+// --plot write it out. Progress goes to stderr.
+#include <fstream>
+#include <iostream>
+
+#include "command_registry.h"
+#include "compare/bench.h"
+#include "exit_codes.h"
+#include "image/image.h"
+#include "render_setup.h"
+
+namespace toonc::cli {
+namespace {
+
+struct BenchArgs {
+  std::string preset;
+  std::string target = "glsl";
+  std::string device;
+  int runs = 5;
+  std::string csv, json, plot;
+  bool quick = false;
+};
+
+bool write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) std::cerr << "toonc: error: cannot write " << path << "\n";
+  return bool(out);
+}
+
+int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
+  int code = kOk;
+  BuildResult build;
+  if (!compile_for_render(a.preset, &build, &code)) return code;
+  auto renderer = open_renderer(a.device, &code);
+  if (!renderer) return code;
+  compare::BenchOptions options;
+  options.target = parse_render_target(a.target);
+  options.runs = a.runs;
+  if (a.quick) {  // a smoke-sized sweep for tests and CI
+    options.tess = {16, 64};
+    options.sizes = {64};
+    options.lut_sizes = {16};
+    options.base.size = 64;
+    options.base.tess = 64;
+  }
+  std::vector<compare::BenchRow> rows;
+  std::string error;
+  bool ok = compare::run_bench(
+      *renderer, build, options,
+      [](int i, int n, const std::string& what) { std::cerr << "bench [" << i << "/" << n << "] " << what << "\n"; },
+      &rows, &error);
+  if (!ok) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  std::string json = compare::bench_json(rows, a.preset, renderer->device_name());
+  if (global.json) {
+    std::cout << json << "\n";
+  } else {
+    std::cout << "bench " << a.preset << " (" << a.target << ", " << renderer->device_name() << ", median of "
+              << a.runs << " runs; * = Pareto front of time and mean error)\n"
+              << compare::bench_table(rows);
+  }
+  if (!a.csv.empty() && !write_text(a.csv, compare::bench_csv(rows))) return kInternalError;
+  if (!a.json.empty() && !write_text(a.json, json)) return kInternalError;
+  if (!a.plot.empty() && !write_png(a.plot, compare::bench_plot(rows, 640, 400), &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  return kOk;
+}
+
+CommandRegistrar bench_command(50, [](CLI::App& app, const GlobalOptions& global) -> CommandRun {
+  auto a = std::make_shared<BenchArgs>();
+  auto* cmd = app.add_subcommand("bench", "Error vs render time over tessellation, image size, LUT size and AA");
+  cmd->add_option("preset", a->preset, "Preset file (JSON)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--target", a->target, "Shader language")->check(CLI::IsMember({"glsl", "hlsl"}))->capture_default_str();
+  cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
+  cmd->add_option("--runs", a->runs, "Timed runs per configuration (the median is reported)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  cmd->add_option("--csv", a->csv, "Write the table as CSV");
+  cmd->add_option("--json-out", a->json, "Write the table as JSON");
+  cmd->add_option("--plot", a->plot, "Write an error-vs-time plot (PNG)");
+  cmd->add_flag("--quick", a->quick, "A small sweep (for smoke tests)");
+  return [a, &global] { return run_bench_command(*a, global); };
+});
+
+}  // namespace
+}  // namespace toonc::cli

@@ -1,0 +1,133 @@
+// The render, bench and sheet commands end to end: exit codes, files written, JSON report;
+// and every bundled preset under three lights (two directional, one colored point light) from a
+// scene file against the reference, which exercises both multi-light policies.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "image/image.h"
+#include "render_test_util.h"
+#include "test_support.h"
+
+namespace toonc {
+namespace {
+
+std::string out_path(const std::string& name) { return testing::test_output_dir() + "/" + name; }
+
+TEST(CliRender, WritesAPngAndReportsTheComparisonAsJson) {
+  std::string png = out_path("cli_render.png"), diff = out_path("cli_diff.png"), out, err;
+  std::filesystem::remove(png);
+  int code = test::run_cli("--json render " + test::source_path("style_presets/study.json") + " -o " + png +
+                               " --size 96 --tess 128 --target hlsl --compare --diff " + diff,
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err << out;
+  ImageRGBA8 img;
+  std::string error;
+  ASSERT_TRUE(read_png(png, &img, &error)) << error;
+  EXPECT_EQ(img.width, 96);
+  EXPECT_TRUE(std::filesystem::exists(diff));
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["target"], "hlsl");
+  EXPECT_TRUE(j["compare"]["pass"].get<bool>());
+  EXPECT_GT(j["compare"]["psnr_db"].get<double>(), 30);
+  EXPECT_NE(j["device"].get<std::string>().find("llvmpipe"), std::string::npos);
+}
+
+TEST(CliRender, CoarseSphereFailsTheComparisonWithExitSix) {
+  std::string out, err;
+  int code = test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " +
+                               out_path("cli_coarse.png") + " --size 96 --tess 8 --compare",
+                           &out, &err);
+  EXPECT_EQ(code, 6) << out << err;
+  EXPECT_NE(out.find("does NOT match"), std::string::npos) << out;
+}
+
+TEST(CliRender, UsageErrors) {
+  std::string out, err;
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " +
+                              out_path("x.png") + " --mesh teapot",
+                          &out, &err),
+            2);
+  // The reference renders only the lone sphere.
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " + out_path("x.png") +
+                              " --scene objects --size 32 --compare",
+                          &out, &err),
+            2)
+      << err;
+}
+
+TEST(CliRender, ObjectsSceneAndEveryMeshRender) {
+  for (const char* mesh : {"uvsphere", "icosphere", "torus", "cube", "plane"}) {
+    std::string out, err;
+    EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") + " -o " +
+                                out_path(std::string("mesh_") + mesh + ".png") + " --size 48 --tess 4 --mesh " + mesh +
+                                " --eye 0 2 3",
+                            &out, &err),
+              0)
+        << mesh << ": " << err;
+  }
+  std::string out, err;
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/anime_cel.json") + " -o " +
+                              out_path("objects.png") + " --scene objects --size 64 --aa 4",
+                          &out, &err),
+            0)
+      << err;
+}
+
+class ThreeLights : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ThreeLights, MatchesReference) {
+  std::string out, err;
+  int code = test::run_cli("render " + GetParam() + " -o " + out_path("three_lights.png") + " --scene " +
+                               test::source_path("tests/render/scenes/three_lights.json") + " --compare",
+                           &out, &err);
+  EXPECT_EQ(code, 0) << out << err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, ThreeLights, ::testing::ValuesIn(test::bundled_presets()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return std::filesystem::path(info.param).stem().string();
+                         });
+
+TEST(CliBench, QuickSweepWritesCsvJsonAndPlot) {
+  std::string csv = out_path("bench.csv"), json = out_path("bench.json"), plot = out_path("bench.png"), out, err;
+  int code = test::run_cli("bench " + test::source_path("style_presets/study.json") + " --quick --runs 1 --csv " +
+                               csv + " --json-out " + json + " --plot " + plot,
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err;
+  EXPECT_NE(err.find("bench [1/"), std::string::npos) << "no progress on stderr";
+  auto j = nlohmann::json::parse(test::read_text(json));
+  ASSERT_GE(j["rows"].size(), 4u);
+  int pareto = 0;
+  for (auto& r : j["rows"]) pareto += r["pareto"].get<bool>() ? 1 : 0;
+  EXPECT_GE(pareto, 1);
+  // A coarser sphere is never more accurate than a finer one (error falls with tessellation).
+  double coarse = -1, fine = -1;
+  for (auto& r : j["rows"]) {
+    if (r["tess"] == 16) coarse = r["mean_abs"];
+    if (r["tess"] == 64 && r["axis"] == "base") fine = r["mean_abs"];
+  }
+  EXPECT_GT(coarse, fine);
+  EXPECT_NE(test::read_text(csv).find("axis,tess,size"), std::string::npos);
+  ImageRGBA8 img;
+  std::string error;
+  EXPECT_TRUE(read_png(plot, &img, &error)) << error;
+}
+
+TEST(CliSheet, OneLabelledRowPerPreset) {
+  std::string sheet = out_path("sheet.png"), out, err;
+  int code = test::run_cli("sheet " + test::source_path("style_presets/study.json") + " " +
+                               test::source_path("style_presets/comic_ink.json") + " -o " + sheet + " --size 48 --aa 1",
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err;
+  ImageRGBA8 img;
+  std::string error;
+  ASSERT_TRUE(read_png(sheet, &img, &error)) << error;
+  EXPECT_GT(img.height, 2 * 48);  // two rows
+  EXPECT_GT(img.width, 2 * 48);   // sphere and cube
+}
+
+}  // namespace
+}  // namespace toonc
