@@ -31,6 +31,7 @@ int run_build(const BuildArgs& args, const GlobalOptions& global, bool write) {
   BuildOptions options;
   options.targets = parse_targets(args.targets);
   options.plan.bake = args.bake;
+  options.measure_cost = true;  // the manifest's per-stage `cost`
   if (!args.scene.empty()) {
     Diagnostics scene_diags;
     auto scene = read_scene_file(args.scene, scene_diags);

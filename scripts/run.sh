@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 presets=()
 for p in style_presets/*.json; do
-  [ "$(basename "$p")" = toonc.schema.json ] || presets+=("$p")
+  case "$p" in *.schema.json) ;; *) presets+=("$p") ;; esac
 done
 "${TOONC_BUILD_DIR:-build}/toonc" build "${presets[@]}" -o out "$@"

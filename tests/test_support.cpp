@@ -23,7 +23,8 @@ std::vector<std::string> bundled_presets() {
   std::vector<std::string> out;
   for (const auto& e : std::filesystem::directory_iterator(source_path("style_presets"))) {
     auto name = e.path().filename().string();
-    if (e.path().extension() == ".json" && name != "toonc.schema.json") out.push_back(e.path().string());
+    bool schema = name.size() > 12 && name.compare(name.size() - 12, 12, ".schema.json") == 0;
+    if (e.path().extension() == ".json" && !schema) out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plan/plan.h"
+#include "validate/cost.h"
 #include "validate/reflection.h"
 
 namespace toonc {
@@ -18,6 +19,8 @@ struct StageResult {
   Reflection reflection;
   bool valid = false;                // compiled and passed spirv-val
   std::vector<std::string> messages; // glslang / spirv-val messages, already positioned
+  bool cost_measured = false;        // BuildOptions::measure_cost
+  ShaderCost cost;                   // after spirv-opt -O
 };
 
 struct EmittedFile {

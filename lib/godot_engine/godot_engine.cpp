@@ -201,6 +201,7 @@ FileResult map_file_record(const std::string& record_json, const CheckJob& job, 
   if (rec.contains("screenshot") && rec["screenshot"].is_string()) r.screenshot = rec["screenshot"].get<std::string>();
   if (rec.contains("uniforms") && rec["uniforms"].is_object() && rec["uniforms"].contains("uniforms") &&
       rec["uniforms"]["uniforms"].is_array()) {
+    r.uniforms_reported = true;
     for (const auto& u : rec["uniforms"]["uniforms"]) {
       if (u.is_object()) r.uniforms.push_back({u.value("name", ""), u.value("type", "")});
     }

@@ -55,6 +55,7 @@ struct FileResult {
   bool answered = false;                // the harness reported on this file at all
   std::vector<Diagnostic> diagnostics;  // errors and warnings, positioned in display_path
   std::vector<EngineUniform> uniforms;  // as Godot reported them (empty when not answered)
+  bool uniforms_reported = false;       // Godot sent its uniform list (onShaderLoaded)
   std::string screenshot;               // the PNG written, or empty
   int ms = 0;                           // time the harness spent on this file
 };

@@ -102,7 +102,7 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
 }
 
 void cross_check_uniforms(const FileResult& file, const PassPlan* pass, Diagnostics* diagnostics) {
-  if (!file.answered || !pass) return;
+  if (!file.answered || !file.uniforms_reported || !pass) return;
   std::map<std::string, std::string> seen;
   for (const auto& u : file.uniforms) seen.emplace(u.name, u.type);
   std::set<std::string> planned;

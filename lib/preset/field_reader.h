@@ -76,7 +76,7 @@ class FieldReader {
         size_t dist = field_reader_detail::edit_distance(it.key(), a);
         if (dist < best_distance) best_distance = dist, best = a;
       }
-      std::string where = pointer.empty() ? "the preset" : "`" + pointer.substr(1) + "`";
+      std::string where = pointer.empty() ? root_name_ : "`" + pointer.substr(1) + "`";
       std::string msg = "unknown field `" + it.key() + "` in " + where;
       if (!best.empty()) msg += "; did you mean `" + best + "`?";
       key_error(json_pointer_append(pointer, it.key()), msg);
@@ -208,6 +208,7 @@ class FieldReader {
 
   const JsonDocument& doc_;
   Diagnostics& diags_;
+  std::string root_name_ = "the preset";  // how messages name the top-level object
 };
 
 }  // namespace toonc

@@ -38,6 +38,9 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
   pass->fragment = {fs->spirv, fs->reflection};
   pass->material_block = plan->material_block;
   pass->material = material_values(*plan);
+  pass->plan_known = true;
+  pass->band_curve_texture = plan->band_curve_texture;
+  pass->shadow_map = plan->shadow_map;
   return true;
 }
 

@@ -230,7 +230,9 @@ std::array<float, 16> mat_floats(const Mat4& m) {
   return f;
 }
 
-// The Frame block for one object (docs/shader-interface.md, binding 0).
+// The Frame block for one object (docs/shader-interface.md, binding 0). Every member the
+// shader's block declares is filled by name; a member this renderer does not know is an error
+// (never a silent zero), and one the block lacks is simply not written.
 bool fill_frame(uint8_t* base, const ResourceBinding& block, const Scene& scene, const SceneObject& obj,
                 RenderError* error) {
   Mat4 view = scene.view();
@@ -239,32 +241,48 @@ bool fill_frame(uint8_t* base, const ResourceBinding& block, const Scene& scene,
   normal_matrix.at(0, 3) = normal_matrix.at(1, 3) = normal_matrix.at(2, 3) = 0;
   normal_matrix.at(3, 0) = normal_matrix.at(3, 1) = normal_matrix.at(3, 2) = 0;
   normal_matrix.at(3, 3) = 1;
-  auto mv = mat_floats(model_view), pr = mat_floats(scene.projection()), nm = mat_floats(normal_matrix);
-  float viewport[4] = {float(scene.width), float(scene.height), 1.0f / scene.width, 1.0f / scene.height};
-  uint32_t size = block.size;
-  if (!write_member(base, size, block, "model_view", mv.data(), 64, 0, error) ||
-      !write_member(base, size, block, "projection", pr.data(), 64, 0, error) ||
-      !write_member(base, size, block, "normal_matrix", nm.data(), 64, 0, error) ||
-      !write_member(base, size, block, "viewport", viewport, 16, 0, error))
-    return false;
-  size_t count = std::min<size_t>(scene.lights.size(), 4);
-  for (size_t i = 0; i < count; ++i) {
-    const Light& l = scene.lights[i];
-    float pos[4], col[4];
-    if (l.directional) {
-      Vec3 d = normalize(transform_direction(view, normalize(l.direction)));
-      pos[0] = float(d.x); pos[1] = float(d.y); pos[2] = float(d.z); pos[3] = 0;
+  const size_t count = std::min<size_t>(scene.lights.size(), 4);
+  const uint32_t size = block.size;
+  for (const BlockMember& m : block.members) {
+    const std::string& name = m.name;
+    bool ok = true;
+    if (name == "model_view" || name == "projection" || name == "normal_matrix") {
+      auto f = mat_floats(name == "model_view" ? model_view : name == "projection" ? scene.projection() : normal_matrix);
+      ok = write_member(base, size, block, name, f.data(), 64, 0, error);
+    } else if (name == "viewport") {
+      float viewport[4] = {float(scene.width), float(scene.height), 1.0f / scene.width, 1.0f / scene.height};
+      ok = write_member(base, size, block, name, viewport, 16, 0, error);
+    } else if (name == "light_position" || name == "light_color") {
+      size_t slots = std::max<uint32_t>(m.array_size, 1);
+      if (count > slots) {
+        *error = {RenderErrorKind::BadInput, "the shader's Frame has " + std::to_string(slots) +
+                                                 " light slot(s) but the scene has " + std::to_string(count) + " lights"};
+        return false;
+      }
+      for (size_t i = 0; i < count && ok; ++i) {
+        const Light& l = scene.lights[i];
+        float v[4];
+        if (name == "light_color") {
+          v[0] = float(l.color.x); v[1] = float(l.color.y); v[2] = float(l.color.z); v[3] = float(l.range);
+        } else if (l.directional) {
+          Vec3 d = normalize(transform_direction(view, normalize(l.direction)));
+          v[0] = float(d.x); v[1] = float(d.y); v[2] = float(d.z); v[3] = 0;
+        } else {
+          Vec3 p = transform_point(view, l.position);
+          v[0] = float(p.x); v[1] = float(p.y); v[2] = float(p.z); v[3] = 1;
+        }
+        ok = write_member(base, size, block, name, v, 16, uint32_t(i), error);
+      }
+    } else if (name == "light_count") {
+      int32_t light_count[4] = {int32_t(count), 0, 0, 0};
+      ok = write_member(base, size, block, name, light_count, 16, 0, error);
     } else {
-      Vec3 p = transform_point(view, l.position);
-      pos[0] = float(p.x); pos[1] = float(p.y); pos[2] = float(p.z); pos[3] = 1;
-    }
-    col[0] = float(l.color.x); col[1] = float(l.color.y); col[2] = float(l.color.z); col[3] = float(l.range);
-    if (!write_member(base, size, block, "light_position", pos, 16, uint32_t(i), error) ||
-        !write_member(base, size, block, "light_color", col, 16, uint32_t(i), error))
+      *error = {RenderErrorKind::BadInput, "the Frame block member `" + name + "` is not in docs/shader-interface.md"};
       return false;
+    }
+    if (!ok) return false;
   }
-  int32_t light_count[4] = {int32_t(count), 0, 0, 0};
-  return write_member(base, size, block, "light_count", light_count, 16, 0, error);
+  return true;
 }
 
 bool fill_material(uint8_t* base, const ResourceBinding& block, const PassInput& pass, RenderError* error) {
@@ -694,13 +712,28 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   uint32_t frame_size = 0, shadow_block_size = 0;
   for (PassObjects& p : passes) {
     if (!collect_bindings(*p.input, &p.bindings, error)) return false;
+    bool pass_lut = false, pass_shadow = false;
     for (auto& [b, use] : p.bindings) {
       const std::string& n = use.resource.name;
-      if (n == "band_curve" || n == "band_curve_sampler") need_lut = true;
-      if (n == "shadow_map" || n == "shadow_sampler") need_shadow = true;
+      if (n == "band_curve" || n == "band_curve_sampler") pass_lut = true;
+      if (n == "shadow_map" || n == "shadow_sampler" || n == "Shadow") pass_shadow = true;
       if (n == "Frame") frame_size = std::max(frame_size, use.resource.size);
       if (n == "Shadow") shadow_block_size = std::max(shadow_block_size, use.resource.size);
     }
+    // The plan and the emitted shader must agree on the optional resources.
+    const PassInput& in = *p.input;
+    if (in.plan_known && (in.band_curve_texture != pass_lut || in.shadow_map != pass_shadow)) {
+      *error = {RenderErrorKind::BadInput,
+                "the " + in.material_block + " pass plan says band_curve_texture=" +
+                    (in.band_curve_texture ? "true" : "false") + ", shadow_map=" + (in.shadow_map ? "true" : "false") +
+                    " but its shaders declare " + (pass_lut ? "" : "no ") + "band curve and " +
+                    (pass_shadow ? "" : "no ") + "shadow resources"};
+      return false;
+    }
+    need_lut = need_lut || pass_lut;
+    need_shadow = need_shadow || (pass_shadow && p.bindings.end() != std::find_if(p.bindings.begin(), p.bindings.end(), [](auto& kv) {
+                                     return kv.second.resource.name == "shadow_map" || kv.second.resource.name == "shadow_sampler";
+                                   }));
   }
   if (need_lut && input.band_lut.size() < 2) {
     *error = {RenderErrorKind::BadInput, "the shader samples `band_curve` but no band LUT was given"};

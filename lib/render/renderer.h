@@ -51,6 +51,11 @@ struct PassInput {
   ShaderModuleInput fragment;
   std::string material_block;          // "ToonMaterial" / "OutlineMaterial"
   std::vector<BlockValue> material;
+  // What the pass plan promises; checked against the reflection (a mismatch is an error).
+  // Hand-written test shaders leave `plan_known` false and are bound by reflection alone.
+  bool plan_known = false;
+  bool band_curve_texture = false;
+  bool shadow_map = false;
 };
 
 struct RenderInput {

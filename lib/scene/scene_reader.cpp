@@ -9,7 +9,7 @@ namespace {
 
 class SceneReader : FieldReader {
  public:
-  using FieldReader::FieldReader;
+  SceneReader(const JsonDocument& doc, Diagnostics& diags) : FieldReader(doc, diags) { root_name_ = "the scene"; }
 
   std::optional<SceneModel> read() {
     const json& root = doc_.root();

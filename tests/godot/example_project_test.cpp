@@ -18,6 +18,14 @@ namespace {
 namespace fs = std::filesystem;
 namespace ge = toonc::godot_engine;
 
+// The bundled presets: style_presets/*.json except the JSON Schemas that sit beside them.
+std::vector<std::string> presets() {
+  std::vector<std::string> out;
+  for (const auto& p : test::bundled_presets())
+    if (!p.ends_with(".schema.json")) out.push_back(p);
+  return out;
+}
+
 ge::TextResource parse_ok(const std::string& text, const std::string& path) {
   ge::TextResource res;
   Diagnostics d;
@@ -157,7 +165,7 @@ TEST_F(ExampleProject, EveryBuiltMaterialOfEveryPresetIsWellFormed) {
   // The .tres toonc writes for each bundled preset, not only the one the scene uses.
   BuildOptions o;
   o.targets = {Target::Godot};
-  for (const auto& p : test::bundled_presets()) {
+  for (const auto& p : presets()) {
     BuildResult r = compile_preset_file(p, o);
     ASSERT_TRUE(r.preset_ok) << r.diagnostics.format();
     for (const auto& f : r.files) {

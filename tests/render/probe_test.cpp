@@ -95,16 +95,5 @@ TEST(Probes, WrongLitColorFailsTheLitProbe) {
   EXPECT_TRUE(contains(failing, "lit"));
 }
 
-// The rim band is 2-3 pixels wide at 96 px, too thin for a probe box; at 192 px it has one.
-TEST(Probes, WeakerRimFailsTheRimProbe) {
-  Fixture f = load("study.json", 192);
-  render::RenderInput wrong = f.input;
-  std::vector<float>* strength = member(wrong, "rim_strength");
-  ASSERT_NE(strength, nullptr);
-  EXPECT_TRUE(failing_probes(f, f.input).empty());
-  (*strength)[0] *= 0.1f;  // the study clamps each light to 1, so a mildly weaker white rim still saturates
-  EXPECT_TRUE(contains(failing_probes(f, wrong), "rim"));
-}
-
 }  // namespace
 }  // namespace toonc

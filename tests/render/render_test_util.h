@@ -76,7 +76,11 @@ inline StyleModel make_mini_style() {
 
 // A RenderInput from those test shaders (not the emitted ones).
 inline render::RenderInput mini_shader_input(const StyleModel& s) {
+#ifdef TOONC_SOURCE_DIR
+  const std::string dir = std::string(TOONC_SOURCE_DIR) + "/tests/render/shaders/";
+#else
   const std::string dir = "tests/render/shaders/";
+#endif
   render::RenderInput in;
   in.toon.enabled = true;
   in.toon.vertex = detail::compile(dir + "mini_toon.vert", ShaderStage::Vertex);

@@ -48,6 +48,23 @@ std::vector<std::pair<int, int>> speckles(const ImageRGBA8& img) {
   return out;
 }
 
+// The speckle detector itself: it finds a lone odd pixel and ignores edges and thin lines.
+TEST(Speckles, FindsALonePixelButNotEdges) {
+  ImageRGBA8 img(16, 16);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      uint8_t v = x < 8 ? 40 : 200;  // a hard vertical edge
+      uint8_t* p = img.at(x, y);
+      p[0] = p[1] = p[2] = v;
+      p[3] = 255;
+    }
+  EXPECT_TRUE(speckles(img).empty());
+  img.at(3, 5)[0] = img.at(3, 5)[1] = img.at(3, 5)[2] = 255;
+  auto found = speckles(img);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0], std::make_pair(3, 5));
+}
+
 // gtest prints the case by name instead of dumping its bytes.
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
