@@ -1,4 +1,5 @@
-// `toonc schema`: prints the preset JSON Schema (the same file as style_presets/toonc.schema.json).
+// `toonc schema [--scene]`: prints the preset (or scene) JSON Schema, the same bytes as the file in
+// style_presets/.
 #include <iostream>
 
 #include "command_registry.h"
@@ -9,9 +10,11 @@ namespace toonc::cli {
 namespace {
 
 CommandRegistrar schema_command(30, [](CLI::App& app, const GlobalOptions&) -> CommandRun {
-  app.add_subcommand("schema", "Print the preset JSON Schema");
-  return [] {
-    std::cout << embedded_file("style_presets/toonc.schema.json");
+  auto scene = std::make_shared<bool>(false);
+  auto* cmd = app.add_subcommand("schema", "Print the preset JSON Schema (or, with --scene, the scene schema)");
+  cmd->add_flag("--scene", *scene, "Print the scene description schema instead");
+  return [scene] {
+    std::cout << embedded_file(*scene ? "style_presets/toonc.scene.schema.json" : "style_presets/toonc.schema.json");
     return static_cast<int>(kOk);
   };
 });

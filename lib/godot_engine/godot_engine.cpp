@@ -163,8 +163,11 @@ bool locate_engine(const std::vector<std::string>& harness_dirs, EngineLocation*
   std::string chromium = env("GODOT_CHECK_CHROMIUM");
   if (chromium.empty()) chromium = is_executable("/usr/bin/chromium") ? "/usr/bin/chromium" : find_on_path({"chromium", "chromium-browser"});
   if (!is_executable(chromium)) {
-    *missing = "the Godot check needs Chromium (no /usr/bin/chromium, none on PATH, GODOT_CHECK_CHROMIUM unset); " +
-               std::string(kInstallHint) + " (it runs apt-get install chromium)";
+    std::string set = env("GODOT_CHECK_CHROMIUM");
+    *missing = "the Godot check needs Chromium (" +
+               (set.empty() ? std::string("no /usr/bin/chromium, none on PATH")
+                            : "GODOT_CHECK_CHROMIUM=" + set + " is not an executable") +
+               "); " + std::string(kInstallHint) + " (it runs apt-get install chromium)";
     return false;
   }
   out->node = node;

@@ -109,6 +109,27 @@ TEST_P(PresetRender, Msaa4MatchesReference) {
   EXPECT_GT(compare::compare_images(check.gpu.image, aliased.gpu.image, {}).max_abs, 8);
 }
 
+// The renderer holds the emitted shaders to the plan: a plan that promised no band LUT for a
+// shader that samples one (or the other way round) is refused, not rendered with a zero texture.
+TEST(PlanAgreement, MismatchIsRefused) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  BuildOptions options;
+  options.targets = {Target::Glsl};
+  BuildResult build = compile_preset_file(test::source_path("style_presets/study.json"), options);
+  render::RenderInput input;
+  std::string error;
+  ASSERT_TRUE(render::make_render_input(build, Target::Glsl, &input, &error)) << error;
+  ASSERT_TRUE(input.toon.band_curve_texture);
+  input.toon.band_curve_texture = false;
+  render::RenderOutput out;
+  render::RenderError rerr;
+  EXPECT_FALSE(renderer->render(test_scene(), input, {}, &out, &rerr));
+  EXPECT_EQ(rerr.kind, render::RenderErrorKind::BadInput);
+  EXPECT_NE(rerr.message.find("band_curve_texture=false"), std::string::npos) << rerr.message;
+}
+
 INSTANTIATE_TEST_SUITE_P(Bundled, PresetRender, ::testing::ValuesIn(test::bundled_presets()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return preset_name(info.param); });
 
