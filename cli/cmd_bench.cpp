@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command_registry.h"
+#include "scene/scene_model.h"
 #include "compare/bench.h"
 #include "exit_codes.h"
 #include "image/image.h"
@@ -35,7 +36,17 @@ int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   if (!compile_for_render(a.preset, &build, &code)) return code;
   auto renderer = open_renderer(a.device, &code);
   if (!renderer) return code;
+  // The bench's sphere scene has one directional light: the shader stripped for that scene and the
+  // baked one must match the uniform one's error at less cost (docs/scene.md).
+  SceneModel one_sun = default_scene();
+  one_sun.directional_lights = 1;
+  one_sun.point_lights = 0;
+  BuildResult baked, stripped;
+  if (!compile_for_render(a.preset, &baked, &code, PlanOptions{default_scene(), true}) ||
+      !compile_for_render(a.preset, &stripped, &code, PlanOptions{one_sun, false}))
+    return code;
   compare::BenchOptions options;
+  options.shader_variants = {{"baked", &baked}, {"stripped", &stripped}};
   options.target = parse_render_target(a.target);
   options.runs = a.runs;
   if (a.quick) {  // a smoke-sized sweep for tests and CI

@@ -87,9 +87,10 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
   return renderer;
 }
 
-bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code) {
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan) {
   BuildOptions options;
   options.targets = {Target::Glsl, Target::Hlsl};
+  options.plan = plan;
   *result = compile_preset_file(preset, options);
   if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
   if (!result->preset_ok) {

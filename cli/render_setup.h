@@ -36,7 +36,8 @@ bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error)
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
 
 // Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
-bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code);
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
+                        const PlanOptions& plan = {});
 
 // kEnvironmentMissing (no device), kUsageError (the device cannot do what was asked),
 // kValidationFailed (shaders do not match the interface), kInternalError (Vulkan failed).

@@ -38,12 +38,19 @@ std::vector<BenchConfig> configurations(const BenchOptions& o, bool has_curve) {
   sweep("size", o.sizes, &BenchConfig::size);
   if (has_curve) sweep("lut", o.lut_sizes, &BenchConfig::lut_size);
   sweep("aa", o.samples, &BenchConfig::samples);
+  for (const auto& [name, variant] : o.shader_variants) {
+    BenchConfig c = base;
+    c.axis = "shader";
+    c.shader = name;
+    out.push_back(c);
+  }
   return out;
 }
 
 std::string describe(const BenchConfig& c) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "tess=%d size=%d lut=%d aa=%d", c.tess, c.size, c.lut_size, c.samples);
+  std::snprintf(buf, sizeof buf, "tess=%d size=%d lut=%d aa=%d shader=%s", c.tess, c.size, c.lut_size, c.samples,
+                c.shader.c_str());
   return buf;
 }
 
@@ -81,6 +88,8 @@ bool run_bench(render::Renderer& renderer, const BuildResult& build, const Bench
     render::Scene scene = render::make_sphere_scene(c.size);
     scene.objects[0].tess = c.tess;
     render::RenderInput in = input;
+    for (const auto& [name, variant] : o.shader_variants)
+      if (name == c.shader && !render::make_render_input(*variant, o.target, &in, error)) return false;
     if (has_curve) in.band_lut = bake_band_curve(build.style.diffuse.curve, c.lut_size);
     render::RenderOptions ro;
     ro.samples = c.samples;
@@ -146,14 +155,14 @@ void mark_pareto(std::vector<BenchRow>* rows) {
 std::string bench_table(const std::vector<BenchRow>& rows) {
   std::ostringstream s;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-5s %5s %5s %5s %3s | %9s %9s %9s %7s | %8s %4s %7s %8s %6s | %-4s %s\n", "axis",
+  std::snprintf(buf, sizeof buf, "%-6s %-8s %5s %5s %5s %3s | %9s %9s %9s %7s | %8s %4s %7s %8s %6s | %-4s %s\n", "axis", "shader",
                 "tess", "size", "lut", "aa", "gpu ms", "total ms", "ref ms", "gpu/ref", "mean err", "max", "PSNR",
                 "over %", "edge", "ok", "pareto");
   s << buf;
   for (const auto& r : rows) {
     std::snprintf(buf, sizeof buf,
-                  "%-5s %5d %5d %5d %3d | %9.2f %9.2f %9.2f %7.2f | %8.3f %4d %7.1f %8.3f %6.2f | %-4s %s\n",
-                  r.config.axis.c_str(), r.config.tess, r.config.size, r.config.lut_size, r.config.samples, r.gpu_ms,
+                  "%-6s %-8s %5d %5d %5d %3d | %9.2f %9.2f %9.2f %7.2f | %8.3f %4d %7.1f %8.3f %6.2f | %-4s %s\n",
+                  r.config.axis.c_str(), r.config.shader.c_str(), r.config.tess, r.config.size, r.config.lut_size, r.config.samples, r.gpu_ms,
                   r.total_ms, r.reference_ms, r.ratio, r.mean_abs, r.max_abs, std::isinf(r.psnr) ? 99.0 : r.psnr,
                   r.fraction_over * 100, r.edge_mean_px, r.pass ? "yes" : "NO", r.pareto ? "*" : "");
     s << buf;
@@ -163,10 +172,10 @@ std::string bench_table(const std::vector<BenchRow>& rows) {
 
 std::string bench_csv(const std::vector<BenchRow>& rows) {
   std::ostringstream s;
-  s << "axis,tess,size,lut_size,samples,gpu_ms,total_ms,reference_ms,gpu_over_reference,mean_abs,max_abs,psnr_db,"
+  s << "axis,shader,tess,size,lut_size,samples,gpu_ms,total_ms,reference_ms,gpu_over_reference,mean_abs,max_abs,psnr_db,"
        "fraction_over,edge_mean_px,pass,pareto\n";
   for (const auto& r : rows)
-    s << r.config.axis << "," << r.config.tess << "," << r.config.size << "," << r.config.lut_size << ","
+    s << r.config.axis << "," << r.config.shader << "," << r.config.tess << "," << r.config.size << "," << r.config.lut_size << ","
       << r.config.samples << "," << r.gpu_ms << "," << r.total_ms << "," << r.reference_ms << "," << r.ratio << ","
       << r.mean_abs << "," << r.max_abs << "," << (std::isinf(r.psnr) ? std::string("inf") : std::to_string(r.psnr))
       << "," << r.fraction_over << "," << r.edge_mean_px << "," << (r.pass ? 1 : 0) << "," << (r.pareto ? 1 : 0)
@@ -178,6 +187,7 @@ std::string bench_json(const std::vector<BenchRow>& rows, const std::string& pre
   nlohmann::json j = {{"preset", preset}, {"device", device}, {"rows", nlohmann::json::array()}};
   for (const auto& r : rows)
     j["rows"].push_back({{"axis", r.config.axis},
+                         {"shader", r.config.shader},
                          {"tess", r.config.tess},
                          {"size", r.config.size},
                          {"lut_size", r.config.lut_size},

@@ -16,7 +16,8 @@
 namespace toonc::compare {
 
 struct BenchConfig {
-  std::string axis;  // "base", "tess", "size", "lut", "aa"
+  std::string axis;  // "base", "tess", "size", "lut", "aa", "shader"
+  std::string shader = "uniform";  // which build: "uniform" (the default), or a shader variant's name
   int tess = 128;
   int size = 128;
   int lut_size = 256;  // 0 when the preset has no curve
@@ -44,6 +45,9 @@ struct BenchOptions {
   std::vector<int> samples{1, 4};
   BenchConfig base;
   int reference_lut_size = 4096;  // the reference's curve, near the continuous one
+  // Other builds of the same preset (e.g. "baked", "stripped" for the one-sun sphere scene),
+  // each rendered at the base configuration as an axis "shader" row.
+  std::vector<std::pair<std::string, const BuildResult*>> shader_variants;
 };
 
 // Runs the sweep; `progress` is called before each configuration with (index, count, text).

@@ -37,7 +37,8 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
   pass->vertex = {vs->spirv, vs->reflection};
   pass->fragment = {fs->spirv, fs->reflection};
   pass->material_block = plan->material_block;
-  pass->material = material_values(*plan);
+  // Baked shaders hold the values as constants: there is no material block to fill.
+  if (!build.plan.baked) pass->material = material_values(*plan);
   pass->plan_known = true;
   pass->band_curve_texture = plan->band_curve_texture;
   pass->shadow_map = plan->shadow_map;
