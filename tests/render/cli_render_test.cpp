@@ -110,7 +110,18 @@ TEST(CliBench, QuickSweepWritesCsvJsonAndPlot) {
     if (r["tess"] == 64 && r["axis"] == "base") fine = r["mean_abs"];
   }
   EXPECT_GT(coarse, fine);
-  EXPECT_NE(test::read_text(csv).find("axis,tess,size"), std::string::npos);
+  EXPECT_NE(test::read_text(csv).find("axis,shader,tess,size"), std::string::npos);
+  // The baked and stripped shaders draw the uniform one's picture: the same error.
+  double base_err = -1;
+  int variants = 0;
+  for (auto& r : j["rows"])
+    if (r["axis"] == "base") base_err = r["mean_abs"];
+  for (auto& r : j["rows"]) {
+    if (r["axis"] != "shader") continue;
+    ++variants;
+    EXPECT_NEAR(r["mean_abs"].get<double>(), base_err, 0.01) << r["shader"];
+  }
+  EXPECT_EQ(variants, 2);
   ImageRGBA8 img;
   std::string error;
   EXPECT_TRUE(read_png(plot, &img, &error)) << error;
