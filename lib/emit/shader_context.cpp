@@ -1,5 +1,8 @@
 #include "emit/shader_context.h"
 
+#include "emit/hlsl/subset_to_hlsl.h"
+#include "emit/uniform_blocks.h"
+
 #include <charconv>
 #include <cmath>
 
@@ -78,6 +81,18 @@ std::string render_common(const std::string& file, const TemplateContext& ctx) {
   std::string text = render_template(embedded_file(path), ctx, path);
   while (!text.empty() && text.back() == '\n') text.pop_back();  // the skeleton places the spacing
   return text;
+}
+
+void add_shading_library(TemplateContext& ctx, Target target) {
+  auto piece = [&](const std::string& file) {
+    std::string glsl = render_common(file, ctx);
+    return target == Target::Hlsl ? subset_to_hlsl(glsl, "templates/common/" + file) : glsl;
+  };
+  ctx.values["helpers"] = piece("toon_helpers.glsl");
+  ctx.values["lighting"] = piece("toon_lighting.glsl");
+  ctx.values["host"] = target == Target::Godot ? "" : piece("toon_host.glsl");  // Godot's engine runs the lights
+  ctx.values["outline_math"] = piece("outline_math.glsl");
+  ctx.values["frame_block"] = target == Target::Godot ? "" : frame_block(target);
 }
 
 }  // namespace toonc

@@ -18,6 +18,10 @@ TemplateContext make_shader_context(const Plan& plan, Target target);
 // The common library pieces, rendered for `ctx`, in the GLSL subset (HLSL translates them).
 std::string render_common(const std::string& file, const TemplateContext& ctx);
 
+// Sets ctx's `helpers`, `lighting`, `host`, `outline_math` (the shading library, translated to
+// HLSL for that target) and `frame_block`, the values every skeleton may use.
+void add_shading_library(TemplateContext& ctx, Target target);
+
 // A float as shader source: shortest round-trip, fixed notation, always with a '.'.
 std::string format_float(double v);
 // Three floats as "vec3(r, g, b)" (GLSL/Godot spelling).

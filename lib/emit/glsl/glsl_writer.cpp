@@ -7,11 +7,7 @@ namespace toonc {
 
 std::vector<EmittedFile> write_glsl(const Plan& plan) {
   TemplateContext ctx = make_shader_context(plan, Target::Glsl);
-  ctx.values["helpers"] = render_common("toon_helpers.glsl", ctx);
-  ctx.values["lighting"] = render_common("toon_lighting.glsl", ctx);
-  ctx.values["host"] = render_common("toon_host.glsl", ctx);
-  ctx.values["outline_math"] = render_common("outline_math.glsl", ctx);
-  ctx.values["frame_block"] = frame_block(Target::Glsl);
+  add_shading_library(ctx, Target::Glsl);
 
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {

@@ -71,9 +71,7 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
 
 std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) {
   TemplateContext ctx = make_shader_context(plan, Target::Godot);
-  ctx.values["helpers"] = render_common("toon_helpers.glsl", ctx);
-  ctx.values["lighting"] = render_common("toon_lighting.glsl", ctx);
-  ctx.values["outline_math"] = render_common("outline_math.glsl", ctx);
+  add_shading_library(ctx, Target::Godot);
 
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {

@@ -1,25 +1,12 @@
 #include "emit/hlsl/hlsl_writer.h"
 
-#include "emit/hlsl/subset_to_hlsl.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 
 namespace toonc {
-namespace {
-
-std::string translated(const std::string& file, const TemplateContext& ctx) {
-  return subset_to_hlsl(render_common(file, ctx), "templates/common/" + file);
-}
-
-}  // namespace
-
 std::vector<EmittedFile> write_hlsl(const Plan& plan) {
   TemplateContext ctx = make_shader_context(plan, Target::Hlsl);
-  ctx.values["helpers"] = translated("toon_helpers.glsl", ctx);
-  ctx.values["lighting"] = translated("toon_lighting.glsl", ctx);
-  ctx.values["host"] = translated("toon_host.glsl", ctx);
-  ctx.values["outline_math"] = translated("outline_math.glsl", ctx);
-  ctx.values["frame_block"] = frame_block(Target::Hlsl);
+  add_shading_library(ctx, Target::Hlsl);
 
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {

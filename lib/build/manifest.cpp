@@ -1,0 +1,163 @@
+#include "build/manifest.h"
+
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <tuple>
+
+#include "build/pipeline.h"
+
+namespace toonc {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json reflection_json(const Reflection& r) {
+  ordered_json resources = ordered_json::array();
+  for (const auto& b : r.resources) {
+    ordered_json j = {{"name", b.name}, {"kind", b.kind}, {"set", b.set}, {"binding", b.binding}};
+    if (b.kind == "uniform_buffer") {
+      j["size"] = b.size;
+      ordered_json members = ordered_json::array();
+      for (const auto& m : b.members) {
+        ordered_json mj = {{"name", m.name}, {"type", m.type}, {"offset", m.offset}};
+        if (m.array_size) mj["array_size"] = m.array_size;
+        members.push_back(mj);
+      }
+      j["members"] = members;
+    }
+    resources.push_back(j);
+  }
+  auto io = [](const std::vector<InterfaceVariable>& v) {
+    ordered_json a = ordered_json::array();
+    for (const auto& x : v) a.push_back({{"location", x.location}, {"type", x.type}});
+    return a;
+  };
+  return {{"resources", resources}, {"inputs", io(r.inputs)}, {"outputs", io(r.outputs)}};
+}
+
+ordered_json file_entries(const BuildResult& result) {
+  ordered_json files = ordered_json::array();
+  for (const auto& f : result.files) {
+    auto base = [&](const std::string& stage) {
+      ordered_json j = {{"path", f.path}, {"language", target_name(f.language)}, {"pass", pass_name(f.pass)},
+                        {"stage", stage}};
+      return j;
+    };
+    if (f.stages.empty()) {
+      ordered_json j = base(f.kind == "material" ? "material" : f.godot_shader_type);
+      if (f.kind == "material") j["kind"] = "material";
+      j["validation"] = {{"ok", f.valid}, {"checks", f.kind == "material" ? "resource structure" :
+                                                        "built-in placement, render modes, library via glslang"}};
+      files.push_back(j);
+      continue;
+    }
+    for (const auto& s : f.stages) {
+      ordered_json j = base(s.stage);
+      if (f.language == Target::Hlsl) j["entry"] = s.entry;
+      j["validation"] = {{"ok", s.valid}, {"checks", "glslang, spirv-val, reflection vs the other language"},
+                         {"messages", s.messages}};
+      j["reflection"] = reflection_json(s.reflection);
+      if (s.cost_measured) {
+        j["cost"] = {{"optimizer", "spirv-opt -O"}, {"module_instructions", s.cost.module_instructions},
+                     {"code_instructions", s.cost.code_instructions}, {"arithmetic", s.cost.arithmetic},
+                     {"texture_samples", s.cost.texture_samples}, {"branches", s.cost.branches}};
+      }
+      files.push_back(j);
+    }
+  }
+  return files;
+}
+
+ordered_json uniform_entries(const Plan& plan) {
+  ordered_json out = ordered_json::array();
+  for (const auto& pass : plan.passes) {
+    for (const auto& u : pass.uniforms) {
+      ordered_json j = {{"pass", pass_name(pass.kind)}, {"block", pass.material_block}, {"name", u.name},
+                        {"type", u.type == UniformType::Color ? "color" : "float"}};
+      if (u.type == UniformType::Color) {
+        j["default"] = u.value;
+        j["default_linear"] = u.shader_value();
+        j["encoding"] = "srgb";
+      } else {
+        j["default"] = u.value[0];
+        j["range"] = {u.min, u.max};
+      }
+      j["comment"] = u.comment;
+      j["feature"] = u.feature;
+      j["preset_field"] = u.preset_field;
+      out.push_back(j);
+    }
+  }
+  return out;
+}
+
+ordered_json texture_entries(const BuildResult& result) {
+  ordered_json out = ordered_json::array();
+  const PassPlan* toon = result.plan.pass(PassKind::Toon);
+  if (toon && toon->band_curve_texture) {
+    ordered_json t = {{"name", "band_curve"}, {"pass", "toon"}, {"binding", 2}, {"sampler_binding", 3},
+                      {"width", result.plan.band_lut.size()}, {"height", 1}, {"channel", "r"},
+                      {"filter", "linear"}, {"address", "clamp_to_edge"}};
+    for (const auto& b : result.binaries)
+      if (b.path == "textures/band_curve.png") t["file"] = b.path, t["png_format"] = "16-bit gray";
+    if (result.find_file(Target::Godot, PassKind::Toon)) t["godot"] = "CurveTexture inside godot/toon_material.tres";
+    out.push_back(t);
+  }
+  if (toon && toon->shadow_map) {
+    out.push_back({{"name", "shadow_map"}, {"pass", "toon"}, {"binding", 4}, {"sampler_binding", 5},
+                   {"block_binding", 6}, {"supplied_by", "host"},
+                   {"godot", "engine shadows through ATTENUATION"}});
+  }
+  return out;
+}
+
+// The union of every stage's resources, one row per (set, binding, kind, name): the toon and
+// outline passes both use binding 1, each for its own material block.
+ordered_json binding_entries(const BuildResult& result) {
+  std::map<std::tuple<uint32_t, uint32_t, std::string, std::string>, const ResourceBinding*> all;
+  for (const auto& f : result.files)
+    for (const auto& s : f.stages)
+      for (const auto& r : s.reflection.resources)
+        all.emplace(std::make_tuple(r.set, r.binding, r.kind, r.name), &r);
+  ordered_json out = ordered_json::array();
+  for (const auto& [key, r] : all) {
+    ordered_json j = {{"set", r->set}, {"binding", r->binding}, {"name", r->name}, {"kind", r->kind}};
+    if (r->kind == "uniform_buffer") j["size"] = r->size;
+    out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string make_manifest(const BuildResult& result, const std::string& preset_source_name) {
+  ordered_json m;
+  m["toonc_version"] = TOONC_VERSION;
+  m["manifest_version"] = 1;
+  m["preset"] = {{"name", result.style.name}, {"source", preset_source_name}};
+  const SceneModel& scene = result.plan.scene;
+  m["scene"] = {{"source", scene.source_file.empty() ? "default" : std::filesystem::path(scene.source_file).filename().string()},
+                {"lights", {{"directional", scene.directional_lights}, {"point", scene.point_lights}, {"spot", scene.spot_lights}}},
+                {"receives_shadows", scene.receives_shadows},
+                {"buffers", {{"depth", scene.depth_buffer}, {"normal", scene.normal_buffer}}},
+                {"godot_renderer", godot_renderer_name(scene.godot_renderer)},
+                {"platform", scene.platform == Platform::Mobile ? "mobile" : "desktop"}};
+  m["baked"] = result.plan.baked;
+  m["features"] = result.plan.features;  // std::set: sorted, deterministic
+  ordered_json notes = ordered_json::array();
+  for (const auto& n : result.plan.notes) {
+    // A note that starts with a target's name is about that target only.
+    bool about_godot = n.rfind("godot:", 0) == 0;
+    if (!about_godot || result.find_file(Target::Godot, PassKind::Toon)) notes.push_back(n);
+  }
+  m["notes"] = notes;
+  m["valid"] = result.shaders_ok;
+  m["files"] = file_entries(result);
+  m["uniforms"] = uniform_entries(result.plan);
+  m["textures"] = texture_entries(result);
+  m["bindings"] = binding_entries(result);
+  return m.dump(2) + "\n";
+}
+
+}  // namespace toonc

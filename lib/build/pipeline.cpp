@@ -1,0 +1,209 @@
+#include "build/pipeline.h"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "build/lut_texture.h"
+#include "build/manifest.h"
+#include "emit/glsl/glsl_writer.h"
+#include "emit/godot/godot_writer.h"
+#include "emit/hlsl/hlsl_writer.h"
+#include "preset/preset_reader.h"
+#include "validate/glslang_compiler.h"
+#include "validate/godot_lint.h"
+#include "validate/spirv_validator.h"
+
+namespace toonc {
+namespace {
+
+// Turns a positioned message ("path:line:col: error: text") back into a diagnostic.
+void add_message(Diagnostics& diags, const std::string& message) {
+  static const std::regex re(R"(^(.*?):(\d+):(\d+): (error|warning|note): (.*)$)");
+  static const std::regex file_only(R"(^(.*?): (error|warning|note): (.*)$)");
+  std::smatch m;
+  auto severity = [&](const std::string& s) {
+    return s == "error" ? Severity::Error : s == "warning" ? Severity::Warning : Severity::Note;
+  };
+  Diagnostic d;
+  if (std::regex_match(message, m, re)) {
+    d = {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5]};
+  } else if (std::regex_match(message, m, file_only)) {
+    d = {severity(m[2]), m[1], {}, m[3]};
+  } else {
+    d = {Severity::Error, "", {}, message};
+  }
+  if (d.severity == Severity::Error) diags.error(d.file, d.pos, d.message);
+  else if (d.severity == Severity::Warning) diags.warning(d.file, d.pos, d.message);
+  else diags.note(d.file, d.pos, d.message);
+}
+
+void validate_stage(const EmittedFile& f, StageResult& s, const std::string& display) {
+  SourceLanguage lang = f.language == Target::Hlsl ? SourceLanguage::Hlsl : SourceLanguage::Glsl;
+  CompileOutput out = compile_to_spirv(f.text, lang, stage_from_name(s.stage), s.entry, display);
+  s.messages = out.messages;
+  if (!out.ok) return;
+  s.spirv = std::move(out.spirv);
+  auto val = validate_spirv(s.spirv, display + " (" + s.entry + ")");
+  s.messages.insert(s.messages.end(), val.begin(), val.end());
+  if (!val.empty()) return;
+  s.reflection = reflect_spirv(s.spirv);
+  s.valid = true;
+}
+
+// The material block each stage sees must hold exactly the plan's uniforms, in order.
+void check_block_against_plan(const Plan& plan, const EmittedFile& f, StageResult& s, const std::string& display) {
+  const PassPlan* pass = plan.pass(f.pass);
+  const ResourceBinding* block = s.reflection.find(pass->material_block);
+  if (!block) return;  // a stage that does not use the material (e.g. a pixel stage of flat color) may omit it
+  bool same = block->members.size() == pass->uniforms.size();
+  for (size_t i = 0; same && i < block->members.size(); ++i) same = block->members[i].name == pass->uniforms[i].name;
+  if (!same) {
+    s.valid = false;
+    s.messages.push_back(display + ": error: block `" + pass->material_block +
+                         "` does not hold the plan's uniforms in plan order");
+  }
+}
+
+// A .tres is plain text: check its section headers and that every ext_resource it names is
+// emitted beside it.
+std::vector<std::string> check_tres(const EmittedFile& tres, const std::vector<EmittedFile>& files,
+                                    const std::string& display) {
+  std::vector<std::string> out;
+  static const std::regex header(R"(^\[(gd_resource|ext_resource|sub_resource|resource)( [^\]]*)?\]$)");
+  static const std::regex ext_path(R"re(path="([^"]+)")re");
+  std::istringstream in(tres.text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty() || line[0] != '[') continue;
+    if (!std::regex_match(line, header)) {
+      out.push_back(display + ":" + std::to_string(n) + ":1: error: malformed resource header");
+      continue;
+    }
+    std::smatch m;
+    if (line.rfind("[ext_resource", 0) == 0 && std::regex_search(line, m, ext_path)) {
+      std::string target = "godot/" + m[1].str();
+      bool found = false;
+      for (const auto& f : files) found = found || f.path == target;
+      if (!found) out.push_back(display + ":" + std::to_string(n) + ":1: error: ext_resource `" + m[1].str() + "` is not emitted");
+    }
+  }
+  return out;
+}
+
+void validate_files(BuildResult& r, const std::string& display_root, bool measure) {
+  for (auto& f : r.files) {
+    std::string display = display_root + f.path;
+    if (f.language == Target::Godot) {
+      auto msgs = f.kind == "material" ? check_tres(f, r.files, display) : lint_godot_shader(f.text, display);
+      for (const auto& m : msgs) add_message(r.diagnostics, m);
+      f.valid = msgs.empty();
+      continue;
+    }
+    f.valid = true;
+    for (auto& s : f.stages) {
+      validate_stage(f, s, display);
+      if (s.valid) check_block_against_plan(r.plan, f, s, display);
+      if (s.valid && measure) {
+        s.cost = measure_cost(s.spirv);
+        s.cost_measured = true;
+      }
+      for (const auto& m : s.messages) add_message(r.diagnostics, m);
+      f.valid = f.valid && s.valid;
+    }
+  }
+}
+
+// The GLSL and HLSL versions of each stage must declare the same interface.
+void cross_check_reflection(BuildResult& r, const std::string& display_root) {
+  for (const auto& pass : r.plan.passes) {
+    for (auto [glsl_stage, hlsl_stage] : {std::pair{"vertex", "vertex"}, std::pair{"fragment", "pixel"}}) {
+      const StageResult* g = r.find_stage(Target::Glsl, pass.kind, glsl_stage);
+      const StageResult* h = r.find_stage(Target::Hlsl, pass.kind, hlsl_stage);
+      if (!g || !h || !g->valid || !h->valid) continue;
+      auto diffs = compare_reflections(g->reflection, "glsl", h->reflection, "hlsl");
+      const EmittedFile* hf = r.find_file(Target::Hlsl, pass.kind);
+      for (const auto& d : diffs) {
+        r.diagnostics.error(display_root + hf->path, {}, std::string(pass_name(pass.kind)) + " " + glsl_stage +
+                                                             ": reflection mismatch: " + d);
+        for (auto& f : r.files)
+          if (&f == hf) f.valid = false;
+      }
+    }
+  }
+}
+
+std::vector<EmittedFile> emit_all(const StyleModel& style, const Plan& plan, const std::set<Target>& targets) {
+  std::vector<EmittedFile> files;
+  auto append = [&](std::vector<EmittedFile> more) {
+    for (auto& f : more) files.push_back(std::move(f));
+  };
+  if (targets.count(Target::Godot)) append(write_godot(style, plan));
+  if (targets.count(Target::Glsl)) append(write_glsl(plan));
+  if (targets.count(Target::Hlsl)) append(write_hlsl(plan));
+  return files;
+}
+
+}  // namespace
+
+const EmittedFile* BuildResult::find_file(Target language, PassKind pass) const {
+  for (const auto& f : files)
+    if (f.language == language && f.pass == pass && f.kind == "shader") return &f;
+  return nullptr;
+}
+
+const StageResult* BuildResult::find_stage(Target language, PassKind pass, const std::string& stage) const {
+  for (const auto& f : files)
+    if (f.language == language && f.pass == pass)
+      for (const auto& s : f.stages)
+        if (s.stage == stage) return &s;
+  return nullptr;
+}
+
+BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
+                                const BuildOptions& options) {
+  Diagnostics diags;
+  auto style = read_preset_text(json_text, display_path, diags);
+  if (!style) {
+    BuildResult r;
+    r.diagnostics = diags;
+    return r;
+  }
+  return compile_style(*style, display_path, options);
+}
+
+BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
+  BuildResult r;
+  r.preset_ok = true;
+  r.style = style;
+  r.plan = make_plan(r.style, options.plan);
+  r.files = emit_all(r.style, r.plan, options.targets);
+  bool gpu_targets = options.targets.count(Target::Glsl) || options.targets.count(Target::Hlsl);
+  if (gpu_targets && !r.plan.band_lut.empty())
+    r.binaries.push_back({"textures/band_curve.png", encode_lut_png16(r.plan.band_lut)});
+  std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";
+  if (options.validate) {
+    validate_files(r, display_root, options.measure_cost);
+    cross_check_reflection(r, display_root);
+  }
+  r.shaders_ok = !r.diagnostics.has_errors();
+  r.manifest_json = make_manifest(r, std::filesystem::path(display_path).filename().string());
+  return r;
+}
+
+BuildResult compile_preset_file(const std::string& path, const BuildOptions& options) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    BuildResult r;
+    r.diagnostics.error(path, {}, "cannot open the preset file");
+    return r;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return compile_preset_text(text.str(), path, options);
+}
+
+}  // namespace toonc
