@@ -1,6 +1,7 @@
 // `toonc sheet PRESET... -o sheet.png`: a contact sheet, one labelled row per preset with its
 // look on the sphere and on the cube (the cube shows the hard-edge outline gaps), so a person
-// can compare every look at once. Nothing generated is committed; docs/rendering.md shows how
+// can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
+// Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). Nothing generated is committed; docs/rendering.md shows how
 // to make one.
 #include <filesystem>
 #include <iostream>
@@ -22,6 +23,7 @@ struct SheetArgs {
   std::string device;
   int size = 160;
   int aa = 4;
+  std::string godot_shots;  // `toonc godot-check --screenshot-dir` output: <dir>/<preset name>.png
 };
 
 std::vector<render::Scene> sheet_scenes(int size) {
@@ -51,17 +53,40 @@ int run_sheet(const SheetArgs& a) {
       return kValidationFailed;
     }
     std::vector<ImageRGBA8> cells;
-    for (const render::Scene& scene : sheet_scenes(a.size)) {
+    auto draw = [&](const render::Scene& scene, const render::RenderInput& in) {
       render::RenderOptions options;
       options.samples = a.aa;
       render::RenderOutput out;
       render::RenderError rerr;
-      if (!renderer->render(scene, input, options, &out, &rerr)) {
+      if (!renderer->render(scene, in, options, &out, &rerr)) {
         std::cerr << "toonc: error: " << preset << ": " << rerr.message << "\n";
-        return render_error_exit_code(rerr);
+        code = render_error_exit_code(rerr);
+        return false;
       }
       cells.push_back(out.image);
+      return true;
+    };
+    auto scenes = sheet_scenes(a.size);
+    if (!draw(scenes[0], input)) return code;
+    if (!a.godot_shots.empty()) {
+      // Beside the GLSL sphere: the HLSL one, then Godot's own render of the .gdshader.
+      Target other = parse_render_target(a.target) == Target::Glsl ? Target::Hlsl : Target::Glsl;
+      render::RenderInput other_input;
+      if (!render::make_render_input(build, other, &other_input, &error)) {
+        std::cerr << "toonc: error: " << error << "\n";
+        return kValidationFailed;
+      }
+      if (!draw(scenes[0], other_input)) return code;
+      ImageRGBA8 shot;
+      std::string shot_path = (std::filesystem::path(a.godot_shots) / (build.style.name + ".png")).string();
+      if (!read_png(shot_path, &shot, &error)) {
+        std::cerr << "toonc: error: no Godot screenshot for " << build.style.name << " (" << error
+                  << "); make them with `toonc godot-check --screenshot-dir " << a.godot_shots << "`\n";
+        return kUsageError;
+      }
+      cells.push_back(resize_box(shot, a.size, a.size));
     }
+    if (!draw(scenes[1], input)) return code;
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};
     ImageRGBA8 row = tile_images(cells, int(cells.size()), 1, 2, bg);
     ImageRGBA8 labelled(row.width, row.height + label_h);
@@ -91,6 +116,9 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_option("--size", a->size, "Cell size in pixels")->check(CLI::Range(16, 1024))->capture_default_str();
   cmd->add_option("--aa", a->aa, "MSAA samples")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+  cmd->add_option("--godot-shots", a->godot_shots,
+                  "Also show the other shader language and Godot's own render (from godot-check --screenshot-dir)")
+      ->check(CLI::ExistingDirectory);
   return [a] { return run_sheet(*a); };
 });
 

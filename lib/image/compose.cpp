@@ -85,4 +85,22 @@ void draw_text(ImageRGBA8* image, int x, int y, const std::string& text, const u
   }
 }
 
+ImageRGBA8 resize_box(const ImageRGBA8& image, int width, int height) {
+  ImageRGBA8 out(width, height);
+  if (image.empty()) return out;
+  for (int y = 0; y < height; ++y) {
+    int y0 = y * image.height / height, y1 = std::max(y0 + 1, (y + 1) * image.height / height);
+    for (int x = 0; x < width; ++x) {
+      int x0 = x * image.width / width, x1 = std::max(x0 + 1, (x + 1) * image.width / width);
+      unsigned sum[4] = {0, 0, 0, 0};
+      for (int sy = y0; sy < y1; ++sy)
+        for (int sx = x0; sx < x1; ++sx)
+          for (int c = 0; c < 4; ++c) sum[c] += image.at(sx, sy)[c];
+      unsigned n = unsigned((y1 - y0) * (x1 - x0));
+      for (int c = 0; c < 4; ++c) out.at(x, y)[c] = uint8_t((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
+}
+
 }  // namespace toonc

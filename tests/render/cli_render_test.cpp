@@ -142,3 +142,38 @@ TEST(CliSheet, OneLabelledRowPerPreset) {
 
 }  // namespace
 }  // namespace toonc
+
+namespace toonc {
+namespace {
+
+TEST(CliSheet, GodotShotsAddTheOtherLanguageAndGodotsRender) {
+  // A stand-in for `godot-check --screenshot-dir`: one 64 px red image named after the preset.
+  std::filesystem::path shots = std::filesystem::path(testing::test_output_dir()) / "godot_shots";
+  std::filesystem::create_directories(shots);
+  ImageRGBA8 red(64, 64);
+  for (size_t i = 0; i < red.pixels.size(); i += 4) red.pixels[i] = 255, red.pixels[i + 3] = 255;
+  std::string error;
+  ASSERT_TRUE(write_png((shots / "study.png").string(), red, &error)) << error;
+  std::string preset = test::source_path("style_presets/study.json");
+  std::string plain = testing::test_output_dir() + "/sheet_plain.png", with = testing::test_output_dir() + "/sheet_godot.png";
+  std::string err;
+  ASSERT_EQ(test::run_cli("sheet " + preset + " -o " + plain + " --size 32 --aa 1", nullptr, &err), 0) << err;
+  ASSERT_EQ(test::run_cli("sheet " + preset + " -o " + with + " --size 32 --aa 1 --godot-shots " + shots.string(),
+                          nullptr, &err), 0)
+      << err;
+  ImageRGBA8 a, b;
+  ASSERT_TRUE(read_png(plain, &a, &error) && read_png(with, &b, &error)) << error;
+  EXPECT_EQ(a.height, b.height);
+  EXPECT_GT(b.width, a.width + 2 * 32);  // two more cells: HLSL and Godot
+  // The Godot cell (third) shows the screenshot's red.
+  const uint8_t* p = b.at(2 * (32 + 2) + 16, b.height - 16);
+  EXPECT_GT(p[0], 200);
+  EXPECT_LT(p[1], 40);
+  // A missing screenshot is a usage error that says how to make one.
+  std::filesystem::remove(shots / "study.png");
+  EXPECT_EQ(test::run_cli("sheet " + preset + " -o " + with + " --godot-shots " + shots.string(), nullptr, &err), 2);
+  EXPECT_NE(err.find("godot-check --screenshot-dir"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace toonc
