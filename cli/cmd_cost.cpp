@@ -50,9 +50,7 @@ int run_cost(const CostArgs& args, const GlobalOptions& global) {
   // The comparison: every feature on, the default scene, uniforms kept.
   BuildOptions full_options = options;
   full_options.plan = PlanOptions{};
-  StyleModel full_style = everything_on(mine.style);
-  full_style.name = mine.style.name;
-  BuildResult full = compile_style(full_style, args.preset, full_options);
+  BuildResult full = compile_style(everything_on(mine.style), args.preset, full_options);
   StageCostRow study = handwritten_study_cost();
   auto mine_rows = stage_costs(mine), full_rows = stage_costs(full);
   if (global.json) {

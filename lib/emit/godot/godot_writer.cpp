@@ -6,8 +6,8 @@
 namespace toonc {
 namespace {
 
-std::string render_skeleton(const std::string& name, TemplateContext ctx, const PassPlan& pass) {
-  ctx.values["uniforms"] = godot_uniforms(pass, ctx.flags.count("baked") != 0);
+std::string render_skeleton(const std::string& name, TemplateContext ctx, const PassPlan& pass, bool baked) {
+  ctx.values["uniforms"] = godot_uniforms(pass, baked);
   std::string path = "templates/godot/" + name;
   return render_template(embedded_file(path), ctx, path);
 }
@@ -79,7 +79,7 @@ std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) 
     f.language = Target::Godot;
     f.pass = pass.kind;
     f.path = std::string("godot/") + pass_name(pass.kind) + ".gdshader";
-    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass);
+    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass, plan.baked);
     f.godot_shader_type = "spatial";
     files.push_back(std::move(f));
   }
