@@ -27,11 +27,21 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# playwright-core 1.60 is the newest release that still runs on Debian 12's Node.js 18
+# (1.62 and later need 20); it drives Debian's Chromium 156 fine.
 node_major="$(node -p 'process.versions.node.split(".")[0]')"
-if [ "$node_major" -lt 20 ]; then
-  echo "install-godot-check: warning: Node.js $(node --version) found; playwright-core 1.66 declares node >= 20" \
-       "(Debian 12 ships 18). If the check fails to start, install Node.js 20 or newer." >&2
+if [ "$node_major" -lt 18 ]; then
+  echo "install-godot-check: error: Node.js $(node --version) is too old; the Godot check needs 18 or newer" >&2
+  exit 1
 fi
+
+# Never clear the sources themselves (TOONC_GODOT_CHECK_DIR pointing at tools/godot-check).
+src_real="$(realpath "$src")"
+dest_real="$(realpath -m "$dest")"
+case "$src_real/" in "$dest_real"/*)
+  echo "install-godot-check: error: $dest holds the sources ($src); choose another TOONC_GODOT_CHECK_DIR" >&2
+  exit 1 ;;
+esac
 
 # The harness itself: replace everything but node_modules, so removed files do not linger.
 mkdir -p "$dest"

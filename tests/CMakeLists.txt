@@ -20,3 +20,11 @@ add_test(NAME schema.bundled_presets_validate
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_presets.py
                  ${CMAKE_SOURCE_DIR}/style_presets
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# The Godot harness's own unit tests (no browser), in the copy scripts/install-godot-check.sh
+# installs; the engine itself is exercised by tests/godot/godot_engine_test.cpp.
+# node is looked up when the test runs: on a fresh machine it arrives with that script, after
+# CMake has configured.
+add_test(NAME godot_check.harness_unit_tests
+         COMMAND sh -c "exec node --test test/unit.test.js"
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/godot-check)

@@ -55,7 +55,8 @@ struct Context {
   int width = 0, height = 0;
   double tan_half = 0, aspect = 1;
   Vec3 center;
-  double radius = 1;
+  double radius = 1;             // the object's scale: the sphere is the unit sphere scaled
+  bool outline = true;           // the scene draws this object's outline pass
   std::vector<LightView> lights;
   std::vector<double> lut;
   Vec3 base, shade, ambient, spec_color, rim_color, outline_color, background;
@@ -264,8 +265,11 @@ void build_silhouette(Context& c) {
 // "Outline (inverted hull)": whether the point (px, py) off the sphere is covered by the hull.
 bool in_outline(const Context& c, double px, double py) {
   const OutlineStyle& o = c.style->outline;
-  if (!o.enabled) return false;
-  if (o.unit == OutlineUnit::Model) return intersect(ray_direction(c, px, py), c.center, c.radius + o.width).has_value();
+  if (!o.enabled || !c.outline) return false;
+  // The hull moves object-space vertices by `width` along the normal, then the object is
+  // scaled: a sphere of radius scale * (1 + width).
+  if (o.unit == OutlineUnit::Model)
+    return intersect(ray_direction(c, px, py), c.center, c.radius * (1 + o.width)).has_value();
   double best = 1e30, best_width = o.width;
   bool inside = false;
   const auto& s = c.silhouette;
@@ -372,6 +376,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   render::Mat4 view = scene.view();
   c.center = transform_point(view, scene.objects[0].translate);
   c.radius = scene.objects[0].scale;
+  c.outline = scene.objects[0].outline;
   if (length(c.center) <= c.radius * 1.0001) {
     *error = "the camera is inside the sphere";
     return false;

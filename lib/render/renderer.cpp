@@ -946,11 +946,13 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   cai.commandPool = cmd_pool;
   cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   cai.commandBufferCount = 1;
-  VkCommandBuffer cmd;
-  vkAllocateCommandBuffers(dev, &cai, &cmd);
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
   VkCommandBufferBeginInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   cbi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  vkBeginCommandBuffer(cmd, &cbi);
+  if (vkAllocateCommandBuffers(dev, &cai, &cmd) != VK_SUCCESS || vkBeginCommandBuffer(cmd, &cbi) != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, "cannot record a command buffer"};
+    return false;
+  }
 
   if (need_lut) {
     image_barrier(cmd, lut.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -1014,11 +1016,12 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   host_barrier.size = VK_WHOLE_SIZE;
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1,
                        &host_barrier, 0, nullptr);
-  vkEndCommandBuffer(cmd);
-
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence;
-  vkCreateFence(dev, &fci, nullptr, &fence);
+  VkFence fence = VK_NULL_HANDLE;
+  if (vkEndCommandBuffer(cmd) != VK_SUCCESS || vkCreateFence(dev, &fci, nullptr, &fence) != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, "cannot finish the command buffer or create a fence"};
+    return false;
+  }
   cleanup.add([dev, fence] { vkDestroyFence(dev, fence, nullptr); });
   VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   submit.commandBufferCount = 1;
@@ -1060,7 +1063,7 @@ std::string spirv_entry_point(const std::vector<uint32_t>& spirv) {
   size_t i = 5;
   while (i < spirv.size()) {
     uint32_t words = spirv[i] >> 16, opcode = spirv[i] & 0xffff;
-    if (words == 0) break;
+    if (words == 0 || i + words > spirv.size()) break;  // truncated: no entry point to read
     if (opcode == 15 && words > 3) {  // OpEntryPoint: model, id, name (literal string), interface...
       const char* s = reinterpret_cast<const char*>(&spirv[i + 3]);
       size_t max_len = (words - 3) * 4;

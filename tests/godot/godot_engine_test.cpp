@@ -337,7 +337,8 @@ TEST_F(GodotCheckCli, AnEngineThatCannotStartOrIsNotInstalledExitsFive) {
 TEST(GodotEngine, EveryBundledPresetCompilesInGodot) {
   fs::path shots = fs::temp_directory_path() / ("toonc_godot_shots_" + std::to_string(::getpid()));
   fs::remove_all(shots);
-  std::string args = "godot-check --json --screenshot-dir " + shots.string();
+  // Under CTest's 300 s limit, so a hang shows toonc's own timeout message, not a kill.
+  std::string args = "godot-check --json --timeout 240 --screenshot-dir " + shots.string();
   size_t expected_files = 0;
   BuildOptions o;
   o.targets = {Target::Godot};

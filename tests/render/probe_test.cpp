@@ -47,6 +47,9 @@ std::vector<std::string> failing_probes(const Fixture& f, const render::RenderIn
                                                      compare::kProbeTolerance, &check, &error))
       << error.message;
   if (report) *report = check.report;
+  // lit, shade, the two terminator sides, rim or specular, background: a check with fewer
+  // probes would pass without looking.
+  EXPECT_GE(check.probes.size(), 4u) << "too few probes were placed";
   std::vector<std::string> failing;
   for (auto& p : check.probes)
     if (!p.pass) failing.push_back(p.probe.name);
