@@ -9,12 +9,15 @@ namespace toonc::cli {
 
 void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--scene", a.scene, "Scene: sphere, objects, or a scene JSON file")->capture_default_str();
+  auto given = [&a](const auto&) { a.mesh_or_tess_given = true; };
   cmd->add_option("--mesh", a.mesh, "Mesh of the lone-sphere scene's object")
       ->check(CLI::IsMember({"uvsphere", "icosphere", "torus", "cube", "plane"}))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each(given);
   cmd->add_option("--tess", a.tess, "Tessellation (uvsphere/torus: segments; icosphere: subdivisions)")
       ->check(CLI::Range(1, 4096))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each(given);
   cmd->add_option("--size", a.size, "Image width and height in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
   cmd->add_option("--eye", a.eye, "Camera position x y z (looks at the scene's target)")->expected(3);
   cmd->add_option("--fov", a.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0, 170.0));
@@ -24,6 +27,10 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
 }
 
 bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
+  if (a.mesh_or_tess_given && a.scene != "sphere") {
+    *error = "--mesh and --tess shape the built-in sphere scene; set `mesh` and `tess` per object in a scene file";
+    return false;
+  }
   render::Scene s;
   bool from_file = false;
   if (a.scene == "sphere") {

@@ -18,6 +18,7 @@ struct SceneArgs {
   std::string scene = "sphere";     // "sphere", "objects" or a scene JSON file
   std::string mesh = "uvsphere";
   int tess = 128;
+  bool mesh_or_tess_given = false;  // --mesh/--tess shape the built-in sphere scene only
   int size = 128;
   std::vector<double> eye;          // x y z
   double fov = 0;                   // 0: the scene's

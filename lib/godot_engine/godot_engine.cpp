@@ -1,3 +1,4 @@
+#include <cstdio>
 #include "godot_engine/godot_engine.h"
 
 #include <fcntl.h>
@@ -122,6 +123,18 @@ std::vector<std::string> harness_search_dirs(const std::string& explicit_dir) {
   return dirs;
 }
 
+// The major version `node --version` prints ("v18.20.4" -> 18), or 0 when it cannot be read.
+int node_major_version(const std::string& node) {
+  std::string cmd = "'" + node + "' --version 2>/dev/null";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (!pipe) return 0;
+  char buf[64] = {0};
+  size_t n = std::fread(buf, 1, sizeof buf - 1, pipe);
+  ::pclose(pipe);
+  std::string v(buf, n);
+  return v.size() > 1 && v[0] == 'v' ? std::atoi(v.c_str() + 1) : 0;
+}
+
 bool locate_engine(const std::vector<std::string>& harness_dirs, EngineLocation* out, std::string* missing) {
   std::vector<std::string> problems;
   // node
@@ -130,6 +143,12 @@ bool locate_engine(const std::vector<std::string>& harness_dirs, EngineLocation*
   if (!is_executable(node)) {
     *missing = "the Godot check needs Node.js (`node` is not on PATH); " + std::string(kInstallHint) +
                " (apt-get install nodejs npm chromium, then npm ci in the harness folder)";
+    return false;
+  }
+  // playwright-core 1.60 runs on Node.js 18 or newer (tools/godot-check/package.json)
+  if (int major = node_major_version(node); major > 0 && major < 18) {
+    *missing = "the Godot check needs Node.js 18 or newer, found " + std::to_string(major) + " at " + node + "; " +
+               std::string(kInstallHint);
     return false;
   }
   // the installed harness

@@ -177,3 +177,18 @@ TEST(CliSheet, GodotShotsAddTheOtherLanguageAndGodotsRender) {
 
 }  // namespace
 }  // namespace toonc
+
+namespace toonc {
+namespace {
+
+TEST(CliRender, MeshAndTessflagsOnlyShapeTheBuiltInSphere) {
+  std::string err;
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " +
+                              testing::test_output_dir() + "/ignored.png --scene objects --tess 4",
+                          nullptr, &err),
+            2);
+  EXPECT_NE(err.find("--mesh and --tess shape the built-in sphere scene"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace toonc
