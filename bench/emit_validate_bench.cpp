@@ -33,7 +33,7 @@
 #include <thread>
 #include <vector>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
 #include "validate/reflection.h"

@@ -1,7 +1,7 @@
 // `toonc build PRESET... -o DIR` and `toonc check PRESET...`.
 #include <iostream>
 
-#include "build/output_writer.h"
+#include "pipeline/output_writer.h"
 #include "command_registry.h"
 #include "exit_codes.h"
 #include "preset_runs.h"

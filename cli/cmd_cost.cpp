@@ -3,7 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "build/cost_report.h"
+#include "pipeline/cost_report.h"
 #include "command_registry.h"
 #include "exit_codes.h"
 #include "preset/preset_reader.h"

@@ -1,11 +1,11 @@
 // What `build` and `check` share: compile each preset, print diagnostics (or a JSON report),
-// and choose the exit code. Printing lives here; all compiling is in lib/build/pipeline.h.
+// and choose the exit code. Printing lives here; all compiling is in lib/pipeline/pipeline.h.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 
 namespace toonc::cli {
 

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "render/renderer.h"
 #include "render/scene.h"
 

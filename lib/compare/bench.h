@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "image/image.h"
 #include "render/renderer.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "compare/compare.h"
 #include "compare/probes.h"
 #include "reference/reference.h"

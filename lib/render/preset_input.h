@@ -1,10 +1,10 @@
-// Glue between a compiled preset (lib/build) and the renderer: picks the toon and outline
+// Glue between a compiled preset (lib/pipeline) and the renderer: picks the toon and outline
 // stages of one target out of a BuildResult and turns the plan's uniforms into block values.
 #pragma once
 
 #include <string>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "render/renderer.h"
 
 namespace toonc::render {

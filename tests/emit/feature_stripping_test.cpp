@@ -8,7 +8,7 @@
 #include <regex>
 #include <set>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 
 namespace toonc {
 namespace {

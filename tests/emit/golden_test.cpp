@@ -9,7 +9,7 @@
 #include <fstream>
 #include <set>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "test_support.h"
 
 namespace toonc {

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <set>
 
-#include "build/output_writer.h"
-#include "build/pipeline.h"
+#include "pipeline/output_writer.h"
+#include "pipeline/pipeline.h"
 #include "godot_engine/godot_text_resource.h"
 #include "test_support.h"
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "godot_engine/godot_engine.h"
 #include "godot_engine/godot_preset_check.h"
 #include "image/image.h"

@@ -6,8 +6,8 @@
 #include <regex>
 #include <set>
 
-#include "build/cost_report.h"
-#include "build/pipeline.h"
+#include "pipeline/cost_report.h"
+#include "pipeline/pipeline.h"
 #include "scene/scene_model.h"
 
 namespace toonc {

@@ -2,7 +2,7 @@
 // (the model-unit hull scales with it) and an object whose outline pass is switched off.
 #include <gtest/gtest.h>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "compare/render_check.h"
 #include "render/scene.h"
 #include "render_test_util.h"

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "compare/compare.h"
 #include "render/preset_input.h"
 #include "render/scene.h"

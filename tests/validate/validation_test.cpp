@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 #include "test_support.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 
 namespace toonc {
 

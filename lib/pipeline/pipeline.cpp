@@ -1,12 +1,12 @@
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
-#include "build/lut_texture.h"
-#include "build/manifest.h"
+#include "pipeline/lut_texture.h"
+#include "pipeline/manifest.h"
 #include "emit/glsl/glsl_writer.h"
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"

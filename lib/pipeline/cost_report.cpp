@@ -1,4 +1,4 @@
-#include "build/cost_report.h"
+#include "pipeline/cost_report.h"
 
 #include <cstdio>
 

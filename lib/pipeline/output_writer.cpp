@@ -1,4 +1,4 @@
-#include "build/output_writer.h"
+#include "pipeline/output_writer.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "build/lut_texture.h"
+#include "pipeline/lut_texture.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "build/manifest.h"
+#include "pipeline/manifest.h"
 
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <tuple>
 
-#include "build/pipeline.h"
+#include "pipeline/pipeline.h"
 
 namespace toonc {
 namespace {

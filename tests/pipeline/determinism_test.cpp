@@ -3,8 +3,8 @@
 
 #include <filesystem>
 
-#include "build/output_writer.h"
-#include "build/pipeline.h"
+#include "pipeline/output_writer.h"
+#include "pipeline/pipeline.h"
 #include "test_support.h"
 
 namespace toonc {
