@@ -296,6 +296,15 @@ bool fill_material(uint8_t* base, const ResourceBinding& block, const PassInput&
                       uint32_t(v.values.size() * sizeof(float)), 0, error))
       return false;
   }
+  // Every member the shaders read must have been given a value: none is left a silent zero.
+  for (const BlockMember& m : block.members) {
+    bool given = std::any_of(pass.material.begin(), pass.material.end(),
+                             [&](const BlockValue& v) { return v.member == m.name; });
+    if (!given) {
+      *error = {RenderErrorKind::BadInput, "material block `" + block.name + "` member `" + m.name + "` has no value"};
+      return false;
+    }
+  }
   return true;
 }
 

@@ -84,3 +84,25 @@ INSTANTIATE_TEST_SUITE_P(Bundled, SpecializedRender, ::testing::ValuesIn(test::b
 
 }  // namespace
 }  // namespace toonc
+
+namespace toonc {
+namespace {
+
+TEST(RenderInputCheck, AMaterialMemberWithoutAValueIsRefused) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  BuildResult b = build(test::source_path("style_presets/anime_cel.json"), PlanOptions{});
+  render::RenderInput input;
+  std::string error;
+  ASSERT_TRUE(make_render_input(b, Target::Glsl, &input, &error)) << error;
+  ASSERT_FALSE(input.toon.material.empty());
+  input.toon.material.pop_back();  // the shaders still read that member
+  render::RenderOutput out;
+  render::RenderError render_error;
+  EXPECT_FALSE(renderer->render(render::make_sphere_scene(16), input, {}, &out, &render_error));
+  EXPECT_NE(render_error.message.find("has no value"), std::string::npos) << render_error.message;
+}
+
+}  // namespace
+}  // namespace toonc
