@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command_registry.h"
+#include "io/file_io.h"
 #include "scene/scene_model.h"
 #include "compare/bench.h"
 #include "exit_codes.h"
@@ -24,10 +25,9 @@ struct BenchArgs {
 };
 
 bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) std::cerr << "toonc: error: cannot write " << path << "\n";
-  return bool(out);
+  if (write_file_text(path, text)) return true;
+  std::cerr << "toonc: error: cannot write " << path << "\n";
+  return false;
 }
 
 int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {

@@ -34,15 +34,6 @@ std::string seconds(int ms) {
   return s.str();
 }
 
-nlohmann::ordered_json diagnostics_json(const Diagnostics& diags) {
-  auto out = nlohmann::ordered_json::array();
-  for (const auto& d : diags.all()) {
-    out.push_back({{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
-                   {"severity", severity_name(d.severity)}, {"message", d.message}});
-  }
-  return out;
-}
-
 void print_json(const std::vector<PresetRun>& runs, const ge::GodotCheckReport* report, int code,
                 const std::string& error, const Diagnostics& toonc_diags) {
   nlohmann::ordered_json j;
@@ -70,12 +61,8 @@ void print_json(const std::vector<PresetRun>& runs, const ge::GodotCheckReport* 
         if (report->planned.job_result[i] != &r.result) continue;
         const auto& f = report->run.files[i];
         Diagnostics mine;
-        for (const auto& d : report->diagnostics.all()) {
-          if (d.file != f.display_path) continue;
-          if (d.severity == Severity::Error) mine.error(d.file, d.pos, d.message);
-          else if (d.severity == Severity::Warning) mine.warning(d.file, d.pos, d.message);
-          else mine.note(d.file, d.pos, d.message);
-        }
+        for (const auto& d : report->diagnostics.all())
+          if (d.file == f.display_path) mine.add(d);
         nlohmann::ordered_json fj;
         fj["path"] = f.display_path;
         fj["pass"] = pass_name(report->planned.job_file[i]->pass);

@@ -42,6 +42,15 @@ void print_diagnostics(const std::vector<PresetRun>& runs) {
   for (const auto& r : runs) std::cerr << r.result.diagnostics.format();
 }
 
+nlohmann::ordered_json diagnostics_json(const Diagnostics& diags) {
+  auto out = nlohmann::ordered_json::array();
+  for (const auto& d : diags.all()) {
+    out.push_back({{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
+                   {"severity", severity_name(d.severity)}, {"message", d.message}});
+  }
+  return out;
+}
+
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
                         const std::string& extra_error) {
   nlohmann::ordered_json report;
@@ -59,12 +68,7 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});
     p["files"] = files;
-    nlohmann::ordered_json diags = nlohmann::ordered_json::array();
-    for (const auto& d : r.result.diagnostics.all()) {
-      diags.push_back({{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
-                       {"severity", severity_name(d.severity)}, {"message", d.message}});
-    }
-    p["diagnostics"] = diags;
+    p["diagnostics"] = diagnostics_json(r.result.diagnostics);
     presets.push_back(p);
   }
   report["presets"] = presets;

@@ -2,6 +2,7 @@
 // and choose the exit code. Printing lives here; all compiling is in lib/pipeline/pipeline.h.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ int exit_code_for(const std::vector<PresetRun>& runs);
 void print_diagnostics(const std::vector<PresetRun>& runs);
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
                         const std::string& extra_error);
+
+// Diagnostics as a JSON array of {file, line, col, severity, message}, for --json reports.
+nlohmann::ordered_json diagnostics_json(const Diagnostics& diags);
 
 std::set<Target> parse_targets(const std::vector<std::string>& names);
 

@@ -34,6 +34,7 @@ void Diagnostics::warning(std::string file, SourcePos pos, std::string message) 
 void Diagnostics::note(std::string file, SourcePos pos, std::string message) {
   items_.push_back({Severity::Note, std::move(file), pos, std::move(message)});
 }
+void Diagnostics::add(Diagnostic d) { items_.push_back(std::move(d)); }
 void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }

@@ -27,6 +27,7 @@ class Diagnostics {
   void error(std::string file, SourcePos pos, std::string message);
   void warning(std::string file, SourcePos pos, std::string message);
   void note(std::string file, SourcePos pos, std::string message);
+  void add(Diagnostic d);  // keeps its severity
   void append(const Diagnostics& other);
 
   bool has_errors() const;

@@ -8,6 +8,7 @@
 
 #include "emit/shader_context.h"
 #include "image/image.h"
+#include "io/file_io.h"
 
 namespace toonc::godot_engine {
 namespace fs = std::filesystem;
@@ -19,13 +20,7 @@ std::string absolute(const std::string& p) {
   return fs::absolute(p, ec).lexically_normal().string();
 }
 
-bool write_text(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  fs::create_directories(path.parent_path(), ec);
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out);
-}
+bool write_text(const fs::path& path, const std::string& text) { return write_file_text(path.string(), text); }
 
 // The band curve as Godot's CurveTexture holds it: texel i = curve(i / width) (not
 // i / (width - 1), which is plan.band_lut's layout), gray in RGBA8.
@@ -148,11 +143,7 @@ GodotCheckReport check_godot_shaders(const std::vector<const BuildResult*>& resu
   report.run = run_engine(engine, jobs, report.planned.sources, absolute(options.work_dir), timeout);
   for (size_t i = 0; i < report.run.files.size() && i < jobs.size(); ++i) {
     const FileResult& f = report.run.files[i];
-    for (const auto& d : f.diagnostics) {
-      if (d.severity == Severity::Error) report.diagnostics.error(d.file, d.pos, d.message);
-      else if (d.severity == Severity::Warning) report.diagnostics.warning(d.file, d.pos, d.message);
-      else report.diagnostics.note(d.file, d.pos, d.message);
-    }
+    for (const auto& d : f.diagnostics) report.diagnostics.add(d);
     if (f.ok) cross_check_uniforms(f, report.planned.job_result[i]->plan.pass(report.planned.job_file[i]->pass),
                                    &report.diagnostics);
   }

@@ -1,5 +1,7 @@
 #include "pipeline/output_writer.h"
 
+#include "io/file_io.h"
+
 #include <unistd.h>
 
 #include <filesystem>
@@ -12,11 +14,8 @@ namespace fs = std::filesystem;
 namespace {
 
 void write_file(const fs::path& path, const void* data, size_t size) {
-  fs::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-  out.close();
-  if (!out) throw fs::filesystem_error("cannot write", path, std::make_error_code(std::errc::io_error));
+  if (!write_file_text(path.string(), std::string(static_cast<const char*>(data), size)))
+    throw fs::filesystem_error("cannot write", path, std::make_error_code(std::errc::io_error));
 }
 
 void write_preset(const BuildResult& r, const fs::path& dir) {

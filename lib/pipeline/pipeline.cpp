@@ -10,6 +10,7 @@
 #include "emit/glsl/glsl_writer.h"
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"
+#include "io/file_io.h"
 #include "preset/preset_reader.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
@@ -34,9 +35,7 @@ void add_message(Diagnostics& diags, const std::string& message) {
   } else {
     d = {Severity::Error, "", {}, message};
   }
-  if (d.severity == Severity::Error) diags.error(d.file, d.pos, d.message);
-  else if (d.severity == Severity::Warning) diags.warning(d.file, d.pos, d.message);
-  else diags.note(d.file, d.pos, d.message);
+  diags.add(d);
 }
 
 void validate_stage(const EmittedFile& f, StageResult& s, const std::string& display) {
@@ -195,15 +194,13 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
 }
 
 BuildResult compile_preset_file(const std::string& path, const BuildOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!read_file_text(path, &text)) {
     BuildResult r;
     r.diagnostics.error(path, {}, "cannot open the preset file");
     return r;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return compile_preset_text(text.str(), path, options);
+  return compile_preset_text(text, path, options);
 }
 
 }  // namespace toonc

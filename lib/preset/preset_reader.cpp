@@ -7,6 +7,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "io/file_io.h"
 #include "preset/field_reader.h"
 #include "preset/json_document.h"
 
@@ -259,14 +260,12 @@ std::optional<StyleModel> read_preset_text(const std::string& text, const std::s
 }
 
 std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!read_file_text(path, &text)) {
     diags.error(path, {}, "cannot open the preset file");
     return std::nullopt;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_preset_text(buffer.str(), path, diags);
+  return read_preset_text(text, path, diags);
 }
 
 }  // namespace toonc

@@ -1,6 +1,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/file_io.h"
 #include "preset/field_reader.h"
 #include "scene/scene_model.h"
 
@@ -74,14 +75,12 @@ std::optional<SceneModel> read_scene_text(const std::string& text, const std::st
 }
 
 std::optional<SceneModel> read_scene_file(const std::string& path, Diagnostics& diags) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::string text;
+  if (!read_file_text(path, &text)) {
     diags.error(path, {}, "cannot open the scene file");
     return std::nullopt;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return read_scene_text(buffer.str(), path, diags);
+  return read_scene_text(text, path, diags);
 }
 
 }  // namespace toonc
