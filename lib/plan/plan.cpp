@@ -14,7 +14,15 @@ const char* target_name(Target t) {
   return "?";
 }
 
-const char* pass_name(PassKind p) { return p == PassKind::Toon ? "toon" : "outline"; }
+const char* pass_name(PassKind p) {
+  switch (p) {
+    case PassKind::Toon: return "toon";
+    case PassKind::Outline: return "outline";
+    case PassKind::Hatch: return "hatch";
+    case PassKind::Edges: return "edges";
+  }
+  return "?";
+}
 
 std::vector<double> UniformSpec::shader_value() const {
   if (type != UniformType::Color) return value;

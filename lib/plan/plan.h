@@ -14,11 +14,13 @@
 namespace toonc {
 
 enum class Target { Godot, Glsl, Hlsl };
-enum class PassKind { Toon, Outline };
+// Toon and Outline draw the geometry; Hatch draws it again over the toon pass (issue: hatched
+// shadows); Edges is a screen pass over the rendered frame (issue: screen-space edge lines).
+enum class PassKind { Toon, Outline, Hatch, Edges };
 enum class UniformType { Float, Color };
 
 const char* target_name(Target t);   // "godot", "glsl", "hlsl"
-const char* pass_name(PassKind p);   // "toon", "outline"
+const char* pass_name(PassKind p);   // "toon", "outline", "hatch", "edges"
 
 struct UniformSpec {
   std::string name;            // the same identifier in every target
