@@ -1,5 +1,6 @@
 #include "emit/shader_context.h"
 
+#include "emit/edges_emit.h"
 #include "emit/hlsl/subset_to_hlsl.h"
 #include "emit/uniform_blocks.h"
 
@@ -57,6 +58,7 @@ TemplateContext make_shader_context(const Plan& plan, Target target) {
   }
   // Godot runs light() once per light: it cannot accumulate before banding (see the plan's note).
   if (target == Target::Godot) ctx.set_flag("lights_accumulate", false);
+  add_edges_flags(ctx, plan, target);  // emit/edges_emit.cpp
 
   bool feather = plan.has("diffuse.feather") || plan.has("specular.feather") || plan.has("rim.feather");
   bool hard = (plan.has("diffuse.step") && !plan.has("diffuse.feather")) ||

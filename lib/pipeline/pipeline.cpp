@@ -14,6 +14,7 @@
 #include "preset/preset_reader.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
+#include "validate/godot_scene_check.h"
 #include "validate/spirv_validator.h"
 
 namespace toonc {
@@ -97,7 +98,9 @@ void validate_files(BuildResult& r, const std::string& display_root, bool measur
   for (auto& f : r.files) {
     std::string display = display_root + f.path;
     if (f.language == Target::Godot) {
-      auto msgs = f.kind == "material" ? check_tres(f, r.files, display) : lint_godot_shader(f.text, display);
+      auto msgs = f.kind == "material" ? check_tres(f, r.files, display)
+                  : f.kind == "scene"  ? check_godot_scene(f, r.files, display)  // validate/godot_scene_check.cpp
+                                       : lint_godot_shader(f.text, display);
       for (const auto& m : msgs) add_message(r.diagnostics, m);
       f.valid = msgs.empty();
       continue;
@@ -116,20 +119,29 @@ void validate_files(BuildResult& r, const std::string& display_root, bool measur
   }
 }
 
+// The HLSL entry that mirrors a GLSL file: glsl/<name>.vert -> <name>_vs, glsl/<name>.frag ->
+// <name>_ps (toon.frag -> toon_ps, edges_dilate.frag -> edges_dilate_ps).
+std::string hlsl_entry_for(const EmittedFile& glsl) {
+  std::string file = glsl.path.substr(glsl.path.rfind('/') + 1);
+  size_t dot = file.rfind('.');
+  return file.substr(0, dot) + (file.substr(dot) == ".vert" ? "_vs" : "_ps");
+}
+
 // The GLSL and HLSL versions of each stage must declare the same interface.
 void cross_check_reflection(BuildResult& r, const std::string& display_root) {
-  for (const auto& pass : r.plan.passes) {
-    for (auto [glsl_stage, hlsl_stage] : {std::pair{"vertex", "vertex"}, std::pair{"fragment", "pixel"}}) {
-      const StageResult* g = r.find_stage(Target::Glsl, pass.kind, glsl_stage);
-      const StageResult* h = r.find_stage(Target::Hlsl, pass.kind, hlsl_stage);
-      if (!g || !h || !g->valid || !h->valid) continue;
-      auto diffs = compare_reflections(g->reflection, "glsl", h->reflection, "hlsl");
-      const EmittedFile* hf = r.find_file(Target::Hlsl, pass.kind);
-      for (const auto& d : diffs) {
-        r.diagnostics.error(display_root + hf->path, {}, std::string(pass_name(pass.kind)) + " " + glsl_stage +
-                                                             ": reflection mismatch: " + d);
-        for (auto& f : r.files)
-          if (&f == hf) f.valid = false;
+  for (const EmittedFile& gf : r.files) {
+    if (gf.language != Target::Glsl || gf.stages.empty()) continue;
+    const StageResult& g = gf.stages[0];
+    std::string entry = hlsl_entry_for(gf);
+    for (EmittedFile& hf : r.files) {
+      if (hf.language != Target::Hlsl || hf.pass != gf.pass) continue;
+      for (const StageResult& h : hf.stages) {
+        if (h.entry != entry || !g.valid || !h.valid) continue;
+        for (const auto& d : compare_reflections(g.reflection, "glsl", h.reflection, "hlsl")) {
+          r.diagnostics.error(display_root + hf.path, {}, std::string(pass_name(gf.pass)) + " " + entry +
+                                                              ": reflection mismatch: " + d);
+          hf.valid = false;
+        }
       }
     }
   }

@@ -1,5 +1,7 @@
 #include "plan/plan.h"
 
+#include "plan/plan_edges.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -267,6 +269,7 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   if (options.scene.total_lights() == 1) plan.features.insert("lights.single");
   plan.passes.push_back(plan_toon_pass(style, plan));
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
+  plan_edges(style, plan);  // the screen pass comes last (plan/plan_edges.cpp)
   return plan;
 }
 

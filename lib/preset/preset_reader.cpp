@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "io/file_io.h"
+#include "preset/edges_section.h"
 #include "preset/field_reader.h"
 #include "preset/json_document.h"
 
@@ -47,7 +48,7 @@ class PresetReader : FieldReader {
     StyleModel m;
     m.source_file = doc_.file();
     check_keys(root, "", {"$schema", "name", "description", "base_color", "shade_color", "ambient_color",
-                          "diffuse", "specular", "rim", "shadows", "lights", "outline"});
+                          "diffuse", "specular", "rim", "shadows", "lights", "outline", "edges"});
     if (root.contains("$schema")) string_value(root, "", "$schema", "");
     read_name(root, m);
     if (root.contains("description")) m.description = string_value(root, "", "description", "");
@@ -60,6 +61,7 @@ class PresetReader : FieldReader {
     read_shadows(root, m);
     read_lights(root, m);
     read_outline(root, m.outline);
+    read_edges_section(doc_, diags_, root, m.edges);
     if (diags_.has_errors()) return std::nullopt;
     return m;
   }

@@ -68,6 +68,12 @@ struct OutlineStyle {
   double fade_distance = 0.0;   // pixels unit: beyond this view depth the width shrinks; 0 = never
 };
 
+}  // namespace toonc
+
+#include "style/edge_style.h"  // uses Color, above
+
+namespace toonc {
+
 struct StyleModel {
   std::string name;         // identifier-safe, from the preset's `name`
   std::string source_file;  // the preset's path, for diagnostics
@@ -83,6 +89,7 @@ struct StyleModel {
   MultiLightPolicy multi_light = MultiLightPolicy::PerLight;
   bool clamp_light = true;  // clamp each light's contribution to [0, 1] (the study's "no emission")
   OutlineStyle outline;
+  EdgeStyle edges;          // screen-space edge lines (style/edge_style.h)
 };
 
 // sRGB transfer function, per channel.

@@ -1,5 +1,6 @@
 #include "emit/glsl/glsl_writer.h"
 
+#include "emit/edges_emit.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 
@@ -12,6 +13,7 @@ std::vector<EmittedFile> write_glsl(const Plan& plan) {
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {
     ctx.values["material_block"] = material_block(pass, Target::Glsl, plan.baked);
+    if (pass.kind == PassKind::Edges) set_edges_values(ctx, plan, Target::Glsl, false);
     for (const char* stage : {"vert", "frag"}) {
       EmittedFile f;
       f.language = Target::Glsl;
@@ -26,6 +28,8 @@ std::vector<EmittedFile> write_glsl(const Plan& plan) {
       f.stages.push_back(std::move(s));
       files.push_back(std::move(f));
     }
+    if (pass.kind == PassKind::Edges)
+      for (auto& f : glsl_edges_extra_files(ctx, plan)) files.push_back(std::move(f));  // the dilation pass
   }
   return files;
 }

@@ -1,5 +1,6 @@
 #include "emit/godot/godot_writer.h"
 
+#include "emit/edges_emit.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 
@@ -79,6 +80,7 @@ std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) 
     f.language = Target::Godot;
     f.pass = pass.kind;
     f.path = std::string("godot/") + pass_name(pass.kind) + ".gdshader";
+    if (pass.kind == PassKind::Edges) set_edges_values(ctx, plan, Target::Godot, false);
     f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass, plan.baked);
     f.godot_shader_type = "spatial";
     files.push_back(std::move(f));
@@ -89,6 +91,7 @@ std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) 
   tres.path = "godot/toon_material.tres";
   tres.text = material_tres(style, plan);
   files.push_back(std::move(tres));
+  for (auto& f : godot_edges_resources(plan)) files.push_back(std::move(f));  // edges_material.tres, edges_quad.tscn
   return files;
 }
 
