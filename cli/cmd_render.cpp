@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "compare/edges_check.h"
 #include "compare/render_check.h"
 #include "exit_codes.h"
 #include "image/image.h"
@@ -52,7 +53,8 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   std::string error;
   if (!make_scene(a.scene, &scene, &error)) {
     std::cerr << "toonc: error: " << error << "\n";
-    return a.scene.scene == "sphere" || a.scene.scene == "objects" ? kUsageError : kBadPreset;
+    bool built_in = a.scene.scene == "sphere" || a.scene.scene == "objects" || a.scene.scene == "edges";
+    return built_in ? kUsageError : kBadPreset;
   }
   BuildResult build;
   if (!compile_for_render(a.preset, &build, &code)) return code;
@@ -73,6 +75,18 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     if (!ok) rerr = {render::RenderErrorKind::BadInput, error};
     if (ok) ok = renderer->render(scene, input, options, &check.gpu, &rerr);
   }
+  // A preset with an edge pass: the picture is the edge pass over the G-buffer, checked against
+  // the CPU edge reference with --compare (compare/edges_check.h).
+  compare::EdgesCheck edges;
+  bool has_edges = ok && build.plan.pass(PassKind::Edges);
+  if (has_edges && a.aa != 1) {
+    std::cerr << "toonc: error: the edge pass renders single-sampled (its G-buffer has one sample); drop --aa\n";
+    return kUsageError;
+  }
+  if (has_edges && (ok = compare::check_edges(*renderer, build, target, scene, &edges, &rerr))) {
+    check.gpu.image = edges.gpu.image;
+    check.gpu.gpu_ms += edges.gpu.gpu_ms;
+  }
   if (!ok) {
     std::cerr << "toonc: error: " << rerr.message << "\n";
     return render_error_exit_code(rerr);
@@ -90,13 +104,18 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
-  if (a.compare && !check.pass()) code = kCompareFailed;
+  if (a.compare && (!check.pass() || (has_edges && !edges.pass()))) code = kCompareFailed;
   if (global.json) {
     nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", renderer->device_name()},
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
     if (a.compare) j["compare"] = report_json(check);
+    if (a.compare && has_edges)
+      j["compare"]["edges"] = {{"pass", edges.pass()},
+                               {"line_pixels", edges.final.line_pixels},
+                               {"unexplained", edges.detection.unexplained + edges.final.unexplained},
+                               {"near_threshold", edges.detection.near_threshold + edges.final.near_threshold}};
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", " << a.target << ", "
@@ -108,6 +127,11 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
                   << (p.pass ? " ok" : " FAIL") << "\n";
       std::cout << (check.pass() ? "matches the CPU reference" : "does NOT match the CPU reference") << " ("
                 << check.reference.ms << " ms reference)\n";
+      if (has_edges)
+        std::cout << "edges: " << edges.final.line_pixels << " line pixels, "
+                  << edges.detection.unexplained + edges.final.unexplained << " unexplained and "
+                  << edges.detection.near_threshold + edges.final.near_threshold << " near-threshold differences: "
+                  << (edges.pass() ? "matches" : "does NOT match") << " the CPU edge reference\n";
     }
   }
   return code;

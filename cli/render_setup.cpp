@@ -8,7 +8,7 @@
 namespace toonc::cli {
 
 void add_scene_options(CLI::App* cmd, SceneArgs& a) {
-  cmd->add_option("--scene", a.scene, "Scene: sphere, objects, or a scene JSON file")->capture_default_str();
+  cmd->add_option("--scene", a.scene, "Scene: sphere, objects, edges, or a scene JSON file")->capture_default_str();
   auto given = [&a](const auto&) { a.mesh_or_tess_given = true; };
   cmd->add_option("--mesh", a.mesh, "Mesh of the lone-sphere scene's object")
       ->check(CLI::IsMember({"uvsphere", "icosphere", "torus", "cube", "plane"}))
@@ -37,6 +37,8 @@ bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
     s = render::make_sphere_scene(a.size);
   } else if (a.scene == "objects") {
     s = render::make_objects_scene(a.size);
+  } else if (a.scene == "edges") {
+    s = render::make_edges_scene(a.size);
   } else {
     if (!render::load_scene_json(a.scene, render::make_sphere_scene(a.size), &s, error)) return false;
     from_file = true;

@@ -11,6 +11,7 @@
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"
 #include "io/file_io.h"
+#include "plan/plan_edges.h"
 #include "preset/preset_reader.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
@@ -188,8 +189,12 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
 
 BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
   BuildResult r;
-  r.preset_ok = true;
   r.style = style;
+  // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
+  for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene, options.targets))
+    r.diagnostics.error(display_path, {}, problem);
+  if (r.diagnostics.has_errors()) return r;
+  r.preset_ok = true;
   r.plan = make_plan(r.style, options.plan);
   r.files = emit_all(r.style, r.plan, options.targets);
   bool gpu_targets = options.targets.count(Target::Glsl) || options.targets.count(Target::Hlsl);

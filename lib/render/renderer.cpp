@@ -3,6 +3,7 @@
 // and frees everything again (a Cleanup list runs the vkDestroy calls in reverse order), so a
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
+#include "render/vulkan_util.h"
 
 // Vulkan create-info structs are initialized as `T x{sType}` with the rest zeroed, the usual
 // idiom; -Wextra would flag every one of them.
@@ -30,205 +31,15 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// Runs destroy calls in reverse order of registration when it goes out of scope.
-struct Cleanup {
-  std::vector<std::function<void()>> steps;
-  void add(std::function<void()> f) { steps.push_back(std::move(f)); }
-  ~Cleanup() {
-    for (auto it = steps.rbegin(); it != steps.rend(); ++it) (*it)();
-  }
-};
-
-struct Buffer {
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  void* mapped = nullptr;
-  VkDeviceSize size = 0;
-};
-
-struct Image {
-  VkImage image = VK_NULL_HANDLE;
-  VkDeviceMemory memory = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;
-};
-
-std::string vk_error(const char* what, VkResult r) {
-  return std::string(what) + " failed (VkResult " + std::to_string(static_cast<int>(r)) + ")";
-}
-
 }  // namespace
 
-struct Renderer::Impl {
-  VkInstance instance = VK_NULL_HANDLE;
-  VkPhysicalDevice physical = VK_NULL_HANDLE;
-  VkDevice device = VK_NULL_HANDLE;
-  VkQueue queue = VK_NULL_HANDLE;
-  uint32_t queue_family = 0;
-  std::string name;
-  VkPhysicalDeviceMemoryProperties memory_props{};
-  VkPhysicalDeviceLimits limits{};
-
-  ~Impl() {
-    if (device) vkDestroyDevice(device, nullptr);
-    if (instance) vkDestroyInstance(instance, nullptr);
-  }
-
-  std::optional<uint32_t> memory_type(uint32_t bits, VkMemoryPropertyFlags want) const {
-    for (uint32_t i = 0; i < memory_props.memoryTypeCount; ++i)
-      if ((bits & (1u << i)) && (memory_props.memoryTypes[i].propertyFlags & want) == want) return i;
-    return std::nullopt;
-  }
-};
+// Renderer::Impl, the resource helpers and make_shader live in render/vulkan_util.{h,cpp}.
 
 namespace {
 
-// --- resource helpers ----------------------------------------------------------------------
-
-bool make_buffer(Renderer::Impl& vk, Cleanup& cleanup, VkDeviceSize size, VkBufferUsageFlags usage,
-                 Buffer* out, RenderError* error) {
-  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-  info.size = std::max<VkDeviceSize>(size, 16);
-  info.usage = usage;
-  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkResult r = vkCreateBuffer(vk.device, &info, nullptr, &out->buffer);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateBuffer", r)};
-    return false;
-  }
-  VkDevice dev = vk.device;
-  VkBuffer buf = out->buffer;
-  cleanup.add([dev, buf] { vkDestroyBuffer(dev, buf, nullptr); });
-  VkMemoryRequirements req;
-  vkGetBufferMemoryRequirements(vk.device, out->buffer, &req);
-  auto type = vk.memory_type(req.memoryTypeBits,
-                             VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-  if (!type) {
-    *error = {RenderErrorKind::VulkanFailure, "no host-visible coherent memory type for a buffer"};
-    return false;
-  }
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = *type;
-  r = vkAllocateMemory(vk.device, &alloc, nullptr, &out->memory);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkAllocateMemory", r)};
-    return false;
-  }
-  VkDeviceMemory mem = out->memory;
-  cleanup.add([dev, mem] { vkFreeMemory(dev, mem, nullptr); });
-  vkBindBufferMemory(vk.device, out->buffer, out->memory, 0);
-  r = vkMapMemory(vk.device, out->memory, 0, VK_WHOLE_SIZE, 0, &out->mapped);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkMapMemory", r)};
-    return false;
-  }
-  std::memset(out->mapped, 0, static_cast<size_t>(info.size));
-  out->size = info.size;
-  return true;
-}
-
-bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, VkFormat format,
-                VkSampleCountFlagBits samples, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                Image* out, RenderError* error) {
-  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-  info.imageType = VK_IMAGE_TYPE_2D;
-  info.format = format;
-  info.extent = {w, h, 1};
-  info.mipLevels = 1;
-  info.arrayLayers = 1;
-  info.samples = samples;
-  info.tiling = VK_IMAGE_TILING_OPTIMAL;
-  info.usage = usage;
-  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VkResult r = vkCreateImage(vk.device, &info, nullptr, &out->image);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImage", r)};
-    return false;
-  }
-  VkDevice dev = vk.device;
-  VkImage img = out->image;
-  cleanup.add([dev, img] { vkDestroyImage(dev, img, nullptr); });
-  VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(vk.device, out->image, &req);
-  auto type = vk.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  if (!type) type = vk.memory_type(req.memoryTypeBits, 0);
-  VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  alloc.allocationSize = req.size;
-  alloc.memoryTypeIndex = type.value_or(0);
-  r = vkAllocateMemory(vk.device, &alloc, nullptr, &out->memory);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkAllocateMemory (image)", r)};
-    return false;
-  }
-  VkDeviceMemory mem = out->memory;
-  cleanup.add([dev, mem] { vkFreeMemory(dev, mem, nullptr); });
-  vkBindImageMemory(vk.device, out->image, out->memory, 0);
-  VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  view.image = out->image;
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  view.format = format;
-  view.subresourceRange = {aspect, 0, 1, 0, 1};
-  r = vkCreateImageView(vk.device, &view, nullptr, &out->view);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImageView", r)};
-    return false;
-  }
-  VkImageView v = out->view;
-  cleanup.add([dev, v] { vkDestroyImageView(dev, v, nullptr); });
-  return true;
-}
-
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                   VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage) {
-  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-  b.srcAccessMask = src_access;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
-  vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
-}
-
 // --- uniform block filling by reflected member name -------------------------------------------
 
-const BlockMember* find_member(const ResourceBinding& block, const std::string& name) {
-  for (auto& m : block.members)
-    if (m.name == name) return &m;
-  return nullptr;
-}
-
-// std140 / HLSL cbuffer array stride of the element types the interface uses (vec4, ivec4,
-// float arrays are padded to 16 as well).
-uint32_t array_stride(const std::string&) { return 16; }
-
-// Writes floats (or ints) into member `name` of a block; element `index` of an array member.
-bool write_member(uint8_t* base, uint32_t block_size, const ResourceBinding& block, const std::string& name,
-                  const void* data, uint32_t bytes, uint32_t index, RenderError* error) {
-  const BlockMember* m = find_member(block, name);
-  if (!m) {
-    *error = {RenderErrorKind::BadInput, "uniform block `" + block.name + "` has no member `" + name + "`"};
-    return false;
-  }
-  uint32_t offset = m->offset + index * array_stride(m->type);
-  if (offset + bytes > block_size) {
-    *error = {RenderErrorKind::BadInput, "member `" + name + "` of `" + block.name + "` lies outside the block"};
-    return false;
-  }
-  std::memcpy(base + offset, data, bytes);
-  return true;
-}
-
-// A mat4 as std140 column-major floats.
-std::array<float, 16> mat_floats(const Mat4& m) {
-  std::array<float, 16> f{};
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) f[c * 4 + r] = static_cast<float>(m.at(r, c));
-  return f;
-}
+// find_member, write_member and mat_floats live in render/vulkan_util.{h,cpp}.
 
 // The Frame block for one object (docs/shader-interface.md, binding 0). Every member the
 // shader's block declares is filled by name; a member this renderer does not know is an error
@@ -350,25 +161,6 @@ bool collect_bindings(const PassInput& pass, std::map<uint32_t, BindingUse>* out
          add(pass.fragment.reflection, VK_SHADER_STAGE_FRAGMENT_BIT);
 }
 
-bool make_shader(Renderer::Impl& vk, Cleanup& cleanup, const ShaderModuleInput& in, VkShaderModule* out,
-                 RenderError* error) {
-  if (in.spirv.empty()) {
-    *error = {RenderErrorKind::BadInput, "a shader stage has no SPIR-V (it did not compile)"};
-    return false;
-  }
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = in.spirv.size() * 4;
-  info.pCode = in.spirv.data();
-  VkResult r = vkCreateShaderModule(vk.device, &info, nullptr, out);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateShaderModule", r)};
-    return false;
-  }
-  VkDevice dev = vk.device;
-  VkShaderModule m = *out;
-  cleanup.add([dev, m] { vkDestroyShaderModule(dev, m, nullptr); });
-  return true;
-}
 
 struct PipelineDesc {
   VkRenderPass render_pass;
@@ -378,6 +170,7 @@ struct PipelineDesc {
   VkCullModeFlags cull;
   VkSampleCountFlagBits samples;
   uint32_t width, height;
+  VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;  // GREATER_OR_EQUAL for reversed Z
 };
 
 bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, VkPipeline* out,
@@ -425,7 +218,7 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
   ds.depthWriteEnable = VK_TRUE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+  ds.depthCompareOp = d.depth_compare;
 
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
@@ -849,6 +642,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
     PipelineDesc desc{render_pass, p.layout, vs, fs, spirv_entry_point(in.vertex.spirv),
                       spirv_entry_point(in.fragment.spirv),
                       VkCullModeFlags(pi == 0 ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_FRONT_BIT), sbits, W, H};
+    if (scene.camera.reversed_z) desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     if (!make_pipeline(vk, cleanup, desc, &p.pipeline, error)) return false;
 
     // The material block, filled by member name.
@@ -989,8 +783,9 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   }
 
   VkClearValue clears[2]{};
-  clears[0].color = {{float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f}};
-  clears[1].depthStencil = {1.0f, 0};
+  clears[0].color = {{float(scene.background.x), float(scene.background.y), float(scene.background.z),
+                      options.clear_alpha}};
+  clears[1].depthStencil = {scene.camera.reversed_z ? 0.0f : 1.0f, 0};  // the far plane
   VkRenderPassBeginInfo rbi{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   rbi.renderPass = render_pass;
   rbi.framebuffer = framebuffer;

@@ -67,6 +67,7 @@ struct RenderInput {
 struct RenderOptions {
   int samples = 1;            // MSAA sample count: 1, 2, 4 or 8
   bool float_target = false;  // RGBA32F linear target instead of R8G8B8A8_SRGB (NaN/Inf checks)
+  float clear_alpha = 1.0f;   // alpha of the clear color (the G-buffer prepass stores depth there)
 };
 
 struct RenderOutput {
@@ -90,6 +91,7 @@ class Renderer {
               RenderOutput* output, RenderError* error);
 
   struct Impl;
+  Impl& impl() { return *impl_; }  // for the screen passes (render/screen_pass.cpp)
 
  private:
   explicit Renderer(std::unique_ptr<Impl> impl);

@@ -9,8 +9,14 @@ namespace toonc::render {
 constexpr double kPi = 3.14159265358979323846;
 
 Mat4 Scene::projection() const {
-  return perspective_vulkan(camera.fov_y_degrees * kPi / 180, double(width) / double(height),
-                            camera.near_z, camera.far_z);
+  Mat4 p = perspective_vulkan(camera.fov_y_degrees * kPi / 180, double(width) / double(height), camera.near_z,
+                              camera.far_z);
+  if (camera.reversed_z) {  // z_view = -n -> 1, z_view = -f -> 0
+    double n = camera.near_z, f = camera.far_z;
+    p.at(2, 2) = n / (f - n);
+    p.at(2, 3) = n * f / (f - n);
+  }
+  return p;
 }
 
 Mat4 Scene::model(const SceneObject& o) const {
@@ -37,6 +43,24 @@ Scene make_objects_scene(int size) {
   s.objects.push_back({MeshKind::UvSphere, 48, {-1.1, 0.1, 0.2}, 0.7, 0, true, false});
   s.objects.push_back({MeshKind::Cube, 1, {0.2, 0.1, -0.5}, 1.0, 30, true, false});
   s.objects.push_back({MeshKind::Torus, 48, {1.2, 0.0, 0.6}, 0.8, 0, true, false});
+  return s;
+}
+
+Scene make_edges_scene(int size) {
+  Scene s;
+  s.name = "edges";
+  s.width = s.height = size;
+  s.camera.eye = {0, 1.6, 5.2};
+  s.camera.target = {0, 0.1, 0};
+  s.camera.fov_y_degrees = 42;
+  s.objects.clear();
+  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 4.0, 0, false, false});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-1.0, 0.15, 0.0}, 0.65, 0, true, false});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-0.35, 0.0, 0.45}, 0.5, 0, true, false});  // overlaps the first
+  s.objects.push_back({MeshKind::Cube, 1, {1.05, 0.05, -0.3}, 0.9, 35, true, false});
+  // The boots: two small spheres whose surfaces are 0.02 apart.
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.26, -0.38, 1.1}, 0.22, 0, true, false});
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.72, -0.38, 1.1}, 0.22, 0, true, false});
   return s;
 }
 
@@ -89,6 +113,13 @@ bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, 
         !read_vec3(c, "up", &s.camera.up, error) || !read_number(c, "fov_y", &s.camera.fov_y_degrees, error) ||
         !read_number(c, "near", &s.camera.near_z, error) || !read_number(c, "far", &s.camera.far_z, error))
       return false;
+    if (c.contains("reversed_z")) {
+      if (!c["reversed_z"].is_boolean()) {
+        *error = "`reversed_z` must be true or false";
+        return false;
+      }
+      s.camera.reversed_z = c["reversed_z"].get<bool>();
+    }
   }
   if (j.contains("lights")) {
     if (!j["lights"].is_array()) {

@@ -18,6 +18,9 @@ struct Camera {
   double fov_y_degrees = 40;
   double near_z = 0.1;
   double far_z = 100;
+  // Depth 1 at the near plane and 0 at the far one, as Godot 4.3+ does: with a float depth
+  // buffer this keeps precision at any distance (depth test greater-or-equal, cleared to 0).
+  bool reversed_z = false;
 };
 
 struct Light {
@@ -56,6 +59,9 @@ struct Scene {
 Scene make_sphere_scene(int size);
 // A sphere, a cube and a torus on a ground plane.
 Scene make_objects_scene(int size);
+// For the edge pass: two overlapping spheres, a cube, a ground plane seen at a low angle and a
+// "boots touching" pair, two small spheres 0.02 apart (the study's week 3).
+Scene make_edges_scene(int size);
 
 // Reads a scene JSON (see docs/rendering.md for the fields); missing fields keep the defaults of
 // `base`. Returns false with *error set (one sentence) on a bad file.

@@ -171,7 +171,9 @@ std::string library_as_glsl(const std::vector<std::string>& lines, const std::ve
   for (const auto& f : functions)
     if (f.scope != Scope::Helper)
       for (int l = f.first_line; l <= f.last_line; ++l) blank[l] = true;
-  std::string out = "#version 450\n#line 1\n";
+  // Godot's built-in preprocessor macros (shader preprocessor docs), as Forward+ defines them.
+  std::string out = "#version 450\n#define RENDERER_COMPATIBILITY 0\n#define RENDERER_MOBILE 1\n"
+                    "#define RENDERER_FORWARD_PLUS 2\n#define CURRENT_RENDERER RENDERER_FORWARD_PLUS\n#line 1\n";
   int binding = 0;
   for (size_t i = 0; i < lines.size(); ++i) {
     std::string code = strip_comment(lines[i]);
@@ -192,12 +194,46 @@ std::string library_as_glsl(const std::vector<std::string>& lines, const std::ve
   return out;
 }
 
+const std::set<std::string>& known_hints() {
+  static const std::set<std::string> s = {
+      "source_color", "hint_range", "hint_default_white", "hint_default_black", "hint_default_transparent",
+      "hint_normal", "hint_roughness_normal", "hint_anisotropy", "hint_enum", "instance_index", "filter_nearest",
+      "filter_linear", "filter_nearest_mipmap", "filter_linear_mipmap", "filter_nearest_mipmap_anisotropic",
+      "filter_linear_mipmap_anisotropic", "repeat_enable", "repeat_disable", "hint_screen_texture",
+      "hint_depth_texture", "hint_normal_roughness_texture"};
+  return s;
+}
+
+// Uniform hints: each one Godot knows, and the screen-reading hints only on a sampler2D (Godot
+// fills those samplers itself; on any other type they are a compile error).
+void check_uniform_hints(const std::vector<std::string>& lines, const std::string& path, std::vector<std::string>& out) {
+  static const std::regex uniform_re(R"(^\s*uniform\s+(\w+)\s+(\w+)\s*:\s*([^=;]*))");
+  static const std::regex hint_re(R"(([A-Za-z_]\w*)\s*(\([^)]*\))?)");
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::string code = strip_comment(lines[i]);
+    std::smatch m;
+    if (!std::regex_search(code, m, uniform_re)) continue;
+    std::string type = m[1], hints = m[3];
+    auto at = [&](const std::string& h) { return std::to_string(code.find(h) + 1); };
+    for (auto it = std::sregex_iterator(hints.begin(), hints.end(), hint_re); it != std::sregex_iterator(); ++it) {
+      std::string hint = (*it)[1];
+      if (!known_hints().count(hint)) {
+        out.push_back(path + ":" + std::to_string(i + 1) + ":" + at(hint) + ": error: unknown uniform hint `" + hint + "`");
+      } else if (hint.rfind("hint_", 0) == 0 && hint.find("_texture") != std::string::npos && type != "sampler2D") {
+        out.push_back(path + ":" + std::to_string(i + 1) + ":" + at(hint) + ": error: `" + hint +
+                      "` needs a sampler2D uniform, not " + type);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> lint_godot_shader(const std::string& text, const std::string& display_path) {
   std::vector<std::string> out;
   auto lines = split_lines(text);
   check_header(lines, display_path, out);
+  check_uniform_hints(lines, display_path, out);
   auto functions = find_functions(lines);
   check_builtins(lines, functions, display_path, out);
   // glslang does not know Godot's built-ins: on a line already flagged above, its
