@@ -7,6 +7,8 @@
 #include <set>
 
 #include "emit/shader_context.h"
+#include "godot_engine/edges_variant.h"
+#include "plan/plan_edges.h"
 #include "image/image.h"
 #include "io/file_io.h"
 
@@ -65,6 +67,11 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
     const std::string& name = r->style.name;
     for (const auto& f : r->files) {
       if (f.language != Target::Godot || f.kind != "shader") continue;
+      if (f.pass == PassKind::Edges && edges_reads_normal(r->plan)) {  // Forward+ only: check a variant
+        std::string error = plan_edges_variant(*r, f, work, out);
+        if (!error.empty()) return error;
+        continue;
+      }
       fs::path disk = fs::path(work) / name / f.path;
       if (!write_text(disk, f.text)) return "cannot write " + disk.string();
       CheckJob job;
@@ -86,6 +93,7 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
       out->sources.push_back(f.text);
       out->job_result.push_back(r);
       out->job_file.push_back(&f);
+      out->job_plan.push_back(&r->plan);
     }
   }
   if (!shots.empty()) {
@@ -138,13 +146,14 @@ GodotCheckReport check_godot_shaders(const std::vector<const BuildResult*>& resu
     report.run.error = error;
     return report;
   }
+  for (const auto& note : report.planned.notes) report.diagnostics.add(note);
   const auto& jobs = report.planned.jobs;
   int timeout = options.timeout_s > 0 ? options.timeout_s : 90 + 30 * static_cast<int>(jobs.size());
   report.run = run_engine(engine, jobs, report.planned.sources, absolute(options.work_dir), timeout);
   for (size_t i = 0; i < report.run.files.size() && i < jobs.size(); ++i) {
     const FileResult& f = report.run.files[i];
     for (const auto& d : f.diagnostics) report.diagnostics.add(d);
-    if (f.ok) cross_check_uniforms(f, report.planned.job_result[i]->plan.pass(report.planned.job_file[i]->pass),
+    if (f.ok) cross_check_uniforms(f, report.planned.job_plan[i]->pass(report.planned.job_file[i]->pass),
                                    &report.diagnostics);
   }
   return report;

@@ -3,6 +3,7 @@
 // cross-check that the uniforms Godot sees are the plan's (the ones the .tres sets).
 #pragma once
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,11 @@ struct PlannedCheck {
   std::vector<std::string> sources;            // job i's text
   std::vector<const BuildResult*> job_result;  // job i's preset
   std::vector<const EmittedFile*> job_file;    // job i's emitted file
+  std::vector<const Plan*> job_plan;           // the plan whose uniforms job i must show
+  // Compatibility variants of edge shaders that read the Forward+-only normal buffer
+  // (godot_engine/edges_variant.h): they own the files such jobs point at.
+  std::deque<BuildResult> variants;
+  std::vector<Diagnostic> notes;               // what could not be checked, and what was checked instead
 };
 
 // Writes every Godot shader (kind "shader", any pass) of every result to
