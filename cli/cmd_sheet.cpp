@@ -10,6 +10,7 @@
 #include "exit_codes.h"
 #include "image/compose.h"
 #include "image/image.h"
+#include "compare/edges_check.h"
 #include "render/preset_input.h"
 #include "render_setup.h"
 
@@ -87,6 +88,17 @@ int run_sheet(const SheetArgs& a) {
       cells.push_back(resize_box(shot, a.size, a.size));
     }
     if (!draw(scenes[1], input)) return code;
+    if (build.plan.pass(PassKind::Edges)) {
+      // A preset with edge lines gets one more cell: the edges scene through the edge pass.
+      compare::EdgesCheck edges;
+      render::RenderError rerr;
+      if (!compare::check_edges(*renderer, build, parse_render_target(a.target), render::make_edges_scene(a.size),
+                                &edges, &rerr)) {
+        std::cerr << "toonc: error: " << preset << ": " << rerr.message << "\n";
+        return render_error_exit_code(rerr);
+      }
+      cells.push_back(edges.gpu.image);
+    }
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};
     ImageRGBA8 row = tile_images(cells, int(cells.size()), 1, 2, bg);
     ImageRGBA8 labelled(row.width, row.height + label_h);

@@ -1,0 +1,55 @@
+// `toonc render` and `toonc sheet` with an edge pass: the picture is the edge pass, --compare
+// also checks it against the CPU edge reference, the sheet gets the edges scene as a third cell.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "image/image.h"
+#include "render_test_util.h"
+#include "test_support.h"
+
+namespace toonc {
+namespace {
+
+std::string out_path(const std::string& name) { return testing::test_output_dir() + "/" + name; }
+
+TEST(EdgesCli, RenderCompareChecksTheEdgePassToo) {
+  std::string out, err;
+  int code = test::run_cli("--json render " + test::source_path("style_presets/study_edges.json") + " -o " +
+                               out_path("cli_edges_sphere.png") + " --size 64 --tess 96 --compare --target hlsl",
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_TRUE(j["compare"]["edges"]["pass"].get<bool>());
+  EXPECT_GT(j["compare"]["edges"]["line_pixels"].get<int>(), 40);
+  EXPECT_EQ(j["compare"]["edges"]["unexplained"].get<int>(), 0);
+}
+
+TEST(EdgesCli, RenderTheEdgesSceneAndRefuseMsaa) {
+  std::string png = out_path("cli_edges_scene.png"), out, err;
+  ASSERT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") + " --scene edges --size 48 -o " +
+                              png, &out, &err),
+            0)
+      << err;
+  ImageRGBA8 img;
+  std::string error;
+  ASSERT_TRUE(read_png(png, &img, &error)) << error;
+  EXPECT_EQ(img.width, 48);
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") +
+                              " --scene edges --size 32 --aa 4 -o " + png, &out, &err),
+            2);
+  EXPECT_NE(err.find("single-sampled"), std::string::npos) << err;
+}
+
+TEST(EdgesCli, SheetShowsTheEdgesSceneForPresetsWithEdgeLines) {
+  std::string with = out_path("sheet_edges.png"), without = out_path("sheet_plain.png");
+  ASSERT_EQ(test::run_cli("sheet " + test::source_path("style_presets/study_edges.json") + " --size 32 -o " + with), 0);
+  ASSERT_EQ(test::run_cli("sheet " + test::source_path("style_presets/study.json") + " --size 32 -o " + without), 0);
+  ImageRGBA8 a, b;
+  std::string error;
+  ASSERT_TRUE(read_png(with, &a, &error) && read_png(without, &b, &error)) << error;
+  EXPECT_EQ(a.width, b.width + 32 + 2) << "one more cell: the edges scene";
+}
+
+}  // namespace
+}  // namespace toonc
