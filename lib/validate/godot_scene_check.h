@@ -1,6 +1,7 @@
-// Structure check of an emitted Godot text scene (.tscn), e.g. the edge pass's quad: section
-// headers, load_steps, every ExtResource / SubResource reference declared, every ext_resource
-// emitted beside it, exactly one root node. Messages are `path:line:col: error: text`.
+// Structure check of an emitted Godot text scene (.tscn), e.g. the edge pass's quad, with the
+// Godot text reader of godot_engine/godot_text_resource.h: syntax, format=3, load_steps, every
+// ExtResource / SubResource declared, one root node; and every ext_resource emitted beside it.
+// Messages are `path:line:col: error: text`.
 #pragma once
 
 #include <string>

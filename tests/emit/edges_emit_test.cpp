@@ -132,9 +132,9 @@ TEST(EdgesEmit, TheSceneCheckCatchesBrokenScenes) {
   broken.text += "[node name=\"Second\" type=\"Node3D\"]\n";
   auto msgs = check_godot_scene(broken, r.files, "q.tscn");
   ASSERT_EQ(msgs.size(), 3u);
-  EXPECT_NE(msgs[0].find("SubResource `Quad` is not declared above"), std::string::npos) << msgs[0];
-  EXPECT_NE(msgs[1].find("exactly one root node"), std::string::npos) << msgs[1];
-  EXPECT_NE(msgs[2].find("load_steps is 2"), std::string::npos) << msgs[2];
+  EXPECT_NE(msgs[0].find("SubResource(\"Quad\") is not declared above"), std::string::npos) << msgs[0];
+  EXPECT_NE(msgs[1].find("a second root node"), std::string::npos) << msgs[1];
+  EXPECT_NE(msgs[2].find("load_steps=2 but the file has"), std::string::npos) << msgs[2];
   EmittedFile missing = *tscn;
   std::vector<EmittedFile> without_tres;
   for (const auto& f : r.files)
