@@ -10,7 +10,7 @@ namespace {
 
 uint32_t count_uniforms(const Reflection& r) {
   for (const auto& b : r.resources)
-    if (b.kind == "uniform_buffer" && (b.name == "ToonMaterial" || b.name == "OutlineMaterial" || b.name == "StudyMaterial"))
+    if (b.kind == "uniform_buffer" && b.name.ends_with("Material"))
       return static_cast<uint32_t>(b.members.size());
   return 0;
 }
@@ -29,6 +29,14 @@ std::string cell(const StageCostRow* row) {
   return buf;
 }
 
+// The program a stage belongs to: its pass, or for a pass with two fragment programs (the edge
+// pass's dilation) the GLSL file's or HLSL entry's own name, e.g. "edges_dilate".
+std::string program_name(const EmittedFile& f, const StageResult& s) {
+  std::string name = f.language == Target::Hlsl ? s.entry : f.path.substr(f.path.rfind('/') + 1);
+  size_t cut = f.language == Target::Hlsl ? name.rfind('_') : name.rfind('.');
+  return cut == std::string::npos ? pass_name(f.pass) : name.substr(0, cut);
+}
+
 }  // namespace
 
 std::vector<StageCostRow> stage_costs(const BuildResult& result) {
@@ -36,7 +44,7 @@ std::vector<StageCostRow> stage_costs(const BuildResult& result) {
   for (const auto& f : result.files) {
     for (const auto& s : f.stages) {
       if (!s.cost_measured) continue;
-      rows.push_back({std::string(target_name(f.language)) + " " + pass_name(f.pass) + " " + s.stage, s.cost,
+      rows.push_back({std::string(target_name(f.language)) + " " + program_name(f, s) + " " + s.stage, s.cost,
                       count_uniforms(s.reflection), count_samplers(s.reflection)});
     }
   }
