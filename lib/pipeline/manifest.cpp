@@ -8,6 +8,9 @@
 #include "pipeline/pipeline.h"
 
 namespace toonc {
+
+void add_edge_texture_entries(const BuildResult& result, nlohmann::ordered_json& out);
+
 namespace {
 
 using nlohmann::ordered_json;
@@ -45,10 +48,13 @@ ordered_json file_entries(const BuildResult& result) {
       return j;
     };
     if (f.stages.empty()) {
-      ordered_json j = base(f.kind == "material" ? "material" : f.godot_shader_type);
-      if (f.kind == "material") j["kind"] = "material";
-      j["validation"] = {{"ok", f.valid}, {"checks", f.kind == "material" ? "resource structure" :
-                                                        "built-in placement, render modes, library via glslang"}};
+      bool resource = f.kind == "material" || f.kind == "scene";  // .tres, .tscn
+      ordered_json j = base(resource ? f.kind : f.godot_shader_type);
+      if (resource) j["kind"] = f.kind;
+      j["validation"] = {{"ok", f.valid},
+                         {"checks", f.kind == "material" ? "resource structure"
+                                    : f.kind == "scene"  ? "Godot text format, scene structure, references emitted"
+                                                         : "built-in placement, render modes, library via glslang"}};
       files.push_back(j);
       continue;
     }
@@ -109,6 +115,7 @@ ordered_json texture_entries(const BuildResult& result) {
                    {"block_binding", 6}, {"supplied_by", "host"},
                    {"godot", "engine shadows through ATTENUATION"}});
   }
+  add_edge_texture_entries(result, out);  // pipeline/manifest_edges.cpp
   return out;
 }
 
