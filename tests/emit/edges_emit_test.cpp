@@ -142,5 +142,21 @@ TEST(EdgesEmit, TheSceneCheckCatchesBrokenScenes) {
   EXPECT_NE(check_godot_scene(missing, without_tres, "q.tscn")[0].find("is not emitted"), std::string::npos);
 }
 
+
+TEST(EdgesEmit, TheEdgeLibraryTranslatesToHlsl) {
+  BuildResult r = build(R"({"kernel": "sobel", "sources": {"color": {}, "normal": {}, "depth": {}},
+                            "grazing_mask": true, "line": {"thickness_px": 4}})");
+  std::string hlsl;
+  for (const auto& f : r.files)
+    if (f.path == "hlsl/edges.hlsl") hlsl = f.text;
+  ASSERT_FALSE(hlsl.empty());
+  std::string code = std::regex_replace(hlsl, std::regex(R"(//[^\n]*)"), "");
+  EXPECT_NE(code.find("int2 edge_clamp(int2 q, int2 size)"), std::string::npos);
+  EXPECT_NE(code.find("step(float2(tolerance, tolerance), abs(response))"), std::string::npos);
+  EXPECT_NE(code.find("for (int j = -reach; j <= reach; j++)"), std::string::npos);
+  for (const char* glsl_only : {"ivec2", "vec2(", "vec3(", "vec4(", "mix(", "fract(", "texelFetch"})
+    EXPECT_EQ(code.find(glsl_only), std::string::npos) << glsl_only;
+}
+
 }  // namespace
 }  // namespace toonc

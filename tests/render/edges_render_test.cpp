@@ -88,5 +88,35 @@ TEST(EdgesRender, GlslAndHlslAgreeWithinOneStep) {
   EXPECT_EDGES_AGREE(testing::final_agreement(hlsl));
 }
 
+
+TEST(EdgesRender, OddSizedFramesAndHdrLightThroughTheWholePipeline) {
+  render::Scene scene = render::make_edges_scene(37);
+  scene.height = 23;                      // odd and not square
+  scene.lights[0].color = {6.0, 5.5, 5.0};  // HDR light: the color buffer holds values above 1
+  std::string preset = testing::edges_preset(
+      R"({"sources": {"color": {"grayscale": "lightness"}, "depth": {}}, "line": {"thickness_px": 2}})");
+  preset.replace(preset.find(R"("diffuse")"), 0, R"("lights": {"clamp": false}, )");
+  EdgesRun r = testing::run_edges(preset, scene, Target::Hlsl);
+  float brightest = 0;
+  for (size_t i = 0; i < r.gbuffer.color.size(); i += 4) brightest = std::max(brightest, r.gbuffer.color[i]);
+  EXPECT_GT(brightest, 1.5f) << "the G-buffer color should keep HDR values";
+  EXPECT_GT(r.detection.line_pixels, 30);
+  EXPECT_EDGES_AGREE(testing::first_pass_agreement(r));
+  EXPECT_EDGES_AGREE(testing::final_agreement(r));
+}
+
+TEST(EdgesRender, TheBundledStudyEdgesPresetMatchesTheReference) {
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Hlsl};
+  BuildResult b = compile_preset_file("style_presets/study_edges.json", options);
+  ASSERT_TRUE(b.shaders_ok) << b.diagnostics.format();
+  EdgesRun r;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_edges(testing::edges_renderer(), b, Target::Glsl, edges_scene(), &r, &error)) << error.message;
+  save(r, "edges_study_edges");
+  EXPECT_TRUE(r.pass());
+  EXPECT_GT(r.detection.line_pixels, 200);
+}
+
 }  // namespace
 }  // namespace toonc
