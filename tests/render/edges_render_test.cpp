@@ -118,5 +118,22 @@ TEST(EdgesRender, TheBundledStudyEdgesPresetMatchesTheReference) {
   EXPECT_GT(r.detection.line_pixels, 200);
 }
 
+
+TEST(EdgesRender, BakedConstantsDrawTheSameImage) {
+  std::string json = testing::edges_preset(
+      R"({"combine": "sum", "sources": {"color": {"weight": 0.5}, "depth": {}}, "line": {"thickness_px": 3}})");
+  BuildOptions options;
+  options.targets = {Target::Glsl};
+  options.plan.bake = true;
+  BuildResult baked = compile_preset_text(json, "baked.json", options);
+  ASSERT_TRUE(baked.shaders_ok) << baked.diagnostics.format();
+  EdgesRun with_uniforms = testing::run_edges(json, edges_scene());
+  EdgesRun with_constants;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_edges(testing::edges_renderer(), baked, Target::Glsl, edges_scene(), &with_constants, &error))
+      << error.message;
+  EXPECT_EQ(with_uniforms.gpu.image.pixels, with_constants.gpu.image.pixels);
+}
+
 }  // namespace
 }  // namespace toonc
