@@ -46,7 +46,7 @@ class EdgesSectionReader : FieldReader {
     if (const json* n = source(*sources, sp, "normal")) {
       std::string np = sp + "/normal";
       check_keys(*n, np, {"enabled", "mode", "weight", "tolerance", "min_magnitude"});
-      e.normal.tolerance = 0.1;
+      e.normal.tolerance = 0.8;  // above the Sobel response of a surface curving 0.1 per pixel: small spheres do not fill
       e.normal.min_magnitude = 1.0;
       common(*n, np, e.normal, 32);
       e.normal.mode = static_cast<EdgeNormalMode>(
