@@ -152,5 +152,22 @@ TEST(EdgesStability, DepthLinesHoldAtANearFarRatioOfAMillionWithReversedZ) {
   EXPECT_GT(baseline.detection.line_pixels, 150);
 }
 
+
+TEST(EdgesStability, SceneFilesTurnOnReversedZ) {
+  render::Scene base = render::make_edges_scene(32), scene;
+  std::string error;
+  ASSERT_TRUE(render::parse_scene_json(R"({"camera": {"near": 0.5, "far": 50, "reversed_z": true}})", base, &scene,
+                                       &error))
+      << error;
+  EXPECT_TRUE(scene.camera.reversed_z);
+  render::Mat4 p = scene.projection();
+  // z_view = -near maps to depth 1, z_view = -far to 0.
+  auto depth_at = [&](double z) { return (p.at(2, 2) * z + p.at(2, 3)) / -z; };
+  EXPECT_NEAR(depth_at(-0.5), 1.0, 1e-12);
+  EXPECT_NEAR(depth_at(-50), 0.0, 1e-12);
+  EXPECT_FALSE(render::parse_scene_json(R"({"camera": {"reversed_z": 1}})", base, &scene, &error));
+  EXPECT_EQ(error, "`reversed_z` must be true or false");
+}
+
 }  // namespace
 }  // namespace toonc
