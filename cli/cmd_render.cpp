@@ -66,9 +66,16 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   render::RenderError rerr;
   compare::RenderCheck check;
   bool ok;
+  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
+  std::string toon_not_compared;  // an edge preset on a scene the toon reference cannot draw: why
   if (a.compare) {
     ok = compare::check_against_reference(*renderer, build, target, scene, options, compare::CompareOptions{},
                                           a.probe_tolerance, &check, &rerr);
+    if (!ok && edge_pass && rerr.kind == render::RenderErrorKind::Unsupported) {
+      toon_not_compared = rerr.message;  // the edge pass is still compared, on any scene
+      ok = true;
+      rerr = {};
+    }
   } else {
     render::RenderInput input;
     ok = render::make_render_input(build, target, &input, &error);
@@ -78,7 +85,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   // A preset with an edge pass: the picture is the edge pass over the G-buffer, checked against
   // the CPU edge reference with --compare (compare/edges_check.h).
   compare::EdgesCheck edges;
-  bool has_edges = ok && build.plan.pass(PassKind::Edges);
+  bool has_edges = ok && edge_pass;
   if (has_edges && a.aa != 1) {
     std::cerr << "toonc: error: the edge pass renders single-sampled (its G-buffer has one sample); drop --aa\n";
     return kUsageError;
@@ -104,13 +111,15 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
-  if (a.compare && (!check.pass() || (has_edges && !edges.pass()))) code = kCompareFailed;
+  const bool toon_pass = toon_not_compared.empty() ? check.pass() : true;
+  if (a.compare && (!toon_pass || (has_edges && !edges.pass()))) code = kCompareFailed;
   if (global.json) {
     nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", renderer->device_name()},
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
-    if (a.compare) j["compare"] = report_json(check);
+    if (a.compare) j["compare"] = toon_not_compared.empty() ? report_json(check)
+                                                            : nlohmann::json{{"toon", "not compared: " + toon_not_compared}};
     if (a.compare && has_edges)
       j["compare"]["edges"] = {{"pass", edges.pass()},
                                {"line_pixels", edges.final.line_pixels},
@@ -120,19 +129,21 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   } else {
     std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", " << a.target << ", "
               << renderer->device_name() << ", " << check.gpu.gpu_ms << " ms)\n";
-    if (a.compare) {
+    if (a.compare && !toon_not_compared.empty())
+      std::cout << "toon picture not compared: " << toon_not_compared << "\n";
+    if (a.compare && toon_not_compared.empty()) {
       std::cout << "compare: " << check.report.summary() << "\n";
       for (auto& p : check.probes)
         std::cout << "probe " << p.probe.name << " (" << p.probe.x << "," << p.probe.y << "): error " << p.error
                   << (p.pass ? " ok" : " FAIL") << "\n";
       std::cout << (check.pass() ? "matches the CPU reference" : "does NOT match the CPU reference") << " ("
                 << check.reference.ms << " ms reference)\n";
-      if (has_edges)
-        std::cout << "edges: " << edges.final.line_pixels << " line pixels, "
-                  << edges.detection.unexplained + edges.final.unexplained << " unexplained and "
-                  << edges.detection.near_threshold + edges.final.near_threshold << " near-threshold differences: "
-                  << (edges.pass() ? "matches" : "does NOT match") << " the CPU edge reference\n";
     }
+    if (a.compare && has_edges)
+      std::cout << "edges: " << edges.final.line_pixels << " line pixels, "
+                << edges.detection.unexplained + edges.final.unexplained << " unexplained and "
+                << edges.detection.near_threshold + edges.final.near_threshold << " near-threshold differences: "
+                << (edges.pass() ? "matches" : "does NOT match") << " the CPU edge reference\n";
   }
   return code;
 }
@@ -147,7 +158,8 @@ CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& globa
       ->capture_default_str();
   cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
-  cmd->add_flag("--compare", a->compare, "Compare against the CPU reference (lone-sphere scene); exit 6 on mismatch");
+  cmd->add_flag("--compare", a->compare,
+                "Compare against the CPU reference (lone-sphere scene; the edge pass on any scene); exit 6 on mismatch");
   cmd->add_option("--diff", a->diff, "With --compare: write a diff image here");
   cmd->add_option("--reference-out", a->reference_out, "With --compare: write the reference image here");
   cmd->add_option("--probe-tolerance", a->probe_tolerance, "With --compare: probe tolerance in 8-bit levels")

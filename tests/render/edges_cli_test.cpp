@@ -51,5 +51,21 @@ TEST(EdgesCli, SheetShowsTheEdgesSceneForPresetsWithEdgeLines) {
   EXPECT_EQ(a.width, b.width + 32 + 2) << "one more cell: the edges scene";
 }
 
+
+TEST(EdgesCli, CompareOnTheEdgesSceneChecksTheEdgePassOnly) {
+  std::string out, err;
+  int code = test::run_cli("--json render " + test::source_path("style_presets/comic_ink.json") +
+                               " --scene edges --size 48 --compare -o " + out_path("cli_edges_compare.png"),
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_NE(j["compare"]["toon"].get<std::string>().find("not compared"), std::string::npos);
+  EXPECT_TRUE(j["compare"]["edges"]["pass"].get<bool>());
+  // Without an edge pass the same request is still a usage error: nothing would be compared.
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " --scene edges --size 32 " +
+                              "--compare -o " + out_path("cli_plain_compare.png"), &out, &err),
+            2);
+}
+
 }  // namespace
 }  // namespace toonc
