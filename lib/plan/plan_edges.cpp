@@ -68,6 +68,11 @@ void plan_edges(const StyleModel& style, Plan& plan) {
   }
   if (e.thickness_px > 1) {
     plan.features.insert("edges.dilate");
+    size_t taps = edge_dilation_offsets(e.thickness_px).size();
+    plan.notes.push_back("godot: " + std::to_string(e.thickness_px) + " px edge lines in one pass: the edge detector "
+                         "runs at each of the " + std::to_string(taps) + " offsets of the dilation disc (" +
+                         std::to_string(taps) + " detections per pixel); GLSL/HLSL use a second pass that reads " +
+                         std::to_string(taps) + " mask texels per pixel instead");
     u.push_back(edge_float("edge_thickness_px", e.thickness_px, 1, 16,
                            "line width in pixels: the edge mask is dilated with a disc this wide", "edges.dilate",
                            "/edges/line/thickness_px"));
