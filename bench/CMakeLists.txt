@@ -8,3 +8,8 @@ target_link_libraries(toonc_bench PRIVATE toonc_lib benchmark::benchmark)
 target_compile_definitions(toonc_bench PRIVATE TOONC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_custom_target(run_bench COMMAND toonc_bench DEPENDS toonc_bench USES_TERMINAL
                   COMMENT "Running the toonc benchmarks (about 30 s on 2 cores)")
+
+# The edge pass: GPU screen passes per line thickness and the CPU reference (docs/benchmarks.md).
+add_executable(toonc_edges_bench edges_bench.cpp)
+target_compile_options(toonc_edges_bench PRIVATE -Wall -Wextra)
+target_link_libraries(toonc_edges_bench PRIVATE toonc_lib benchmark::benchmark)
