@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan/plan_hatch.h"
+
 namespace toonc {
 
 const char* target_name(Target t) {
@@ -265,7 +267,8 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   plan.preset_name = style.name;
   if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert("lights.point");
   if (options.scene.total_lights() == 1) plan.features.insert("lights.single");
-  plan.passes.push_back(plan_toon_pass(style, plan));
+  plan.passes.push_back(plan_toon_pass(toon_style_under_hatching(style, plan.notes), plan));
+  plan_hatching(style, style.shadows, plan);
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
   return plan;
 }

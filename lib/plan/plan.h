@@ -41,6 +41,7 @@ struct PassPlan {
   std::vector<UniformSpec> uniforms;     // in block order (see docs/shader-interface.md)
   bool band_curve_texture = false;
   bool shadow_map = false;
+  bool hatch_texture = false;            // hatch pass: samples `hatch_pattern` (lib/plan/plan_hatch.h)
 };
 
 struct Plan {

@@ -36,7 +36,8 @@ const std::set<std::string>& reserved_words() {
 // on a problem it reports, keeps the default and goes on, so all errors come out in one run.
 class PresetReader : FieldReader {
  public:
-  using FieldReader::FieldReader;
+  PresetReader(const JsonDocument& doc, Diagnostics& diags, const PresetReadOptions& options)
+      : FieldReader(doc, diags), options_(options) {}
 
   std::optional<StyleModel> read() {
     const json& root = doc_.root();
@@ -47,7 +48,7 @@ class PresetReader : FieldReader {
     StyleModel m;
     m.source_file = doc_.file();
     check_keys(root, "", {"$schema", "name", "description", "base_color", "shade_color", "ambient_color",
-                          "diffuse", "specular", "rim", "shadows", "lights", "outline"});
+                          "diffuse", "specular", "rim", "shadows", "lights", "outline", "hatching"});
     if (root.contains("$schema")) string_value(root, "", "$schema", "");
     read_name(root, m);
     if (root.contains("description")) m.description = string_value(root, "", "description", "");
@@ -60,6 +61,7 @@ class PresetReader : FieldReader {
     read_shadows(root, m);
     read_lights(root, m);
     read_outline(root, m.outline);
+    read_hatching_section(doc_, root, options_, diags_, m.hatching);
     if (diags_.has_errors()) return std::nullopt;
     return m;
   }
@@ -229,6 +231,7 @@ class PresetReader : FieldReader {
       key_error(p + "/fade_distance", "`fade_distance` applies only when `unit` is \"pixels\"");
   }
 
+  const PresetReadOptions& options_;
 };
 
 }  // namespace
@@ -244,11 +247,11 @@ bool is_safe_identifier(const std::string& name) {
 }
 
 std::optional<StyleModel> read_preset_text(const std::string& text, const std::string& display_path,
-                                           Diagnostics& diags) {
+                                           Diagnostics& diags, const PresetReadOptions& options) {
   JsonDocument doc;
   if (!doc.parse(text, display_path, diags)) return std::nullopt;
   Diagnostics local;
-  PresetReader reader(doc, local);
+  PresetReader reader(doc, local, options);
   auto model = reader.read();
   // The reader visits keys in sorted order; report in the order a person reads the file.
   std::vector<Diagnostic> sorted = local.all();
@@ -259,13 +262,14 @@ std::optional<StyleModel> read_preset_text(const std::string& text, const std::s
   return model;
 }
 
-std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags) {
+std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags,
+                                           const PresetReadOptions& options) {
   std::string text;
   if (!read_file_text(path, &text)) {
     diags.error(path, {}, "cannot open the preset file");
     return std::nullopt;
   }
-  return read_preset_text(text, path, diags);
+  return read_preset_text(text, path, diags, options);
 }
 
 }  // namespace toonc

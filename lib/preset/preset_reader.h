@@ -7,14 +7,17 @@
 #include <string>
 
 #include "diag/diagnostics.h"
+#include "preset/hatching_section.h"
 #include "style/style_model.h"
 
 namespace toonc {
 
 // `display_path` is what diagnostics print as the file name.
+// `display_path` is also the folder a hatch texture path is resolved against.
 std::optional<StyleModel> read_preset_text(const std::string& text, const std::string& display_path,
-                                           Diagnostics& diags);
-std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags);
+                                           Diagnostics& diags, const PresetReadOptions& options = {});
+std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags,
+                                           const PresetReadOptions& options = {});
 
 // True for [A-Za-z_][A-Za-z0-9_]{0,63} that is not a reserved word of GLSL, HLSL or Godot's
 // shading language: the only preset strings that may reach shader code.

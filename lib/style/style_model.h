@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "diag/diagnostics.h"
+#include "style/hatch_style.h"
 
 namespace toonc {
 
@@ -83,6 +84,7 @@ struct StyleModel {
   MultiLightPolicy multi_light = MultiLightPolicy::PerLight;
   bool clamp_light = true;  // clamp each light's contribution to [0, 1] (the study's "no emission")
   OutlineStyle outline;
+  HatchStyle hatching;      // patterned shadows (lib/style/hatch_style.h)
 };
 
 // sRGB transfer function, per channel.

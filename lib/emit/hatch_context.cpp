@@ -1,0 +1,35 @@
+#include "emit/hatch_context.h"
+
+#include "plan/plan_hatch.h"
+
+namespace toonc {
+namespace {
+
+// Bands mode: each band passed adds an equal step of light, 1 in the top band.
+std::string hatch_band_lines(const Plan& plan) {
+  const PassPlan* hatch = plan.pass(PassKind::Hatch);
+  int bands = 0;
+  if (hatch)
+    for (const auto& u : hatch->uniforms)
+      if (u.name.rfind("band_", 0) == 0 && u.name.find("_threshold") != std::string::npos) ++bands;
+  std::string out;
+  for (int i = 1; i <= bands; ++i)
+    out += "\tlit += (1.0 - step(d, band_" + std::to_string(i) + "_threshold)) * " +
+           (bands == 1 ? std::string("1.0") : "(1.0 / " + std::to_string(bands) + ".0)") + ";\n";
+  if (!out.empty()) out.pop_back();  // the template line supplies the last newline
+  return out;
+}
+
+}  // namespace
+
+void add_hatch_flags(const Plan& plan, TemplateContext& ctx) {
+  bool procedural = plan.has("hatching.procedural.lines") || plan.has("hatching.procedural.cross_hatch") ||
+                    plan.has("hatching.procedural.dots");
+  ctx.set_flag("hatching_procedural", procedural);
+  ctx.set_flag("hatching_thresholds", procedural || plan.has("hatching.threshold_texture"));
+  ctx.set_flag("hatch_texture", hatch_uses_texture(plan));
+  ctx.set_flag("hatch_band_curve", plan.has("hatching.banded") && plan.has("diffuse.curve"));
+  ctx.values["hatch_band_lines"] = plan.has("hatching.banded") && plan.has("diffuse.bands") ? hatch_band_lines(plan) : "";
+}
+
+}  // namespace toonc

@@ -1,0 +1,116 @@
+#include "plan/plan_hatch.h"
+
+namespace toonc {
+namespace {
+
+UniformSpec hatch_float(std::string name, double v, double min, double max, std::string comment, std::string feature,
+                        std::string field) {
+  return {std::move(name), UniformType::Float, {v}, min, max, std::move(comment), std::move(feature),
+          "/hatching/" + std::move(field)};
+}
+
+const char* source_feature(const HatchSource& s) {
+  switch (s.kind) {
+    case HatchSourceKind::RgbTexture: return "hatching.rgb_texture";
+    case HatchSourceKind::ThresholdTexture: return "hatching.threshold_texture";
+    case HatchSourceKind::Procedural: break;
+  }
+  switch (s.pattern) {
+    case HatchPattern::Lines: return "hatching.procedural.lines";
+    case HatchPattern::CrossHatch: return "hatching.procedural.cross_hatch";
+    case HatchPattern::Dots: return "hatching.procedural.dots";
+  }
+  return "?";
+}
+
+// The banded mode masks with the toon pass's own bands, so the hatch pass reads the same
+// thresholds (same names, same preset fields) from its own block.
+void add_band_uniforms(const StyleModel& s, std::vector<UniformSpec>& u) {
+  const DiffuseStyle& d = s.diffuse;
+  if (d.mode == BandMode::Step) {
+    u.push_back({"band_threshold", UniformType::Float, {d.threshold}, 0, 1,
+                 "N.L below which the toon pass shades: the hatch mask's edge", "hatching.banded",
+                 "/diffuse/threshold"});
+  } else if (d.mode == BandMode::Bands) {
+    for (size_t i = 0; i < d.bands.size(); ++i) {
+      std::string n = "band_" + std::to_string(i + 1) + "_threshold";
+      u.push_back({n, UniformType::Float, {d.bands[i].threshold}, 0, 1,
+                   "N.L where band " + std::to_string(i + 1) + " starts: one step less hatch above it",
+                   "hatching.banded", "/diffuse/bands/" + std::to_string(i) + "/threshold"});
+    }
+  }  // curve mode: the band curve texture, bound to the hatch pass too
+}
+
+std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
+  const HatchStyle& h = s.hatching;
+  std::vector<UniformSpec> u;
+  u.push_back({"hatch_color", UniformType::Color, {h.shadow_color[0], h.shadow_color[1], h.shadow_color[2]}, 0, 1,
+               "ink color of the hatch strokes", "hatching", "/hatching/shadow_color"});
+  u.push_back(hatch_float("hatch_opacity", h.opacity, 0, 1, "stroke opacity in the deepest shade", "hatching",
+                          "opacity"));
+  u.push_back(hatch_float("hatch_light_shade_opacity", h.light_shade_opacity, 0, 1,
+                          "stroke opacity in the lightest shade: lower keeps light shade less pronounced", "hatching",
+                          "light_shade_opacity"));
+  bool thresholds = h.source.kind != HatchSourceKind::RgbTexture;
+  if (thresholds)
+    u.push_back(hatch_float("hatch_max_density", h.max_density, 0, 1,
+                            "the most of a tile the strokes may cover, even in the deepest shade", "hatching",
+                            "max_density"));
+  u.push_back(hatch_float("hatch_scale", h.scale, 0, std::max(1.0, h.scale),
+                          h.space == HatchSpace::Screen ? "size of one pattern tile, as a fraction of the screen height"
+                                                        : "size of one pattern tile, in object units",
+                          "hatching", "scale"));
+  if (plan.has("hatching.rotation"))
+    u.push_back(hatch_float("hatch_rotation_degrees", h.rotation_degrees, -180, 180,
+                            "pattern rotation, counter-clockwise, in degrees", "hatching.rotation",
+                            "rotation_degrees"));
+  if (plan.has("hatching.soft"))
+    u.push_back(hatch_float("hatch_edge_softness", h.edge_softness, 0, 0.5,
+                            "width of a stroke's soft edge (0 = hard, aliased strokes)", "hatching.soft",
+                            "edge_softness"));
+  if (plan.has("hatching.continuous"))
+    u.push_back(hatch_float("hatch_tone_start", h.tone_start, 0, 1,
+                            "N.L above which no ink is drawn; below it the density grows smoothly to N.L = -1",
+                            "hatching.continuous", "tone_start"));
+  if (plan.has("hatching.banded")) add_band_uniforms(s, u);
+  return order_for_block(std::move(u));
+}
+
+}  // namespace
+
+StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes) {
+  StyleModel s = style;
+  if (!style.hatching.enabled || style.shadows == ShadowMode::None) return s;
+  s.shadows = ShadowMode::None;
+  notes.push_back("hatching: the hatch layer owns the received shadows, so the toon pass leaves the shadow "
+                  "attenuation out (as the study's week 4 did)");
+  return s;
+}
+
+void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan) {
+  const HatchStyle& h = s.hatching;
+  if (!h.enabled) return;
+  plan.features.insert("hatching");
+  plan.features.insert("hatching.layered");
+  plan.features.insert(h.space == HatchSpace::Screen ? "hatching.screen" : "hatching.triplanar");
+  plan.features.insert(source_feature(h.source));
+  plan.features.insert(h.tone == HatchTone::Banded ? "hatching.banded" : "hatching.continuous");
+  if (h.rotation_degrees != 0) plan.features.insert("hatching.rotation");
+  if (h.edge_softness > 0 && h.source.kind != HatchSourceKind::RgbTexture) plan.features.insert("hatching.soft");
+  if (received_shadows != ShadowMode::None) plan.features.insert("hatching.received_shadow");
+
+  PassPlan pass;
+  pass.kind = PassKind::Hatch;
+  pass.material_block = "HatchMaterial";
+  pass.uniforms = hatch_uniforms(s, plan);
+  pass.band_curve_texture = plan.has("hatching.banded") && s.diffuse.mode == BandMode::Curve;
+  pass.shadow_map = plan.has("hatching.received_shadow");
+  pass.hatch_texture = hatch_uses_texture(plan);
+  plan.passes.push_back(std::move(pass));
+}
+
+bool hatch_uses_texture(const Plan& plan) {
+  return plan.has("hatching.rgb_texture") || plan.has("hatching.threshold_texture");
+}
+
+}  // namespace toonc

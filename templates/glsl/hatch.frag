@@ -1,0 +1,91 @@
+#version 450
+// {{header}}
+// Hatch pass, fragment stage: patterned shadow ink (docs/shading-model.md#hatching), alpha-blended
+// over the toon pass. Draw it after the toon pass with depth test less-or-equal, no depth write,
+// and blending src_alpha / one_minus_src_alpha. Interface: docs/shader-interface.md.
+
+layout(location = 0) in vec3 view_position;
+layout(location = 1) in vec3 view_normal;
+{{#hatching_triplanar}}
+layout(location = 2) in vec3 object_position;
+layout(location = 3) in vec3 object_normal;
+{{/hatching_triplanar}}
+
+layout(location = 0) out vec4 out_color;
+
+{{frame_block}}
+
+{{material_block}}
+
+{{#hatch_band_curve}}
+// The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.
+layout(set = 0, binding = 2) uniform texture2D band_curve;
+layout(set = 0, binding = 3) uniform sampler band_curve_sampler;
+
+{{/hatch_band_curve}}
+{{#hatching_received_shadow}}
+// Depth of the scene seen from light 0, and the matrix from view space to its clip space.
+layout(set = 0, binding = 4) uniform texture2D shadow_map;
+layout(set = 0, binding = 5) uniform sampler shadow_sampler;
+layout(std140, set = 0, binding = 6) uniform Shadow {
+	mat4 view_to_shadow;
+	vec4 shadow_params;  // x: depth bias
+};
+
+{{/hatching_received_shadow}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
+layout(set = 0, binding = 7) uniform texture2D hatch_pattern;
+layout(set = 0, binding = 8) uniform sampler hatch_pattern_sampler;
+
+{{/hatch_texture}}
+{{helpers}}
+
+{{#hatch_band_curve}}
+float toon_sample_band_curve(float x) {
+	float size = float(textureSize(sampler2D(band_curve, band_curve_sampler), 0).x);
+	return textureLod(sampler2D(band_curve, band_curve_sampler), vec2(toon_lut_uv(x, size), 0.5), 0.0).r;
+}
+
+{{/hatch_band_curve}}
+{{#hatching_received_shadow}}
+// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
+float toon_received_shadow(vec3 p) {
+	vec4 s = view_to_shadow * vec4(p, 1.0);
+	vec3 ndc = s.xyz / s.w;
+	vec2 uv = ndc.xy * 0.5 + 0.5;
+	if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
+	float occluder = textureLod(sampler2D(shadow_map, shadow_sampler), uv, 0.0).r;
+	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+}
+
+{{/hatching_received_shadow}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	return float(textureSize(sampler2D(hatch_pattern, hatch_pattern_sampler), 0).x);
+}
+
+vec4 hatch_texel(vec2 uv, float lod) {
+	return textureLod(sampler2D(hatch_pattern, hatch_pattern_sampler), uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+void main() {
+{{#hatching_received_shadow}}
+	float shadow = toon_received_shadow(view_position);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+	float shadow = 1.0;
+{{/hatching_received_shadow}}
+	float depth = hatch_shadow_depth(hatch_key_n_dot_l(view_position, view_normal), shadow);
+{{#hatching_screen}}
+	float coverage = hatch_coverage(gl_FragCoord.xy, viewport.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+	float coverage = hatch_coverage(object_position, object_normal, depth);
+{{/hatching_triplanar}}
+	out_color = vec4(hatch_color, hatch_alpha(coverage, depth));
+}

@@ -1,0 +1,83 @@
+// {{header}}
+// Hatch pass for Godot 4.3+: the toon material's next_pass (docs/shading-model.md#hatching), as
+// in the study's week 4. An alpha mask: the ink color wherever the key light leaves shade, in
+// the pattern's strokes; transparent elsewhere. It owns the received shadows (ATTENUATION), so
+// the toon pass under it leaves them out.
+shader_type spatial;
+render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, specular_disabled;
+
+{{uniforms}}
+
+{{#hatch_band_curve}}
+// The toon material's band curve (the same CurveTexture), sampled at texel centres only.
+uniform sampler2D band_curve : filter_linear, repeat_disable;
+
+{{/hatch_band_curve}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
+uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;
+
+{{/hatch_texture}}
+{{#hatching_triplanar}}
+// Object-space position and normal, for the triplanar projection.
+varying vec3 object_position;
+varying vec3 object_normal;
+
+{{/hatching_triplanar}}
+{{helpers}}
+
+{{#hatch_band_curve}}
+// A CurveTexture of width w holds curve(i / w) in texel i (not i / (w - 1)), so x maps to
+// u = x + 0.5 / w, clamped to the first and last texel centres: the ends never wrap.
+float toon_sample_band_curve(float x) {
+	float size = float(textureSize(band_curve, 0).x);
+	float u = clamp(x + 0.5 / size, 0.5 / size, 1.0 - 0.5 / size);
+	return textureLod(band_curve, vec2(u, 0.5), 0.0).r;
+}
+
+{{/hatch_band_curve}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	return float(textureSize(hatch_pattern, 0).x);
+}
+
+vec4 hatch_texel(vec2 uv, float lod) {
+	return textureLod(hatch_pattern, uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+{{#hatching_triplanar}}
+void vertex() {
+	object_position = VERTEX;
+	object_normal = NORMAL;
+}
+
+{{/hatching_triplanar}}
+void fragment() {
+	// The ink shows as emitted color (no lighting on it); light() decides where it is drawn.
+	ALBEDO = vec3(0.0, 0.0, 0.0);
+	EMISSION = hatch_color;
+	ALPHA = 0.0;
+}
+
+void light() {
+	// The key light is the directional light (GLSL/HLSL: light 0); other lights leave the mask alone.
+	if (LIGHT_IS_DIRECTIONAL) {
+{{#hatching_received_shadow}}
+		float depth = hatch_shadow_depth(dot(NORMAL, LIGHT), ATTENUATION);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+		float depth = hatch_shadow_depth(dot(NORMAL, LIGHT), 1.0);
+{{/hatching_received_shadow}}
+{{#hatching_screen}}
+		float coverage = hatch_coverage(FRAGCOORD.xy, VIEWPORT_SIZE.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+		float coverage = hatch_coverage(object_position, object_normal, depth);
+{{/hatching_triplanar}}
+		ALPHA = hatch_alpha(coverage, depth);
+	}
+}

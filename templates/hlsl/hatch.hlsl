@@ -1,0 +1,115 @@
+// {{header}}
+// Hatch pass for HLSL (Shader Model 5.0+): vertex entry hatch_vs, pixel entry hatch_ps.
+// Patterned shadow ink (docs/shading-model.md#hatching), alpha-blended over the toon pass: draw
+// it after the toon pass with depth test less-or-equal, no depth write, and blending
+// src_alpha / inv_src_alpha. The same resources as the GLSL version (docs/shader-interface.md).
+
+{{frame_block}}
+
+{{material_block}}
+
+{{#hatch_band_curve}}
+// The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.
+[[vk::binding(2, 0)]] Texture2D band_curve : register(t2);
+[[vk::binding(3, 0)]] SamplerState band_curve_sampler : register(s3);
+
+{{/hatch_band_curve}}
+{{#hatching_received_shadow}}
+// Depth of the scene seen from light 0, and the matrix from view space to its clip space.
+[[vk::binding(4, 0)]] Texture2D shadow_map : register(t4);
+[[vk::binding(5, 0)]] SamplerState shadow_sampler : register(s5);
+[[vk::binding(6, 0)]] cbuffer Shadow : register(b6) {
+	float4x4 view_to_shadow;
+	float4 shadow_params;  // x: depth bias
+};
+
+{{/hatching_received_shadow}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
+[[vk::binding(7, 0)]] Texture2D hatch_pattern : register(t7);
+[[vk::binding(8, 0)]] SamplerState hatch_pattern_sampler : register(s8);
+
+{{/hatch_texture}}
+struct HatchVertexInput {
+	[[vk::location(0)]] float3 position : POSITION;
+	[[vk::location(1)]] float3 normal : NORMAL;
+};
+
+struct HatchVaryings {
+	float4 clip_position : SV_Position;
+	[[vk::location(0)]] float3 view_position : TEXCOORD0;
+	[[vk::location(1)]] float3 view_normal : TEXCOORD1;
+{{#hatching_triplanar}}
+	[[vk::location(2)]] float3 object_position : TEXCOORD2;
+	[[vk::location(3)]] float3 object_normal : TEXCOORD3;
+{{/hatching_triplanar}}
+};
+
+{{helpers}}
+
+{{#hatch_band_curve}}
+float toon_sample_band_curve(float x) {
+	uint width, height;
+	band_curve.GetDimensions(width, height);
+	return band_curve.SampleLevel(band_curve_sampler, float2(toon_lut_uv(x, float(width)), 0.5), 0.0).r;
+}
+
+{{/hatch_band_curve}}
+{{#hatching_received_shadow}}
+// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
+float toon_received_shadow(float3 p) {
+	float4 s = mul(view_to_shadow, float4(p, 1.0));
+	float3 ndc = s.xyz / s.w;
+	float2 uv = ndc.xy * 0.5 + 0.5;
+	if (any(uv < 0.0) || any(uv > 1.0) || ndc.z > 1.0) return 1.0;
+	float occluder = shadow_map.SampleLevel(shadow_sampler, uv, 0.0).r;
+	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+}
+
+{{/hatching_received_shadow}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	uint width, height;
+	hatch_pattern.GetDimensions(width, height);
+	return float(width);
+}
+
+float4 hatch_texel(float2 uv, float lod) {
+	return hatch_pattern.SampleLevel(hatch_pattern_sampler, uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+HatchVaryings hatch_vs(HatchVertexInput input) {
+	HatchVaryings output;
+	float4 p = mul(model_view, float4(input.position, 1.0));
+	output.view_position = p.xyz;
+	output.view_normal = mul((float3x3)normal_matrix, input.normal);
+{{#hatching_triplanar}}
+	// The pattern is projected in object space, so it sticks to the object as it moves.
+	output.object_position = input.position;
+	output.object_normal = input.normal;
+{{/hatching_triplanar}}
+	output.clip_position = mul(projection, p);
+	return output;
+}
+
+float4 hatch_ps(HatchVaryings input) : SV_Target0 {
+{{#hatching_received_shadow}}
+	float shadow = toon_received_shadow(input.view_position);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+	float shadow = 1.0;
+{{/hatching_received_shadow}}
+	float depth = hatch_shadow_depth(hatch_key_n_dot_l(input.view_position, input.view_normal), shadow);
+{{#hatching_screen}}
+	// SV_Position.xy in the pixel stage is the pixel centre, as gl_FragCoord.xy.
+	float coverage = hatch_coverage(input.clip_position.xy, viewport.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+	float coverage = hatch_coverage(input.object_position, input.object_normal, depth);
+{{/hatching_triplanar}}
+	return float4(hatch_color, hatch_alpha(coverage, depth));
+}
