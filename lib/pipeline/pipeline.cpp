@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "pipeline/lut_texture.h"
+#include "plan/plan_hatch.h"
+#include "texture/hatch_texture.h"
 #include "pipeline/manifest.h"
 #include "emit/glsl/glsl_writer.h"
 #include "emit/godot/godot_writer.h"
@@ -68,7 +70,7 @@ void check_block_against_plan(const Plan& plan, const EmittedFile& f, StageResul
 // A .tres is plain text: check its section headers and that every ext_resource it names is
 // emitted beside it.
 std::vector<std::string> check_tres(const EmittedFile& tres, const std::vector<EmittedFile>& files,
-                                    const std::string& display) {
+                                    const std::vector<BinaryFile>& binaries, const std::string& display) {
   std::vector<std::string> out;
   static const std::regex header(R"(^\[(gd_resource|ext_resource|sub_resource|resource)( [^\]]*)?\]$)");
   static const std::regex ext_path(R"re(path="([^"]+)")re");
@@ -84,9 +86,10 @@ std::vector<std::string> check_tres(const EmittedFile& tres, const std::vector<E
     }
     std::smatch m;
     if (line.rfind("[ext_resource", 0) == 0 && std::regex_search(line, m, ext_path)) {
-      std::string target = "godot/" + m[1].str();
+      std::string target = std::filesystem::path("godot/" + m[1].str()).lexically_normal().generic_string();
       bool found = false;
       for (const auto& f : files) found = found || f.path == target;
+      for (const auto& b : binaries) found = found || b.path == target;  // textures/, beside godot/
       if (!found) out.push_back(display + ":" + std::to_string(n) + ":1: error: ext_resource `" + m[1].str() + "` is not emitted");
     }
   }
@@ -97,7 +100,7 @@ void validate_files(BuildResult& r, const std::string& display_root, bool measur
   for (auto& f : r.files) {
     std::string display = display_root + f.path;
     if (f.language == Target::Godot) {
-      auto msgs = f.kind == "material" ? check_tres(f, r.files, display) : lint_godot_shader(f.text, display);
+      auto msgs = f.kind == "material" ? check_tres(f, r.files, r.binaries, display) : lint_godot_shader(f.text, display);
       for (const auto& m : msgs) add_message(r.diagnostics, m);
       f.valid = msgs.empty();
       continue;
@@ -183,6 +186,12 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   bool gpu_targets = options.targets.count(Target::Glsl) || options.targets.count(Target::Hlsl);
   if (gpu_targets && !r.plan.band_lut.empty())
     r.binaries.push_back({"textures/band_curve.png", encode_lut_png16(r.plan.band_lut)});
+  if (hatch_uses_texture(r.plan)) {  // every target samples it (Godot through the .tres)
+    BinaryFile png{kHatchTexturePath, {}};
+    std::string why;
+    if (hatch_texture_png(r.style.hatching, &png.bytes, &why)) r.binaries.push_back(std::move(png));
+    else r.diagnostics.error(display_path, {}, why);
+  }
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";
   if (options.validate) {
     validate_files(r, display_root, options.measure_cost);

@@ -2,6 +2,7 @@
 
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
+#include "plan/plan_hatch.h"
 
 namespace toonc {
 namespace {
@@ -42,14 +43,30 @@ std::string curve_data(const std::vector<CurvePoint>& pts) {
   return out + "]\npoint_count = " + std::to_string(pts.size()) + "\n";
 }
 
+// The hatch pass's ShaderMaterial: its uniforms, the shared band curve and the pattern texture;
+// it chains on to the outline when there is one (toon -> hatch -> outline).
+std::string hatch_material(const PassPlan& hatch, const Plan& plan, bool outline) {
+  std::string out = "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_hatch\"]\nrender_priority = 0\n";
+  if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
+  out += "shader = ExtResource(\"3_hatch\")\n" + shader_parameters(hatch, plan.baked);
+  if (hatch.band_curve_texture) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
+  if (hatch.hatch_texture) out += "shader_parameter/hatch_pattern = ExtResource(\"4_hatch_pattern\")\n";
+  return out + "\n";
+}
+
 std::string material_tres(const StyleModel& style, const Plan& plan) {
   const PassPlan* toon = plan.pass(PassKind::Toon);
   const PassPlan* outline = plan.pass(PassKind::Outline);
-  bool curve = toon->band_curve_texture;
-  int load_steps = 1 + 1 + (outline ? 2 : 0) + (curve ? 2 : 0);
+  const PassPlan* hatch = plan.pass(PassKind::Hatch);
+  bool curve = toon->band_curve_texture || (hatch && hatch->band_curve_texture);
+  bool pattern = hatch && hatch->hatch_texture;
+  int load_steps = 1 + 1 + (outline ? 2 : 0) + (curve ? 2 : 0) + (hatch ? 2 : 0) + (pattern ? 1 : 0);
   std::string out = "[gd_resource type=\"ShaderMaterial\" load_steps=" + std::to_string(load_steps) + " format=3]\n\n";
   out += "[ext_resource type=\"Shader\" path=\"toon.gdshader\" id=\"1_toon\"]\n";
   if (outline) out += "[ext_resource type=\"Shader\" path=\"outline.gdshader\" id=\"2_outline\"]\n";
+  if (hatch) out += "[ext_resource type=\"Shader\" path=\"hatch.gdshader\" id=\"3_hatch\"]\n";
+  // The pattern lives beside the other textures; a path relative to this file (Godot 4 resolves it).
+  if (pattern) out += "[ext_resource type=\"Texture2D\" path=\"../" + std::string(kHatchTexturePath) + "\" id=\"4_hatch_pattern\"]\n";
   out += "\n";
   if (curve) {
     out += "[sub_resource type=\"Curve\" id=\"Curve_band\"]\n" + curve_data(style.diffuse.curve) + "\n";
@@ -60,10 +77,12 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
     out += "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_outline\"]\nrender_priority = 0\n"
            "shader = ExtResource(\"2_outline\")\n" + shader_parameters(*outline, plan.baked) + "\n";
   }
+  if (hatch) out += hatch_material(*hatch, plan, outline != nullptr);
   out += "[resource]\nrender_priority = 0\n";
-  if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
+  if (hatch) out += "next_pass = SubResource(\"ShaderMaterial_hatch\")\n";
+  else if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
   out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon, plan.baked);
-  if (curve) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
+  if (toon->band_curve_texture) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
   return out;
 }
 

@@ -1,0 +1,165 @@
+#include "texture/hatch_texture.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "io/file_io.h"
+
+namespace toonc {
+namespace {
+
+// A family of parallel strokes, or a lattice of dots, wrapping on the unit tile.
+enum class StrokeFamily { Horizontal, Diagonal, AntiDiagonal, Dots };
+
+struct StrokeSet {
+  StrokeFamily family;
+  int count;           // strokes (or dots per row) across the tile: an integer, so the set tiles
+  double offset;       // shift in units of the set's spacing
+  double first_tone;   // the density at which the set starts to draw
+};
+
+constexpr double kPi = 3.14159265358979323846;
+// Density span over which a stroke grows from nothing to its full width.
+constexpr double kGrowthSpan = 0.35;
+
+double wrap_centered(double a) { return a - std::round(a); }
+
+// Deterministic per-stroke variation in [0, 1) (integer hash; no random state).
+double stroke_hash(int set, int stroke) {
+  uint32_t h = static_cast<uint32_t>(set) * 0x9E3779B1u ^ static_cast<uint32_t>(stroke) * 0x85EBCA77u;
+  h ^= h >> 15;
+  h *= 0x2C1B3C6Du;
+  h ^= h >> 12;
+  return (h & 0xFFFFFF) / double(0x1000000);
+}
+
+std::vector<StrokeSet> stroke_sets(HatchPattern pattern) {
+  switch (pattern) {
+    case HatchPattern::Lines:
+      return {{StrokeFamily::Horizontal, 4, 0.0, 0.0},
+              {StrokeFamily::Horizontal, 4, 0.5, 0.18},
+              {StrokeFamily::Horizontal, 8, 0.5, 0.36}};
+    case HatchPattern::CrossHatch:
+      return {{StrokeFamily::Horizontal, 4, 0.0, 0.0},      {StrokeFamily::Horizontal, 4, 0.5, 0.12},
+              {StrokeFamily::Diagonal, 4, 0.0, 0.26},       {StrokeFamily::Diagonal, 4, 0.5, 0.38},
+              {StrokeFamily::AntiDiagonal, 4, 0.25, 0.5},   {StrokeFamily::Horizontal, 8, 0.5, 0.6}};
+    case HatchPattern::Dots:
+      return {{StrokeFamily::Dots, 4, 0.0, 0.0}, {StrokeFamily::Dots, 4, 0.5, 0.2}, {StrokeFamily::Dots, 8, 0.25, 0.4}};
+  }
+  return {};
+}
+
+// Distance (in tile units) from tile point (x, y) to the nearest stroke of set `s`, and that
+// stroke's half width at full growth.
+double stroke_value(const StrokeSet& s, int set_index, double x, double y) {
+  double c = s.count;
+  double along = 0, across = 0, spacing = 1.0 / c;
+  switch (s.family) {
+    case StrokeFamily::Horizontal: along = x, across = y * c - s.offset; break;
+    case StrokeFamily::Diagonal: along = x, across = (x + y) * c - s.offset, spacing /= std::sqrt(2.0); break;
+    case StrokeFamily::AntiDiagonal: along = x, across = (x - y) * c - s.offset, spacing /= std::sqrt(2.0); break;
+    case StrokeFamily::Dots: {
+      double dx = wrap_centered(x * c - s.offset), dy = wrap_centered(y * c - s.offset);
+      double radius = std::sqrt(dx * dx + dy * dy) / 0.62;  // 1 where neighbouring dots meet
+      return s.first_tone + kGrowthSpan * radius;
+    }
+  }
+  int stroke = static_cast<int>(std::lround(across));
+  // A hand-drawn wobble: whole periods across the tile, so the stroke still tiles.
+  double phase = stroke_hash(set_index, stroke);
+  double wobble = 0.035 * std::sin(2 * kPi * (2 * along + phase)) + 0.015 * std::sin(2 * kPi * (5 * along + 3 * phase));
+  double width = 0.8 + 0.4 * stroke_hash(set_index + 17, stroke);  // strokes vary a little in weight
+  double distance = std::abs(wrap_centered(across + wobble)) * spacing;  // tile units
+  double full_half_width = 0.5 * spacing * width;
+  return s.first_tone + kGrowthSpan * distance / full_half_width;
+}
+
+// The threshold field at tile point (x, y): the lowest density at which any stroke reaches it.
+double threshold_at(const std::vector<StrokeSet>& sets, double x, double y) {
+  double v = 1.0;
+  for (size_t i = 0; i < sets.size(); ++i) v = std::min(v, stroke_value(sets[i], int(i), x, y));
+  return std::clamp(v, 0.0, 1.0);
+}
+
+uint8_t to_byte(double v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
+
+// Samples the field at 4x4 points per texel: a box-filtered texel, so level 0 is not aliased.
+template <typename F>
+ImageRGBA8 render_field(int size, F texel_rgb) {
+  ImageRGBA8 image(size, size);
+  for (int j = 0; j < size; ++j)
+    for (int i = 0; i < size; ++i) {
+      double sum[3] = {0, 0, 0};
+      for (int sj = 0; sj < 4; ++sj)
+        for (int si = 0; si < 4; ++si) {
+          double x = (i + (si + 0.5) / 4) / size, y = (j + (sj + 0.5) / 4) / size;
+          auto rgb = texel_rgb(x, y);
+          for (int c = 0; c < 3; ++c) sum[c] += rgb[c] / 16.0;
+        }
+      uint8_t* p = image.at(i, j);
+      p[0] = to_byte(sum[0]), p[1] = to_byte(sum[1]), p[2] = to_byte(sum[2]), p[3] = 255;
+    }
+  return image;
+}
+
+}  // namespace
+
+ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
+  auto sets = stroke_sets(pattern);
+  return render_field(size, [&](double x, double y) {
+    double v = threshold_at(sets, x, y);
+    return std::array<double, 3>{v, v, v};
+  });
+}
+
+ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) {
+  auto sets = stroke_sets(pattern);
+  return render_field(size, [&](double x, double y) {
+    double v = threshold_at(sets, x, y);
+    std::array<double, 3> rgb{};
+    for (int c = 0; c < 3; ++c) rgb[c] = v < kRgbChannelDensity[c] ? 0.0 : 1.0;  // dark = stroke
+    return rgb;
+  });
+}
+
+std::vector<ImageRGBA8> box_mip_chain(const ImageRGBA8& image) {
+  std::vector<ImageRGBA8> chain{image};
+  while (chain.back().width > 1 && chain.back().height > 1 && chain.back().width % 2 == 0 &&
+         chain.back().height % 2 == 0) {
+    const ImageRGBA8& up = chain.back();
+    ImageRGBA8 down(up.width / 2, up.height / 2);
+    for (int j = 0; j < down.height; ++j)
+      for (int i = 0; i < down.width; ++i)
+        for (int c = 0; c < 4; ++c) {
+          int sum = up.at(2 * i, 2 * j)[c] + up.at(2 * i + 1, 2 * j)[c] + up.at(2 * i, 2 * j + 1)[c] +
+                    up.at(2 * i + 1, 2 * j + 1)[c];
+          down.at(i, j)[c] = static_cast<uint8_t>((sum + 2) / 4);
+        }
+    chain.push_back(std::move(down));
+  }
+  return chain;
+}
+
+bool hatch_texture_image(const HatchStyle& h, ImageRGBA8* image, std::string* error) {
+  if (!h.source.generated) return read_png(h.source.resolved_path, image, error);
+  *image = h.source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(h.source.pattern, h.source.texture_size)
+                                                        : generate_threshold_texture(h.source.pattern, h.source.texture_size);
+  return true;
+}
+
+bool hatch_texture_png(const HatchStyle& h, std::vector<uint8_t>* png, std::string* error) {
+  if (!h.source.generated) {
+    std::string bytes;
+    if (!read_file_text(h.source.resolved_path, &bytes)) {
+      *error = "cannot read the hatch texture " + h.source.resolved_path;
+      return false;
+    }
+    png->assign(bytes.begin(), bytes.end());
+    return true;
+  }
+  ImageRGBA8 image;
+  return hatch_texture_image(h, &image, error) && encode_png(image, png, error);
+}
+
+}  // namespace toonc
