@@ -1,5 +1,7 @@
 #include "render/preset_input.h"
 
+#include "texture/hatch_texture.h"
+
 namespace toonc::render {
 
 std::vector<BlockValue> material_values(const PassPlan& pass) {
@@ -42,6 +44,7 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
   pass->plan_known = true;
   pass->band_curve_texture = plan->band_curve_texture;
   pass->shadow_map = plan->shadow_map;
+  pass->hatch_texture = plan->hatch_texture;
   return true;
 }
 
@@ -54,7 +57,11 @@ bool make_render_input(const BuildResult& build, Target target, RenderInput* inp
   }
   *input = {};
   if (!fill_pass(build, target, PassKind::Toon, &input->toon, error) ||
-      !fill_pass(build, target, PassKind::Outline, &input->outline, error))
+      !fill_pass(build, target, PassKind::Outline, &input->outline, error) ||
+      !fill_pass(build, target, PassKind::Hatch, &input->hatch, error))
+    return false;
+  if (input->hatch.enabled && input->hatch.hatch_texture &&
+      !hatch_texture_image(build.style.hatching, &input->hatch_pattern, error))
     return false;
   if (!input->toon.enabled) {
     *error = "the preset's plan has no toon pass";

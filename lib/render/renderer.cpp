@@ -4,6 +4,8 @@
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
 
+#include "texture/hatch_texture.h"
+
 // Vulkan create-info structs are initialized as `T x{sType}` with the rest zeroed, the usual
 // idiom; -Wextra would flag every one of them.
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
@@ -129,12 +131,12 @@ bool make_buffer(Renderer::Impl& vk, Cleanup& cleanup, VkDeviceSize size, VkBuff
 
 bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, VkFormat format,
                 VkSampleCountFlagBits samples, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                Image* out, RenderError* error) {
+                Image* out, RenderError* error, uint32_t mip_levels = 1) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {w, h, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mip_levels;
   info.arrayLayers = 1;
   info.samples = samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -167,7 +169,7 @@ bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, Vk
   view.image = out->image;
   view.viewType = VK_IMAGE_VIEW_TYPE_2D;
   view.format = format;
-  view.subresourceRange = {aspect, 0, 1, 0, 1};
+  view.subresourceRange = {aspect, 0, mip_levels, 0, 1};
   r = vkCreateImageView(vk.device, &view, nullptr, &out->view);
   if (r != VK_SUCCESS) {
     *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImageView", r)};
@@ -180,7 +182,7 @@ bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, Vk
 
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                    VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage) {
+                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage, uint32_t mip_levels = 1) {
   VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   b.srcAccessMask = src_access;
   b.dstAccessMask = dst_access;
@@ -189,7 +191,7 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, mip_levels, 0, 1};
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 
@@ -378,6 +380,7 @@ struct PipelineDesc {
   VkCullModeFlags cull;
   VkSampleCountFlagBits samples;
   uint32_t width, height;
+  bool blend_over = false;  // hatch pass: alpha-blended over what is drawn, depth test only
 };
 
 bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, VkPipeline* out,
@@ -424,12 +427,21 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
 
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = VK_TRUE;
+  ds.depthWriteEnable = d.blend_over ? VK_FALSE : VK_TRUE;
   ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
 
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                          VK_COLOR_COMPONENT_A_BIT;
+  if (d.blend_over) {  // src_alpha / one_minus_src_alpha; alpha: keep the destination's
+    blend.blendEnable = VK_TRUE;
+    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.colorBlendOp = VK_BLEND_OP_ADD;
+    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   cb.attachmentCount = 1;
   cb.pAttachments = &blend;
@@ -563,6 +575,9 @@ Renderer::~Renderer() = default;
 const std::string& Renderer::device_name() const { return impl_->name; }
 
 // --- one render ---------------------------------------------------------------------------------
+
+// The hatch pattern texture: upload with its mip chain, repeat sampler (render/hatch_pass.inc).
+#include "render/hatch_pass.inc"
 
 namespace {
 
@@ -716,8 +731,10 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   // Shared sampled resources, created only when some shader declares them.
   std::vector<PassObjects> passes;
   passes.push_back({&input.toon});
+  if (input.hatch.enabled) passes.push_back({&input.hatch});  // over the toon pass, under the outline
   if (input.outline.enabled) passes.push_back({&input.outline});
-  bool need_lut = false, need_shadow = false;
+  auto is_outline = [&](const PassObjects& p) { return p.input == &input.outline; };
+  bool need_lut = false, need_shadow = false, need_hatch = false;
   uint32_t frame_size = 0, shadow_block_size = 0;
   for (PassObjects& p : passes) {
     if (!collect_bindings(*p.input, &p.bindings, error)) return false;
@@ -728,6 +745,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
       if (n == "shadow_map" || n == "shadow_sampler" || n == "Shadow") pass_shadow = true;
       if (n == "Frame") frame_size = std::max(frame_size, use.resource.size);
       if (n == "Shadow") shadow_block_size = std::max(shadow_block_size, use.resource.size);
+      if (n == "hatch_pattern" || n == "hatch_pattern_sampler") need_hatch = true;
     }
     // The plan and the emitted shader must agree on the optional resources.
     const PassInput& in = *p.input;
@@ -744,6 +762,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
                                      return kv.second.resource.name == "shadow_map" || kv.second.resource.name == "shadow_sampler";
                                    }));
   }
+  if (!check_hatch_pattern(input, need_hatch, error)) return false;
   if (need_lut && input.band_lut.size() < 2) {
     *error = {RenderErrorKind::BadInput, "the shader samples `band_curve` but no band LUT was given"};
     return false;
@@ -792,6 +811,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
         !make_sampler(VK_FILTER_NEAREST, &shadow_sampler))
       return false;
   }
+  HatchPatternResources hatch;
+  if (need_hatch && !make_hatch_pattern(vk, cleanup, input.hatch_pattern, &hatch, error)) return false;
   if (shadow_block_size > 0) {
     if (!make_buffer(vk, cleanup, shadow_block_size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &shadow_block, error))
       return false;
@@ -848,7 +869,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
       return false;
     PipelineDesc desc{render_pass, p.layout, vs, fs, spirv_entry_point(in.vertex.spirv),
                       spirv_entry_point(in.fragment.spirv),
-                      VkCullModeFlags(pi == 0 ? VK_CULL_MODE_BACK_BIT : VK_CULL_MODE_FRONT_BIT), sbits, W, H};
+                      VkCullModeFlags(is_outline(p) ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT), sbits, W, H,
+                      p.input == &input.hatch};
     if (!make_pipeline(vk, cleanup, desc, &p.pipeline, error)) return false;
 
     // The material block, filled by member name.
@@ -915,6 +937,14 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
         } else {
           VkDescriptorImageInfo ii{};
           bool is_lut = res.name.rfind("band_curve", 0) == 0, is_shadow = res.name.rfind("shadow", 0) == 0;
+          if (res.name.rfind("hatch_pattern", 0) == 0) {
+            if (res.kind != "sampler") ii.imageView = hatch.image.view, ii.imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+            if (res.kind != "texture") ii.sampler = hatch.sampler;
+            image_infos.push_back(ii);
+            w.pImageInfo = &image_infos.back();
+            writes.push_back(w);
+            continue;
+          }
           if (!is_lut && !is_shadow) {
             *error = {RenderErrorKind::BadInput,
                       "unknown " + res.kind + " `" + res.name + "` at binding " + std::to_string(b)};
@@ -988,6 +1018,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
                   VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
   }
 
+  if (need_hatch) record_hatch_upload(cmd, hatch);
+
   VkClearValue clears[2]{};
   clears[0].color = {{float(scene.background.x), float(scene.background.y), float(scene.background.z), 1.0f}};
   clears[1].depthStencil = {1.0f, 0};
@@ -1002,10 +1034,10 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
     PassObjects& p = passes[pi];
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
     for (size_t oi = 0; oi < scene.objects.size(); ++oi) {
-      if (pi == 1 && !scene.objects[oi].outline) continue;
+      if (is_outline(p) && !scene.objects[oi].outline) continue;
       const MeshBuffers& mb = meshes[oi];
       VkDeviceSize zero = 0;
-      vkCmdBindVertexBuffers(cmd, 0, 1, pi == 0 ? &mb.vertices.buffer : &mb.hull_vertices.buffer, &zero);
+      vkCmdBindVertexBuffers(cmd, 0, 1, is_outline(p) ? &mb.hull_vertices.buffer : &mb.vertices.buffer, &zero);
       vkCmdBindIndexBuffer(cmd, mb.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &p.sets[oi], 0, nullptr);
       vkCmdDrawIndexed(cmd, mb.index_count, 1, 0, 0, 0);

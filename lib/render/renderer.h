@@ -56,12 +56,15 @@ struct PassInput {
   bool plan_known = false;
   bool band_curve_texture = false;
   bool shadow_map = false;
+  bool hatch_texture = false;
 };
 
 struct RenderInput {
   PassInput toon;
   PassInput outline;
+  PassInput hatch;              // drawn over the toon pass, alpha-blended (before the outline)
   std::vector<float> band_lut;  // bound at `band_curve` when a shader declares it
+  ImageRGBA8 hatch_pattern;     // bound at `hatch_pattern` (mip chain built here, repeat sampler)
 };
 
 struct RenderOptions {

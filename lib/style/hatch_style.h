@@ -38,7 +38,7 @@ struct HatchStyle {
   bool enabled = false;
   HatchPasses passes = HatchPasses::Layered;
   HatchSpace space = HatchSpace::Screen;
-  double scale = 0.08;             // screen: one pattern tile as a fraction of the viewport height;
+  double scale = 0.15;             // screen: one pattern tile as a fraction of the viewport height;
                                    // object: one tile in object units
   double rotation_degrees = 0.0;   // pattern rotation, counter-clockwise
   HatchSource source;

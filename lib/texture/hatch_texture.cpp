@@ -21,7 +21,7 @@ struct StrokeSet {
 
 constexpr double kPi = 3.14159265358979323846;
 // Density span over which a stroke grows from nothing to its full width.
-constexpr double kGrowthSpan = 0.35;
+constexpr double kGrowthSpan = 0.9;
 
 double wrap_centered(double a) { return a - std::round(a); }
 

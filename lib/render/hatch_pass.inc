@@ -1,0 +1,80 @@
+// The hatch pass's own resources in the renderer (included by renderer.cpp, which owns the Vulkan
+// helpers): the pattern texture with its full mip chain (box-filtered on the CPU by
+// lib/texture/, the same chain the CPU reference samples), and a repeat, trilinear sampler.
+// The pass itself is an ordinary pass drawn between the toon and outline passes, alpha-blended,
+// depth test less-or-equal, no depth write (PipelineDesc::blend_over).
+
+namespace {
+
+struct HatchPatternResources {
+  Image image;
+  Buffer staging;
+  VkSampler sampler = VK_NULL_HANDLE;
+  std::vector<VkBufferImageCopy> copies;  // one per mip level, out of `staging`
+  uint32_t levels = 0;
+};
+
+bool check_hatch_pattern(const RenderInput& input, bool needed, RenderError* error) {
+  if (needed && input.hatch_pattern.empty()) {
+    *error = {RenderErrorKind::BadInput, "the shader samples `hatch_pattern` but no hatch texture was given"};
+    return false;
+  }
+  if (input.hatch.enabled && input.hatch.plan_known && input.hatch.hatch_texture != needed) {
+    *error = {RenderErrorKind::BadInput, std::string("the hatch pass plan says hatch_texture=") +
+                                             (input.hatch.hatch_texture ? "true" : "false") +
+                                             " but its shaders declare " + (needed ? "" : "no ") + "hatch_pattern"};
+    return false;
+  }
+  return true;
+}
+
+bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pattern, HatchPatternResources* out,
+                        RenderError* error) {
+  std::vector<ImageRGBA8> chain = box_mip_chain(pattern);
+  out->levels = uint32_t(chain.size());
+  VkDeviceSize total = 0;
+  for (const auto& level : chain) total += level.pixels.size();
+  // UNORM, not sRGB: the texels are thresholds and stroke masks, data rather than color.
+  if (!make_image(vk, cleanup, uint32_t(pattern.width), uint32_t(pattern.height), VK_FORMAT_R8G8B8A8_UNORM,
+                  VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                  VK_IMAGE_ASPECT_COLOR_BIT, &out->image, error, out->levels) ||
+      !make_buffer(vk, cleanup, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &out->staging, error))
+    return false;
+  VkDeviceSize offset = 0;
+  for (uint32_t i = 0; i < out->levels; ++i) {
+    std::memcpy(static_cast<uint8_t*>(out->staging.mapped) + offset, chain[i].pixels.data(), chain[i].pixels.size());
+    VkBufferImageCopy copy{};
+    copy.bufferOffset = offset;
+    copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, i, 0, 1};
+    copy.imageExtent = {uint32_t(chain[i].width), uint32_t(chain[i].height), 1};
+    out->copies.push_back(copy);
+    offset += chain[i].pixels.size();
+  }
+  VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+  si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;  // the pattern tiles
+  si.maxLod = float(out->levels - 1);
+  VkResult r = vkCreateSampler(vk.device, &si, nullptr, &out->sampler);
+  if (r != VK_SUCCESS) {
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateSampler (hatch)", r)};
+    return false;
+  }
+  VkDevice dev = vk.device;
+  VkSampler s = out->sampler;
+  cleanup.add([dev, s] { vkDestroySampler(dev, s, nullptr); });
+  return true;
+}
+
+void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h) {
+  image_barrier(cmd, h.image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, h.levels);
+  vkCmdCopyBufferToImage(cmd, h.staging.buffer, h.image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         uint32_t(h.copies.size()), h.copies.data());
+  image_barrier(cmd, h.image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
+                VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, h.levels);
+}
+
+}  // namespace
