@@ -71,7 +71,7 @@ double stroke_value(const StrokeSet& s, int set_index, double x, double y) {
   double wobble = 0.035 * std::sin(2 * kPi * (2 * along + phase)) + 0.015 * std::sin(2 * kPi * (5 * along + 3 * phase));
   double width = 0.8 + 0.4 * stroke_hash(set_index + 17, stroke);  // strokes vary a little in weight
   double distance = std::abs(wrap_centered(across + wobble)) * spacing;  // tile units
-  double full_half_width = 0.5 * spacing * width;
+  double full_half_width = 0.3 * spacing * width;  // full growth covers 60% of the spacing
   return s.first_tone + kGrowthSpan * distance / full_half_width;
 }
 

@@ -1,0 +1,46 @@
+// An independent CPU reference of the hatch layer on the lone sphere (docs/shading-model.md#hatching),
+// in double precision: the shadow mask (banded or continuous), the screen-space pattern lookup
+// with the GPU sampler's behaviour written out (bilinear, repeat addressing, trilinear mip
+// blend over lib/texture's box mip chain, texel centres at +0.5), or the procedural pattern, and
+// the ink alpha. It shares no code with lib/emit or templates/.
+//
+// What a comparison must tolerate: a threshold (texel value against density, N.L against a band
+// threshold) flips at pixels where the two sides are within the GPU's filtering precision
+// (lavapipe filters with 8-bit weights) or the mesh's normal error; `ambiguous` marks those.
+// Only screen space is modelled (triplanar uses derivatives of a mesh's attributes).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+#include "render/scene.h"
+#include "style/style_model.h"
+
+namespace toonc::reference {
+
+struct HatchPixel {
+  bool surface = false;    // the ray hits the sphere
+  double depth = 0;        // shadow depth in [0, 1]
+  double alpha = 0;        // ink alpha
+  bool ambiguous = false;  // within epsilon of a threshold: the GPU may land on the other side
+  double alpha_per_value = 0;  // d alpha / d (filtered pattern value) here: how filtering error shows
+};
+
+struct HatchReference {
+  int width = 0, height = 0;
+  std::vector<HatchPixel> pixels;  // row-major, top row first
+};
+
+// `pattern` is the texture the style names (empty for procedural sources). `epsilon` is the
+// distance to a threshold that counts as ambiguous (pattern value units and N.L units).
+bool render_hatch_reference(const StyleModel& style, const render::Scene& scene, const ImageRGBA8& pattern,
+                            double epsilon, HatchReference* out, std::string* error);
+
+// The pieces, public so tests can pin them.
+// Bilinear, repeat-addressed sample of channel `c` of `level` at uv (tile units), texel centres at +0.5.
+double sample_bilinear_repeat(const ImageRGBA8& level, double u, double v, int c);
+// Trilinear: the two mip levels around `lod` (clamped to the chain), blended linearly.
+double sample_trilinear_repeat(const std::vector<ImageRGBA8>& chain, double u, double v, double lod, int c);
+
+}  // namespace toonc::reference
