@@ -16,6 +16,7 @@ struct BuildArgs {
   std::vector<std::string> targets;
   std::string scene;
   bool bake = false;
+  bool allow_outside_paths = false;
 };
 
 void add_common_options(CLI::App* cmd, BuildArgs& args) {
@@ -25,12 +26,15 @@ void add_common_options(CLI::App* cmd, BuildArgs& args) {
   cmd->add_option("--scene", args.scene, "Scene description (JSON) to specialize for; see docs/scene.md")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--bake", args.bake, "Fold the preset's values into constants (no uniforms; same image)");
+  cmd->add_flag("--allow-outside-paths", args.allow_outside_paths,
+                "Let a preset's hatch texture path leave the preset's folder");
 }
 
 int run_build(const BuildArgs& args, const GlobalOptions& global, bool write) {
   BuildOptions options;
   options.targets = parse_targets(args.targets);
   options.plan.bake = args.bake;
+  options.preset.allow_outside_paths = args.allow_outside_paths;
   options.measure_cost = true;  // the manifest's per-stage `cost`
   if (!args.scene.empty()) {
     Diagnostics scene_diags;

@@ -1,5 +1,7 @@
 #include "pipeline/manifest.h"
 
+#include "plan/plan_hatch.h"
+
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -92,6 +94,29 @@ ordered_json uniform_entries(const Plan& plan) {
   return out;
 }
 
+// The hatch pass's textures: its pattern (written beside the band curve) and, when it owns the
+// received shadows, the shadow map.
+void add_hatch_texture_entries(const BuildResult& result, ordered_json& out) {
+  const PassPlan* hatch = result.plan.pass(PassKind::Hatch);
+  if (!hatch) return;
+  if (hatch->hatch_texture) {
+    ordered_json t = {{"name", "hatch_pattern"}, {"pass", "hatch"}, {"binding", kHatchPatternBinding},
+                      {"sampler_binding", kHatchPatternSamplerBinding}, {"channel", "rgba"},
+                      {"filter", "linear, mipmaps linear"}, {"address", "repeat"},
+                      {"source", result.style.hatching.source.generated ? "generated" : "preset file"}};
+    for (const auto& b : result.binaries)
+      if (b.path == kHatchTexturePath) t["file"] = b.path, t["png_format"] = "8-bit RGBA, data (not sRGB)";
+    if (result.find_file(Target::Godot, PassKind::Hatch)) t["godot"] = "ext_resource Texture2D in godot/toon_material.tres";
+    out.push_back(t);
+  }
+  if (hatch->band_curve_texture)
+    out.push_back({{"name", "band_curve"}, {"pass", "hatch"}, {"binding", 2}, {"sampler_binding", 3},
+                   {"supplied_by", "the toon pass's band curve"}});
+  if (hatch->shadow_map)
+    out.push_back({{"name", "shadow_map"}, {"pass", "hatch"}, {"binding", 4}, {"sampler_binding", 5},
+                   {"block_binding", 6}, {"supplied_by", "host"}, {"godot", "engine shadows through ATTENUATION"}});
+}
+
 ordered_json texture_entries(const BuildResult& result) {
   ordered_json out = ordered_json::array();
   const PassPlan* toon = result.plan.pass(PassKind::Toon);
@@ -109,6 +134,7 @@ ordered_json texture_entries(const BuildResult& result) {
                    {"block_binding", 6}, {"supplied_by", "host"},
                    {"godot", "engine shadows through ATTENUATION"}});
   }
+  add_hatch_texture_entries(result, out);
   return out;
 }
 

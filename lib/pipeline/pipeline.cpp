@@ -168,7 +168,7 @@ const StageResult* BuildResult::find_stage(Target language, PassKind pass, const
 BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
                                 const BuildOptions& options) {
   Diagnostics diags;
-  auto style = read_preset_text(json_text, display_path, diags);
+  auto style = read_preset_text(json_text, display_path, diags, options.preset);
   if (!style) {
     BuildResult r;
     r.diagnostics = diags;

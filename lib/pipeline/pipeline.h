@@ -11,6 +11,7 @@
 #include "diag/diagnostics.h"
 #include "emit/emitted_file.h"
 #include "plan/plan.h"
+#include "preset/preset_reader.h"
 #include "style/style_model.h"
 #include "validate/reflection.h"
 
@@ -24,6 +25,7 @@ struct BuildOptions {
   // Where the files will be written, for messages: they name `<output_dir>/<preset name>/<file>`
   // (just `<preset name>/<file>` when empty).
   std::string output_dir;
+  PresetReadOptions preset;     // e.g. allow hatch texture paths outside the preset's folder
 };
 
 struct BuildResult {
