@@ -119,9 +119,11 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
       Vec3 dir = render::normalize(Vec3{(2 * fx / scene.width - 1) * tan_half * aspect,
                                         -(2 * fy / scene.height - 1) * tan_half, -1});
       double b = dot(dir, center), disc = b * b - (dot(center, center) - obj.scale * obj.scale);
-      if (disc < 0 || b - std::sqrt(disc) <= 0) continue;
-      px.surface = true;
-      Vec3 n = render::normalize(dir * (b - std::sqrt(disc)) - center);
+      px.surface = disc >= 0 && b - std::sqrt(disc) > 0;
+      // Off the sphere: the ray's closest approach, as the GPU extrapolates attributes for an
+      // MSAA edge pixel whose centre lies outside the mesh (reference.h says the same).
+      Vec3 hit = px.surface ? dir * (b - std::sqrt(disc)) : dir * b;
+      Vec3 n = render::normalize(hit - center);
       double n_dot_l = scene.lights.empty() ? -1.0 : dot(n, L);
       // "Shadow depth" (received shadow 1: the renderer's placeholder map lights everything).
       double light = 0;
@@ -157,7 +159,8 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
         if (w > 0) {
           coverage = clamp01((density - value) / std::max(w, 0.00001));
           // On the soft edge an error e in the filtered value moves alpha by e / w.
-          if (density - value > 0 && density - value < w) px.alpha_per_value = 1 / w;
+          // (Within epsilon of the edge's ends too: the GPU's value may fall just inside it.)
+          if (density - value > -eps && density - value < w + eps) px.alpha_per_value = 1 / w;
         } else {
           coverage = density > value ? 1 : 0;
           if (std::abs(density - value) < eps) px.ambiguous = true;

@@ -20,7 +20,7 @@
 namespace toonc::reference {
 
 struct HatchPixel {
-  bool surface = false;    // the ray hits the sphere
+  bool surface = false;    // the ray hits the sphere (otherwise the values are at its closest approach)
   double depth = 0;        // shadow depth in [0, 1]
   double alpha = 0;        // ink alpha
   bool ambiguous = false;  // within epsilon of a threshold: the GPU may land on the other side

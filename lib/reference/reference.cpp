@@ -3,6 +3,9 @@
 // down -Z), like the shaders.
 #include "reference/reference.h"
 
+#include "reference/hatch_reference.h"
+#include "texture/hatch_texture.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -401,6 +404,23 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
   build_silhouette(c);
 
+  // The hatch layer, blended over the toon color where the sphere covers a sample.
+  HatchReference hatch;
+  Vec3 ink;
+  if (style.hatching.enabled) {
+    ImageRGBA8 pattern;
+    if ((style.hatching.source.kind != HatchSourceKind::Procedural &&
+         !hatch_texture_image(style.hatching, &pattern, error)) ||
+        !render_hatch_reference(style, scene, pattern, 0.0, &hatch, error))
+      return false;
+    const double* ic = style.hatching.shadow_color;
+    ink = lin(Color{ic[0], ic[1], ic[2]});
+  }
+  // Blending reads the target's stored toon color: an 8-bit UNORM target has clamped it to 1.
+  auto hatched = [&](const Vec3& toon, size_t idx) {
+    return hatch.pixels.empty() ? toon : lerp(clamp01(toon), ink, hatch.pixels[idx].alpha);
+  };
+
   const int W = scene.width, H = scene.height;
   std::vector<Raw> grid(size_t(W) * H);
   for (int y = 0; y < H; ++y)
@@ -434,7 +454,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
         if (on_sphere) {
           // shading runs once per pixel (at its center) and covers every sample it owns
           if (!center_color) center_color = shade(c, raw_terms(c, x + 0.5, y + 0.5, true), no_width, nullptr);
-          sum = sum + *center_color;
+          sum = sum + hatched(*center_color, idx);
         } else if (samples.size() == 1 ? info.region == Region::Outline : in_outline(c, px, py)) {
           sum = sum + c.outline_color;
         } else {
