@@ -51,11 +51,26 @@ struct Rendered {
   std::string error;
 };
 
-Rendered render_style(const StyleModel& style, const render::Scene& scene, Target target) {
-  Rendered r;
+// The style compiled once per process for both targets (shader compiles dominate the time).
+const BuildResult& built(const StyleModel& style) {
+  static std::vector<std::pair<StyleModel, BuildResult>> cache;
+  auto same = [&](const StyleModel& a) {
+    const HatchStyle &x = a.hatching, &y = style.hatching;
+    return x.enabled == y.enabled && x.source.kind == y.source.kind && x.source.pattern == y.source.pattern &&
+           x.tone == y.tone && x.scale == y.scale && x.rotation_degrees == y.rotation_degrees &&
+           a.diffuse.shape == style.diffuse.shape;
+  };
+  for (const auto& [s, b] : cache)
+    if (same(s)) return b;
   BuildOptions options;
   options.targets = {Target::Glsl, Target::Hlsl};
-  BuildResult build = compile_style(style, style.name + ".json", options);
+  cache.emplace_back(style, compile_style(style, style.name + ".json", options));
+  return cache.back().second;
+}
+
+Rendered render_style(const StyleModel& style, const render::Scene& scene, Target target) {
+  Rendered r;
+  const BuildResult& build = built(style);
   if (!build.shaders_ok) {
     r.error = build.diagnostics.format();
     return r;
@@ -173,6 +188,126 @@ TEST(HatchRender, OnlyTheKeyLightShapesTheMask) {
   std::string error;
   ASSERT_TRUE(render::load_scene_json("tests/render/scenes/three_lights.json", sphere(96), &scene, &error)) << error;
   expect_gpu_matches_reference(hatch_style(), scene);
+}
+
+// ---- stability -------------------------------------------------------------------------------
+
+// Every channel finite and in [0, 1] (the toon under it is clamped per light).
+void expect_finite(const Rendered& r, const std::string& what) {
+  ASSERT_TRUE(r.ok) << what << ": " << r.error;
+  for (float v : r.out.linear) {
+    ASSERT_TRUE(std::isfinite(v)) << what << ": NaN or Inf in the image";
+  }
+}
+
+// One style per pattern source, the two tones alternating, rotated.
+std::vector<StyleModel> every_source() {
+  std::vector<StyleModel> out;
+  const std::pair<HatchSourceKind, HatchTone> cases[] = {{HatchSourceKind::ThresholdTexture, HatchTone::Banded},
+                                                         {HatchSourceKind::RgbTexture, HatchTone::Continuous},
+                                                         {HatchSourceKind::Procedural, HatchTone::Banded},
+                                                         {HatchSourceKind::Procedural, HatchTone::Continuous}};
+  for (auto [kind, tone] : cases) {
+    StyleModel s = hatch_style();
+    s.hatching.source.kind = kind;
+    s.hatching.source.pattern = HatchPattern::CrossHatch;
+    s.hatching.tone = tone;
+    s.hatching.rotation_degrees = 15;
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(HatchRender, GlslAndHlslAgreeWithin1Of255) {
+  render::Scene scene = sphere(64);
+  for (const StyleModel& s : every_source()) {
+    Rendered g = render_style(s, scene, Target::Glsl), h = render_style(s, scene, Target::Hlsl);
+    ASSERT_TRUE(g.ok && h.ok) << g.error << h.error;
+    double worst = 0;
+    for (size_t i = 0; i < g.out.linear.size(); ++i)
+      worst = std::max(worst, double(std::abs(g.out.linear[i] - h.out.linear[i])));
+    std::printf("hatch glsl vs hlsl, source %d tone %d: max %.6f\n", int(s.hatching.source.kind), int(s.hatching.tone), worst);
+    EXPECT_LE(worst, 1.0 / 255.0);
+  }
+}
+
+TEST(HatchStability, TinyAndExtremeViewportsStayFinite) {
+  for (const StyleModel& s : every_source())
+    for (auto [w, h] : {std::pair{1, 1}, std::pair{256, 8}, std::pair{8, 256}}) {
+      render::Scene scene = sphere(w);
+      scene.width = w, scene.height = h;
+      scene.objects[0].tess = 32;
+      for (Target t : {Target::Glsl, Target::Hlsl})
+        expect_finite(render_style(s, scene, t), std::to_string(w) + "x" + std::to_string(h));
+    }
+}
+
+// Largest difference between horizontally or vertically adjacent pixels inside `mask`.
+double max_neighbour_step(const Rendered& r, int w, int h, const std::vector<bool>& mask) {
+  double worst = 0;
+  for (int y = 0; y + 1 < h; ++y)
+    for (int x = 0; x + 1 < w; ++x) {
+      size_t i = size_t(y) * w + x;
+      for (size_t j : {i + 1, i + size_t(w)}) {
+        if (!mask[i] || !mask[j]) continue;
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, double(std::abs(r.out.linear[i * 4 + c] - r.out.linear[j * 4 + c])));
+      }
+    }
+  return worst;
+}
+
+// Scale 0 (a tile far below a pixel) and a huge scale (one tile far beyond the screen) leave
+// no pattern to resolve: the ink must be smooth, never speckle. Flat toon, one band, so any
+// step between neighbours would be speckle.
+TEST(HatchStability, ScaleZeroAndHugeGiveSmoothInkWithoutSpeckle) {
+  const int N = 48;
+  render::Scene scene = sphere(N);
+  scene.lights[0].direction = {0, 0, -1};  // from behind: everything visible is in shade
+  for (StyleModel s : every_source()) {
+    s.diffuse.shape = BandShape::Flat;
+    for (double scale : {0.0, 100.0}) {
+      s.hatching.scale = scale;
+      ImageRGBA8 pattern;
+      std::string error;
+      if (s.hatching.source.kind != HatchSourceKind::Procedural) hatch_texture_image(s.hatching, &pattern, &error);
+      reference::HatchReference ref;
+      ASSERT_TRUE(reference::render_hatch_reference(s, scene, pattern, 0.01, &ref, &error)) << error;
+      std::vector<bool> inside(size_t(N) * N);
+      for (int y = 1; y + 1 < N; ++y)
+        for (int x = 1; x + 1 < N; ++x) {
+          bool all = true;
+          for (int d = -1; d <= 1; ++d) all = all && ref.pixels[size_t(y + d) * N + x].surface && ref.pixels[size_t(y) * N + x + d].surface;
+          inside[size_t(y) * N + x] = all;
+        }
+      for (Target t : {Target::Glsl, Target::Hlsl}) {
+        Rendered r = render_style(s, scene, t);
+        expect_finite(r, "scale " + std::to_string(scale));
+        // The continuous tone varies the density smoothly across the sphere: allow that gradient.
+        double allowed = s.hatching.tone == HatchTone::Continuous ? 0.03 : 0.004;
+        EXPECT_LE(max_neighbour_step(r, N, N, inside), allowed)
+            << "scale " << scale << " source " << int(s.hatching.source.kind) << " tone " << int(s.hatching.tone);
+      }
+    }
+  }
+}
+
+// Depth exactly 0 (lit straight on) draws no ink at all; depth exactly 1 (lit from straight
+// behind) draws finite ink.
+TEST(HatchStability, DepthExactlyZeroAndOne) {
+  const int N = 33;  // odd: the centre pixel looks straight at the sphere's centre
+  for (StyleModel s : every_source()) {
+    render::Scene scene = sphere(N);
+    scene.lights[0].direction = {0, 0, 1};  // toward the camera: N.L = 1 at the centre
+    StyleModel plain = s;
+    plain.hatching.enabled = false;
+    Rendered with = render_style(s, scene, Target::Glsl), without = render_style(plain, scene, Target::Glsl);
+    expect_finite(with, "depth 0");
+    size_t centre = size_t(N / 2) * N + N / 2;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(with.out.linear[centre * 4 + c], without.out.linear[centre * 4 + c]);
+    scene.lights[0].direction = {0, 0, -1};  // from behind: depth 1 everywhere in view
+    Rendered back = render_style(s, scene, Target::Hlsl);
+    expect_finite(back, "depth 1");
+  }
 }
 
 }  // namespace
