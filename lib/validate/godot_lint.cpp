@@ -167,6 +167,7 @@ void check_header(const std::vector<std::string>& lines, const std::string& path
 // each uniform turned into a one-member block (samplers into bindings) on its own line.
 std::string library_as_glsl(const std::vector<std::string>& lines, const std::vector<Function>& functions) {
   static const std::regex uniform_re(R"(^\s*uniform\s+(\w+)\s+(\w+)\s*(:[^=;]*)?(=[^;]*)?;)");
+  static const std::regex varying_re(R"(^\s*varying\s+(\w+)\s+(\w+)\s*;)");  // a stage-to-stage value
   std::vector<bool> blank(lines.size() + 1, false);
   for (const auto& f : functions)
     if (f.scope != Scope::Helper)
@@ -184,6 +185,8 @@ std::string library_as_glsl(const std::vector<std::string>& lines, const std::ve
         out += "layout(set = 0, binding = " + b + ") uniform " + type + " " + name + ";\n";
       else
         out += "layout(std140, set = 0, binding = " + b + ") uniform Godot_" + name + " { " + type + " " + name + "; };\n";
+    } else if (std::regex_search(code, m, varying_re)) {
+      out += m[1].str() + " " + m[2].str() + ";\n";  // a plain global: only stage functions write it
     } else {
       out += lines[i] + "\n";
     }
