@@ -34,7 +34,15 @@ std::vector<render::Scene> sheet_scenes(int size) {
   cube.objects[0].tess = 2;
   cube.objects[0].rotate_y_degrees = 35;
   cube.camera.eye = {0, 1.8, 3.6};
-  return {sphere, cube};
+  // Flat geometry, for the hatching layer (the study found hatching poor on flat faces): a
+  // ground plane under a low light, seen from above.
+  render::Scene plane = render::make_sphere_scene(size);
+  plane.objects[0].mesh = render::MeshKind::Plane;
+  plane.objects[0].tess = 2;
+  plane.objects[0].outline = false;
+  plane.camera.eye = {0, 2.6, 2.2};
+  plane.lights[0].direction = {1.0, 0.35, 0.2};
+  return {sphere, cube, plane};
 }
 
 int run_sheet(const SheetArgs& a) {
@@ -87,6 +95,7 @@ int run_sheet(const SheetArgs& a) {
       cells.push_back(resize_box(shot, a.size, a.size));
     }
     if (!draw(scenes[1], input)) return code;
+    if (build.plan.has("hatching") && !draw(scenes[2], input)) return code;
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};
     ImageRGBA8 row = tile_images(cells, int(cells.size()), 1, 2, bg);
     ImageRGBA8 labelled(row.width, row.height + label_h);

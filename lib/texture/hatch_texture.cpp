@@ -84,43 +84,63 @@ double threshold_at(const std::vector<StrokeSet>& sets, double x, double y) {
 
 uint8_t to_byte(double v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
-// Samples the field at 4x4 points per texel: a box-filtered texel, so level 0 is not aliased.
-template <typename F>
-ImageRGBA8 render_field(int size, F texel_rgb) {
-  ImageRGBA8 image(size, size);
+// The field box-filtered per texel (4x4 samples), so level 0 is not aliased.
+std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size) {
+  std::vector<double> field(size_t(size) * size);
   for (int j = 0; j < size; ++j)
     for (int i = 0; i < size; ++i) {
-      double sum[3] = {0, 0, 0};
+      double sum = 0;
       for (int sj = 0; sj < 4; ++sj)
-        for (int si = 0; si < 4; ++si) {
-          double x = (i + (si + 0.5) / 4) / size, y = (j + (sj + 0.5) / 4) / size;
-          auto rgb = texel_rgb(x, y);
-          for (int c = 0; c < 3; ++c) sum[c] += rgb[c] / 16.0;
-        }
-      uint8_t* p = image.at(i, j);
-      p[0] = to_byte(sum[0]), p[1] = to_byte(sum[1]), p[2] = to_byte(sum[2]), p[3] = 255;
+        for (int si = 0; si < 4; ++si)
+          sum += threshold_at(sets, (i + (si + 0.5) / 4) / size, (j + (sj + 0.5) / 4) / size) / 16.0;
+      field[size_t(j) * size + i] = sum;
     }
-  return image;
+  return field;
+}
+
+// Tone calibration: each value replaced by its rank (ties share their mean rank), so that ink at
+// density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
+std::vector<double> equalized(const std::vector<double>& field) {
+  std::vector<size_t> order(field.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return field[a] < field[b]; });
+  std::vector<double> out(field.size());
+  for (size_t start = 0; start < order.size();) {
+    size_t end = start;
+    while (end < order.size() && field[order[end]] == field[order[start]]) ++end;
+    double rank = (start + end) / 2.0 / double(order.size());  // mean of (k + 0.5) / n over the tie
+    for (size_t k = start; k < end; ++k) out[order[k]] = rank;
+    start = end;
+  }
+  return out;
+}
+
+std::vector<double> calibrated_field(HatchPattern pattern, int size) {
+  return equalized(filtered_field(stroke_sets(pattern), size));
 }
 
 }  // namespace
 
 ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
-  auto sets = stroke_sets(pattern);
-  return render_field(size, [&](double x, double y) {
-    double v = threshold_at(sets, x, y);
-    return std::array<double, 3>{v, v, v};
-  });
+  std::vector<double> field = calibrated_field(pattern, size);
+  ImageRGBA8 image(size, size);
+  for (size_t i = 0; i < field.size(); ++i) {
+    uint8_t v = to_byte(field[i]);
+    uint8_t* p = &image.pixels[i * 4];
+    p[0] = p[1] = p[2] = v, p[3] = 255;
+  }
+  return image;
 }
 
 ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) {
-  auto sets = stroke_sets(pattern);
-  return render_field(size, [&](double x, double y) {
-    double v = threshold_at(sets, x, y);
-    std::array<double, 3> rgb{};
-    for (int c = 0; c < 3; ++c) rgb[c] = v < kRgbChannelDensity[c] ? 0.0 : 1.0;  // dark = stroke
-    return rgb;
-  });
+  std::vector<double> field = calibrated_field(pattern, size);
+  ImageRGBA8 image(size, size);
+  for (size_t i = 0; i < field.size(); ++i) {
+    uint8_t* p = &image.pixels[i * 4];
+    for (int c = 0; c < 3; ++c) p[c] = field[i] < kRgbChannelDensity[c] ? 0 : 255;  // dark = stroke
+    p[3] = 255;
+  }
+  return image;
 }
 
 std::vector<ImageRGBA8> box_mip_chain(const ImageRGBA8& image) {
