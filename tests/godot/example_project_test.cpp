@@ -179,8 +179,11 @@ TEST_F(ExampleProject, EveryBuiltMaterialOfEveryPresetIsWellFormed) {
         if (s.tag != "ext_resource") continue;
         std::string path = s.attribute("path")->value;
         bool emitted = false;
+        std::string target = (fs::path(f.path).parent_path() / path).lexically_normal().string();
         for (const auto& g : r.files)
-          if (g.path == (fs::path(f.path).parent_path() / path).lexically_normal().string()) emitted = true;
+          if (g.path == target) emitted = true;
+        for (const auto& b : r.binaries)  // textures (the hatch pattern) are written beside godot/
+          if (b.path == target) emitted = true;
         EXPECT_TRUE(emitted) << name << " references " << path << ", which the build does not write";
       }
     }
