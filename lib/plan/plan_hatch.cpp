@@ -76,11 +76,14 @@ std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
   return order_for_block(std::move(u));
 }
 
+// Ink with no opacity anywhere draws nothing: the layer is a no-op.
+bool hatching_draws(const HatchStyle& h) { return h.enabled && (h.opacity > 0 || h.light_shade_opacity > 0); }
+
 }  // namespace
 
 StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes) {
   StyleModel s = style;
-  if (!style.hatching.enabled || style.shadows == ShadowMode::None) return s;
+  if (!hatching_draws(style.hatching) || style.shadows == ShadowMode::None) return s;
   s.shadows = ShadowMode::None;
   notes.push_back("hatching: the hatch layer owns the received shadows, so the toon pass leaves the shadow "
                   "attenuation out (as the study's week 4 did)");
@@ -90,6 +93,10 @@ StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::s
 void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan) {
   const HatchStyle& h = s.hatching;
   if (!h.enabled) return;
+  if (!hatching_draws(h)) {
+    plan.notes.push_back("hatching: opacity and light_shade_opacity are 0, so the hatch pass is left out");
+    return;
+  }
   plan.features.insert("hatching");
   plan.features.insert("hatching.layered");
   plan.features.insert(h.space == HatchSpace::Screen ? "hatching.screen" : "hatching.triplanar");

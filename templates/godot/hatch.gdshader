@@ -1,8 +1,8 @@
 // {{header}}
 // Hatch pass for Godot 4.3+: the toon material's next_pass (docs/shading-model.md#hatching), as
 // in the study's week 4. An alpha mask: the ink color wherever the key light leaves shade, in
-// the pattern's strokes; transparent elsewhere. It owns the received shadows (ATTENUATION), so
-// the toon pass under it leaves them out.
+// the pattern's strokes; transparent elsewhere.{{#hatching_received_shadow}} It owns the received shadows (ATTENUATION),
+// so the toon pass under it leaves them out.{{/hatching_received_shadow}}
 shader_type spatial;
 render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, specular_disabled;
 

@@ -66,6 +66,15 @@ TEST(HatchEmit, OffMeansNoHatchFileCodeOrTexture) {
   EXPECT_FALSE(r.plan.has("hatching"));
 }
 
+TEST(HatchEmit, InvisibleInkIsLeftOutWithANote) {
+  BuildResult r = build(hatched({{"opacity", 0}, {"light_shade_opacity", 0}}));
+  EXPECT_FALSE(r.plan.pass(PassKind::Hatch));
+  EXPECT_TRUE(r.plan.has("shadows.after"));  // the toon pass keeps its shadows then
+  bool noted = false;
+  for (const auto& n : r.plan.notes) noted = noted || n.find("hatch pass is left out") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
 TEST(HatchEmit, EveryTargetHasTheHatchPassWithTheSameUniforms) {
   BuildResult r = build(hatched(json::object()));
   for (Target t : {Target::Godot, Target::Glsl, Target::Hlsl}) ASSERT_TRUE(r.find_file(t, PassKind::Hatch)) << target_name(t);
