@@ -128,5 +128,22 @@ TEST_F(HatchTexturePath, ChecksTheFileBeforeUsingIt) {
   EXPECT_FALSE(fs::exists(out / "h"));
 }
 
+TEST_F(HatchTexturePath, CliBuildAndTexturesHonourTheFlag) {
+  std::ofstream((root_ / "looks" / "look.json").string()) << preset("../outside.png");
+  fs::path out = root_ / "out";
+  std::string err;
+  EXPECT_EQ(test::run_cli("build " + preset_path() + " -o " + out.string(), nullptr, &err), 3);
+  EXPECT_NE(err.find("leaves the preset's folder"), std::string::npos) << err;
+  EXPECT_EQ(test::run_cli("textures " + preset_path() + " -o " + out.string()), 3);
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_EQ(test::run_cli("build --allow-outside-paths " + preset_path() + " -o " + out.string()), 0);
+  EXPECT_TRUE(fs::exists(out / "h" / "textures" / "hatch_pattern.png"));
+  EXPECT_TRUE(fs::exists(out / "h" / "godot" / "hatch.gdshader"));
+  fs::path tex = root_ / "tex";
+  EXPECT_EQ(test::run_cli("textures --allow-outside-paths " + preset_path() + " -o " + tex.string()), 0);
+  EXPECT_TRUE(fs::exists(tex / "h" / "textures" / "hatch_pattern.png"));
+  EXPECT_EQ(fs::file_size(tex / "h" / "textures" / "hatch_pattern.png"), fs::file_size(root_ / "outside.png"));
+}
+
 }  // namespace
 }  // namespace toonc
