@@ -109,6 +109,8 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
   double tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360), aspect = double(scene.width) / scene.height;
   double tile_px = std::max(h.scale * scene.height, 0.0001);
   double angle = h.rotation_degrees * kPi / 180;
+  // "Mip level": log2 of texels per pixel, one level sharper.
+  double lod = textured ? std::max(std::log2(pattern.width / tile_px) - 1.0, 0.0) : 0.0;
 
   out->width = scene.width, out->height = scene.height;
   out->pixels.assign(size_t(scene.width) * scene.height, {});
@@ -139,7 +141,6 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
       double u = std::cos(angle) * u0 - std::sin(angle) * v0, v = std::sin(angle) * u0 + std::cos(angle) * v0;
       double coverage = 0;
       if (h.source.kind == HatchSourceKind::RgbTexture) {
-        double lod = std::max(std::log2(pattern.width / tile_px), 0.0);
         double ink[3];
         for (int c = 0; c < 3; ++c) ink[c] = 1 - sample_trilinear_repeat(chain, u, v, lod, c);
         double level = px.depth * 3;
@@ -147,7 +148,7 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
         coverage = coverage + (ink[2] - coverage) * clamp01(level - 2);
         px.alpha_per_value = 1;  // coverage is the filtered texel itself
       } else {
-        double value = textured ? sample_trilinear_repeat(chain, u, v, std::max(std::log2(pattern.width / tile_px), 0.0), 0)
+        double value = textured ? sample_trilinear_repeat(chain, u, v, lod, 0)
                                 : procedural_value(h.source.pattern, u, v);
         double density = px.depth * h.max_density;
         double w = h.edge_softness;  // procedural: at least one pixel's change of the value (fwidth)

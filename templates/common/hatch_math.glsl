@@ -77,10 +77,11 @@ vec2 hatch_screen_uv(vec2 frag_px, float viewport_height) {
 }
 
 {{#hatch_texture}}
-// Mip level for a texture of `texture_size` texels per tile: log2 of texels per pixel. Exact in
-// screen space (the footprint is the same everywhere), so no derivatives are needed.
+// Mip level for a texture of `texture_size` texels per tile: log2 of texels per pixel, one level
+// sharper (a threshold blurred to gray would fill in instead of drawing strokes; the soft edge
+// hides the slight minification). Exact in screen space, so no derivatives are needed.
 float hatch_screen_lod(float texture_size, float viewport_height) {
-	return max(log2(texture_size / max(hatch_scale * viewport_height, 0.0001)), 0.0);
+	return max(log2(texture_size / max(hatch_scale * viewport_height, 0.0001)) - 1.0, 0.0);
 }
 
 {{/hatch_texture}}
@@ -161,10 +162,11 @@ float hatch_rgb_coverage(vec3 texel, float depth) {
 {{/hatching_rgb_texture}}
 {{#hatching_triplanar}}
 {{#hatch_texture}}
-// Mip level from how fast the tile coordinates change per pixel (the triplanar footprint varies).
+// Mip level from how fast the tile coordinates change per pixel (the triplanar footprint varies),
+// one level sharper, as in screen space.
 float hatch_derivative_lod(vec2 uv, float texture_size) {
 	float tiles_per_px = max(max(fwidth(uv.x), fwidth(uv.y)), 0.000001);
-	return max(log2(tiles_per_px * texture_size), 0.0);
+	return max(log2(tiles_per_px * texture_size) - 1.0, 0.0);
 }
 
 {{/hatch_texture}}

@@ -133,10 +133,11 @@ float2 hatch_screen_uv(float2 frag_px, float viewport_height) {
 	return uv;
 }
 
-// Mip level for a texture of `texture_size` texels per tile: log2 of texels per pixel. Exact in
-// screen space (the footprint is the same everywhere), so no derivatives are needed.
+// Mip level for a texture of `texture_size` texels per tile: log2 of texels per pixel, one level
+// sharper (a threshold blurred to gray would fill in instead of drawing strokes; the soft edge
+// hides the slight minification). Exact in screen space, so no derivatives are needed.
 float hatch_screen_lod(float texture_size, float viewport_height) {
-	return max(log2(texture_size / max(hatch_scale * viewport_height, 0.0001)), 0.0);
+	return max(log2(texture_size / max(hatch_scale * viewport_height, 0.0001)) - 1.0, 0.0);
 }
 
 // Ink coverage of a pattern value v at shadow depth `depth`: the density grows with depth up to
