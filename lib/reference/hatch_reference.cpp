@@ -167,6 +167,12 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
           if (std::abs(density - value) < eps) px.ambiguous = true;
         }
       }
+      // "Mip detail": a threshold texture fades to its mean coverage where its strokes blur.
+      if (h.source.kind == HatchSourceKind::ThresholdTexture) {
+        double detail = clamp01(std::log2(pattern.width / 32.0) - lod);
+        coverage = px.depth * h.max_density + (coverage - px.depth * h.max_density) * detail;
+        px.alpha_per_value *= detail;
+      }
       // "Ink alpha": lighter shade less pronounced.
       double opacity = h.light_shade_opacity + (h.opacity - h.light_shade_opacity) * px.depth;
       px.alpha = clamp01(coverage) * opacity;

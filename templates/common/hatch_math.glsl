@@ -149,6 +149,16 @@ float hatch_threshold_coverage(float v, float depth) {
 }
 
 {{/hatching_thresholds}}
+{{#hatching_threshold_texture}}
+// How much stroke detail a mip level still holds: the finest strokes are 1/16 of a tile apart, so
+// from lod log2(size / 32) on they are under 2 texels apart and blur into gray, and a blurred
+// threshold would lose the light tones. There the coverage fades to its mean, the density itself
+// (generated textures are tone-calibrated: density t covers a fraction t).
+float hatch_texture_detail(float lod, float texture_size) {
+	return clamp(log2(texture_size / 32.0) - lod, 0.0, 1.0);
+}
+
+{{/hatching_threshold_texture}}
 {{#hatching_rgb_texture}}
 // Ink coverage from an R, G, B hatch texel (dark = stroke): R is the light-shade pattern, G the
 // middle, B the deep one; between them the patterns cross-fade with depth.
@@ -174,7 +184,8 @@ float hatch_derivative_lod(vec2 uv, float texture_size) {
 // Ink coverage of the pattern at tile coordinates uv (`lod`: the texture's mip level) and depth.
 float hatch_tile_coverage(vec2 uv, float lod, float depth) {
 {{#hatching_threshold_texture}}
-	return hatch_threshold_coverage(hatch_texel(uv, lod).r, depth);
+	float resolved = hatch_threshold_coverage(hatch_texel(uv, lod).r, depth);
+	return mix(depth * hatch_max_density, resolved, hatch_texture_detail(lod, hatch_texture_size()));
 {{/hatching_threshold_texture}}
 {{#hatching_rgb_texture}}
 	return hatch_rgb_coverage(hatch_texel(uv, lod).rgb, depth);

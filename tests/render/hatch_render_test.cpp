@@ -58,7 +58,8 @@ const BuildResult& built(const StyleModel& style) {
     const HatchStyle &x = a.hatching, &y = style.hatching;
     return x.enabled == y.enabled && x.source.kind == y.source.kind && x.source.pattern == y.source.pattern &&
            x.tone == y.tone && x.scale == y.scale && x.rotation_degrees == y.rotation_degrees &&
-           a.diffuse.shape == style.diffuse.shape;
+           x.tone_start == y.tone_start && x.max_density == y.max_density && a.diffuse.shape == style.diffuse.shape &&
+           a.diffuse.mode == style.diffuse.mode && a.diffuse.threshold == style.diffuse.threshold;
   };
   for (const auto& [s, b] : cache)
     if (same(s)) return b;
@@ -161,6 +162,7 @@ void expect_gpu_matches_reference(const StyleModel& style, const render::Scene& 
     EXPECT_EQ(c.off, 0) << c.worst;
     // Ambiguous pixels (a band edge or a hard stroke edge within 0.01) stay a thin minority.
     EXPECT_LT(c.ambiguous, c.compared / 8);
+    EXPECT_LE(c.ambiguous_off, c.compared / 100);  // and few of them actually flip
   }
 }
 
@@ -188,6 +190,47 @@ TEST(HatchRender, OnlyTheKeyLightShapesTheMask) {
   std::string error;
   ASSERT_TRUE(render::load_scene_json("tests/render/scenes/three_lights.json", sphere(96), &scene, &error)) << error;
   expect_gpu_matches_reference(hatch_style(), scene);
+}
+
+// ---- flat geometry ---------------------------------------------------------------------------
+
+// Mean ink alpha over the covered pixels of a ground plane lit at N.L = n_dot_l.
+double plane_mean_alpha(const StyleModel& style, double n_dot_l) {
+  render::Scene scene = render::make_sphere_scene(64);
+  scene.objects[0].mesh = render::MeshKind::Plane;
+  scene.objects[0].tess = 2;
+  scene.objects[0].outline = false;
+  scene.camera.eye = {0, 2.6, 2.2};
+  double side = std::sqrt(std::max(1 - n_dot_l * n_dot_l, 0.0));
+  scene.lights[0].direction = {side, n_dot_l, 0};
+  std::vector<double> alpha = gpu_alpha(style, scene, Target::Glsl);
+  double sum = 0;
+  int n = 0;
+  for (double a : alpha)
+    if (!std::isnan(a)) sum += a, ++n;
+  return n ? sum / n : std::nan("");
+}
+
+// The study found hatching poor on flat faces: a face has one N.L, so the banded tone gives it
+// all of the pattern or none. The continuous tone gives each slope its own density.
+TEST(HatchRender, ContinuousToneGivesFlatFacesADensityPerSlope) {
+  StyleModel banded = hatch_style();
+  banded.diffuse.mode = BandMode::Step;
+  banded.diffuse.threshold = 0.5;
+  banded.diffuse.curve.clear();
+  StyleModel continuous = banded;
+  continuous.hatching.tone = HatchTone::Continuous;
+  continuous.hatching.tone_start = 0.5;
+  std::vector<double> b, c;
+  for (double n_dot_l : {0.4, 0.25, 0.1}) {  // all below the band threshold: one band
+    b.push_back(plane_mean_alpha(banded, n_dot_l));
+    c.push_back(plane_mean_alpha(continuous, n_dot_l));
+    std::printf("plane at N.L %.2f: banded mean alpha %.3f, continuous %.3f\n", n_dot_l, b.back(), c.back());
+  }
+  EXPECT_NEAR(b[0], b[2], 0.01);  // banded: the same ink whatever the slope
+  EXPECT_GT(c[1], c[0] + 0.02);   // continuous: more ink as the face turns from the light
+  EXPECT_GT(c[2], c[1] + 0.02);
+  EXPECT_LT(c[0], b[0]);          // and lighter shade gets less than the band's full ink
 }
 
 // ---- stability -------------------------------------------------------------------------------

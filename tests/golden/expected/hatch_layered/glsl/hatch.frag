@@ -141,9 +141,18 @@ float hatch_threshold_coverage(float v, float depth) {
 	return clamp((density - v) / w, 0.0, 1.0);
 }
 
+// How much stroke detail a mip level still holds: the finest strokes are 1/16 of a tile apart, so
+// from lod log2(size / 32) on they are under 2 texels apart and blur into gray, and a blurred
+// threshold would lose the light tones. There the coverage fades to its mean, the density itself
+// (generated textures are tone-calibrated: density t covers a fraction t).
+float hatch_texture_detail(float lod, float texture_size) {
+	return clamp(log2(texture_size / 32.0) - lod, 0.0, 1.0);
+}
+
 // Ink coverage of the pattern at tile coordinates uv (`lod`: the texture's mip level) and depth.
 float hatch_tile_coverage(vec2 uv, float lod, float depth) {
-	return hatch_threshold_coverage(hatch_texel(uv, lod).r, depth);
+	float resolved = hatch_threshold_coverage(hatch_texel(uv, lod).r, depth);
+	return mix(depth * hatch_max_density, resolved, hatch_texture_detail(lod, hatch_texture_size()));
 }
 
 // Ink coverage at pixel frag_px (screen space).
