@@ -1,11 +1,13 @@
 // A headless Vulkan renderer for toonc's emitted shaders (docs/rendering.md). It draws a Scene
-// with a toon pass and an outline pass (inverted hull, front faces culled) into an offscreen
+// with a toon pass, the hatch pass when there is one (alpha-blended over it, docs/hatching.md)
+// and an outline pass (inverted hull, front faces culled) into an offscreen
 // R8G8B8A8_SRGB (or RGBA32F) color target with a D32 depth buffer, optional MSAA, and reads the
 // picture back. Resources are bound by the names the shaders' reflection declares, so the
 // renderer follows the interface in docs/shader-interface.md rather than a member list of its own.
 //
 // What it does not do: cast shadows (a shadow-receiving shader gets a 1x1 depth map cleared to
-// 1.0 and an identity view_to_shadow, so nothing is shadowed), textures other than the band LUT,
+// 1.0 and an identity view_to_shadow, so nothing is shadowed), textures other than the band LUT
+// and the hatch pattern,
 // or windows. It never reports success without a real device: when the Vulkan loader finds no
 // instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
 #pragma once
