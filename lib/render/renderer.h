@@ -7,8 +7,7 @@
 //
 // What it does not do: cast shadows (a shadow-receiving shader gets a 1x1 depth map cleared to
 // 1.0 and an identity view_to_shadow, so nothing is shadowed), textures other than the band LUT
-// and the hatch pattern,
-// or windows. It never reports success without a real device: when the Vulkan loader finds no
+// and the hatch pattern, or windows. It never reports success without a real device: when the Vulkan loader finds no
 // instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
 #pragma once
 
