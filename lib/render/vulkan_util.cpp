@@ -57,12 +57,12 @@ bool make_buffer(Renderer::Impl& vk, Cleanup& cleanup, VkDeviceSize size, VkBuff
 
 bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, VkFormat format,
                 VkSampleCountFlagBits samples, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                Image* out, RenderError* error) {
+                Image* out, RenderError* error, uint32_t mip_levels) {
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {w, h, 1};
-  info.mipLevels = 1;
+  info.mipLevels = mip_levels;
   info.arrayLayers = 1;
   info.samples = samples;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -95,7 +95,7 @@ bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, Vk
   view.image = out->image;
   view.viewType = VK_IMAGE_VIEW_TYPE_2D;
   view.format = format;
-  view.subresourceRange = {aspect, 0, 1, 0, 1};
+  view.subresourceRange = {aspect, 0, mip_levels, 0, 1};
   r = vkCreateImageView(vk.device, &view, nullptr, &out->view);
   if (r != VK_SUCCESS) {
     *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateImageView", r)};
@@ -108,7 +108,7 @@ bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, Vk
 
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                    VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage) {
+                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage, uint32_t mip_levels) {
   VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   b.srcAccessMask = src_access;
   b.dstAccessMask = dst_access;
@@ -117,7 +117,7 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
   b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  b.subresourceRange = {aspect, 0, mip_levels, 0, 1};
   vkCmdPipelineBarrier(cmd, src_stage, dst_stage, 0, 0, nullptr, 0, nullptr, 1, &b);
 }
 

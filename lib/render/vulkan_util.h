@@ -69,10 +69,10 @@ bool make_buffer(Renderer::Impl& vk, Cleanup& cleanup, VkDeviceSize size, VkBuff
                  Buffer* out, RenderError* error);
 bool make_image(Renderer::Impl& vk, Cleanup& cleanup, uint32_t w, uint32_t h, VkFormat format,
                 VkSampleCountFlagBits samples, VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                Image* out, RenderError* error);
+                Image* out, RenderError* error, uint32_t mip_levels = 1);
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                    VkImageLayout to, VkAccessFlags src_access, VkAccessFlags dst_access,
-                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage);
+                   VkPipelineStageFlags src_stage, VkPipelineStageFlags dst_stage, uint32_t mip_levels = 1);
 bool make_shader(Renderer::Impl& vk, Cleanup& cleanup, const ShaderModuleInput& in, VkShaderModule* out,
                  RenderError* error);
 

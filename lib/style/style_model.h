@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "diag/diagnostics.h"
+#include "style/hatch_style.h"
 
 namespace toonc {
 
@@ -90,6 +91,7 @@ struct StyleModel {
   bool clamp_light = true;  // clamp each light's contribution to [0, 1] (the study's "no emission")
   OutlineStyle outline;
   EdgeStyle edges;          // screen-space edge lines (style/edge_style.h)
+  HatchStyle hatching;      // patterned shadows (lib/style/hatch_style.h)
 };
 
 // sRGB transfer function, per channel.
