@@ -3,9 +3,9 @@
 // and frees everything again (a Cleanup list runs the vkDestroy calls in reverse order), so a
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
+#include "render/hatch_pass.h"
 #include "render/vulkan_util.h"
 
-#include "texture/hatch_texture.h"
 
 // Vulkan create-info structs are initialized as `T x{sType}` with the rest zeroed, the usual
 // idiom; -Wextra would flag every one of them.
@@ -368,9 +368,6 @@ Renderer::~Renderer() = default;
 const std::string& Renderer::device_name() const { return impl_->name; }
 
 // --- one render ---------------------------------------------------------------------------------
-
-// The hatch pattern texture: upload with its mip chain, repeat sampler (render/hatch_pass.inc).
-#include "render/hatch_pass.inc"
 
 namespace {
 

@@ -1,19 +1,13 @@
-// The hatch pass's own resources in the renderer (included by renderer.cpp, which owns the Vulkan
-// helpers): the pattern texture with its full mip chain (box-filtered on the CPU by
-// lib/texture/, the same chain the CPU reference samples), and a repeat, trilinear sampler.
-// The pass itself is an ordinary pass drawn between the toon and outline passes, alpha-blended,
-// depth test less-or-equal, no depth write (PipelineDesc::blend_over).
+// The hatch pass's own resources in the renderer: the pattern texture with its full mip chain
+// (box-filtered on the CPU by lib/texture/, the same chain the CPU reference samples) and a
+// repeat, trilinear sampler.
+#include "render/hatch_pass.h"
 
-namespace {
+#include <cstring>
 
-struct HatchPatternResources {
-  Image image;
-  Buffer staging;
-  VkSampler sampler = VK_NULL_HANDLE;
-  std::vector<VkBufferImageCopy> copies;  // one per mip level, out of `staging`
-  uint32_t levels = 0;
-};
+#include "texture/hatch_texture.h"
 
+namespace toonc::render {
 bool check_hatch_pattern(const RenderInput& input, bool needed, RenderError* error) {
   if (needed && input.hatch_pattern.empty()) {
     *error = {RenderErrorKind::BadInput, "the shader samples `hatch_pattern` but no hatch texture was given"};
@@ -77,4 +71,4 @@ void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h) {
                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, h.levels);
 }
 
-}  // namespace
+}  // namespace toonc::render

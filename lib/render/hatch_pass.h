@@ -1,0 +1,30 @@
+// The hatch pass's own resources in the renderer (render/hatch_pass.cpp). The pass itself is an
+// ordinary pass drawn between the toon and outline passes: alpha-blended, depth test
+// less-or-equal, no depth write (PipelineDesc::blend_over in renderer.cpp).
+#pragma once
+
+#include <vector>
+
+#include "render/renderer.h"
+#include "render/vulkan_util.h"
+
+namespace toonc::render {
+
+struct HatchPatternResources {
+  Image image;
+  Buffer staging;
+  VkSampler sampler = VK_NULL_HANDLE;
+  std::vector<VkBufferImageCopy> copies;  // one per mip level, out of `staging`
+  uint32_t levels = 0;
+};
+
+// Refuses a shader that samples `hatch_pattern` without a texture, or a plan that disagrees with
+// what the shaders declare.
+bool check_hatch_pattern(const RenderInput& input, bool needed, RenderError* error);
+// Creates the pattern image with its mip chain, its staging buffer and the repeat sampler.
+bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pattern, HatchPatternResources* out,
+                        RenderError* error);
+// Records the staging copy of every mip level and the transition to shader-read.
+void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h);
+
+}  // namespace toonc::render
