@@ -7,7 +7,8 @@ namespace {
 
 // Bands mode: each band passed adds an equal step of light, 1 in the top band.
 std::string hatch_band_lines(const Plan& plan) {
-  const PassPlan* hatch = plan.pass(PassKind::Hatch);
+  // Folded: the toon pass holds the thresholds (its own).
+  const PassPlan* hatch = plan.pass(plan.has("hatching.folded") ? PassKind::Toon : PassKind::Hatch);
   int bands = 0;
   if (hatch)
     for (const auto& u : hatch->uniforms)
@@ -29,6 +30,9 @@ void add_hatch_flags(const Plan& plan, TemplateContext& ctx) {
   ctx.set_flag("hatching_thresholds", procedural || plan.has("hatching.threshold_texture"));
   ctx.set_flag("hatch_texture", hatch_uses_texture(plan));
   ctx.set_flag("hatch_band_curve", plan.has("hatching.banded") && plan.has("diffuse.curve"));
+  // The toon pass declares the shadow map for its own attenuation or, folded, for the hatch mask.
+  ctx.set_flag("toon_shadow_map", plan.has("shadows.fold") || plan.has("shadows.after") ||
+                                      (plan.has("hatching.folded") && plan.has("hatching.received_shadow")));
   ctx.values["hatch_band_lines"] = plan.has("hatching.banded") && plan.has("diffuse.bands") ? hatch_band_lines(plan) : "";
 }
 

@@ -52,7 +52,7 @@ TemplateContext make_shader_context(const Plan& plan, Target target) {
       "shadows.after", "lights.accumulate", "lights.clamp", "outline", "outline.pixels", "outline.model",
       "outline.fade", "ambient", "lights.point", "lights.single",
       // The hatching layer (lib/plan/plan_hatch.cpp).
-      "hatching", "hatching.layered", "hatching.screen", "hatching.triplanar", "hatching.rgb_texture",
+      "hatching", "hatching.layered", "hatching.folded", "hatching.screen", "hatching.triplanar", "hatching.rgb_texture",
       "hatching.threshold_texture", "hatching.procedural.lines", "hatching.procedural.cross_hatch",
       "hatching.procedural.dots", "hatching.banded", "hatching.continuous", "hatching.rotation", "hatching.soft",
       "hatching.received_shadow"};

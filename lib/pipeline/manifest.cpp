@@ -101,20 +101,25 @@ ordered_json uniform_entries(const Plan& plan) {
 }
 
 // The hatch pass's textures: its pattern (written beside the band curve) and, when it owns the
-// received shadows, the shadow map.
+// received shadows, the shadow map. Folded (no hatch pass), the toon pass samples the pattern and
+// its shadow map entry is the toon pass's own.
 void add_hatch_texture_entries(const BuildResult& result, ordered_json& out) {
   const PassPlan* hatch = result.plan.pass(PassKind::Hatch);
+  const PassPlan* toon = result.plan.pass(PassKind::Toon);
+  if (!hatch && toon && toon->hatch_texture) hatch = toon;
   if (!hatch) return;
+  const char* pass = hatch == toon ? "toon" : "hatch";
   if (hatch->hatch_texture) {
-    ordered_json t = {{"name", "hatch_pattern"}, {"pass", "hatch"}, {"binding", kHatchPatternBinding},
+    ordered_json t = {{"name", "hatch_pattern"}, {"pass", pass}, {"binding", kHatchPatternBinding},
                       {"sampler_binding", kHatchPatternSamplerBinding}, {"channel", "rgba"},
                       {"filter", "linear, mipmaps linear"}, {"address", "repeat"},
                       {"source", result.style.hatching.source.generated ? "generated" : "preset file"}};
     for (const auto& b : result.binaries)
       if (b.path == kHatchTexturePath) t["file"] = b.path, t["png_format"] = "8-bit RGBA, data (not sRGB)";
-    if (result.find_file(Target::Godot, PassKind::Hatch)) t["godot"] = "ext_resource Texture2D in godot/toon_material.tres";
+    if (result.find_file(Target::Godot, hatch->kind)) t["godot"] = "ext_resource Texture2D in godot/toon_material.tres";
     out.push_back(t);
   }
+  if (hatch == toon) return;  // its band curve and shadow map are listed as the toon pass's
   if (hatch->band_curve_texture)
     out.push_back({{"name", "band_curve"}, {"pass", "hatch"}, {"binding", 2}, {"sampler_binding", 3},
                    {"supplied_by", "the toon pass's band curve"}});

@@ -79,6 +79,26 @@ std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
 // Ink with no opacity anywhere draws nothing: the layer is a no-op.
 bool hatching_draws(const HatchStyle& h) { return h.enabled && (h.opacity > 0 || h.light_shade_opacity > 0); }
 
+// Folded: the toon pass mixes the ink into its own color, so the hatch uniforms join ToonMaterial
+// (the band thresholds it already has are shared: same names, same preset fields) and the toon
+// pass samples the pattern and, when the hatch layer owns them, the received shadows.
+void fold_into_toon_pass(std::vector<UniformSpec> hatch, Plan& plan) {
+  PassPlan* toon = nullptr;
+  for (PassPlan& p : plan.passes)
+    if (p.kind == PassKind::Toon) toon = &p;
+  if (!toon) return;
+  for (UniformSpec& u : hatch) {
+    bool shared = false;
+    for (const UniformSpec& t : toon->uniforms) shared = shared || t.name == u.name;
+    if (!shared) toon->uniforms.push_back(std::move(u));
+  }
+  toon->uniforms = order_for_block(std::move(toon->uniforms));
+  toon->hatch_texture = hatch_uses_texture(plan);
+  toon->shadow_map = toon->shadow_map || plan.has("hatching.received_shadow");
+  plan.notes.push_back("hatching: passes \"folded\": the toon pass mixes the ink into its own color (one draw, no "
+                       "hatch pass), so the hatch uniforms are part of ToonMaterial");
+}
+
 }  // namespace
 
 StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes) {
@@ -98,13 +118,18 @@ void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan)
     return;
   }
   plan.features.insert("hatching");
-  plan.features.insert("hatching.layered");
+  bool folded = h.passes == HatchPasses::Folded;
+  plan.features.insert(folded ? "hatching.folded" : "hatching.layered");
   plan.features.insert(h.space == HatchSpace::Screen ? "hatching.screen" : "hatching.triplanar");
   plan.features.insert(source_feature(h.source));
   plan.features.insert(h.tone == HatchTone::Banded ? "hatching.banded" : "hatching.continuous");
   if (h.rotation_degrees != 0) plan.features.insert("hatching.rotation");
   if (h.edge_softness > 0 && h.source.kind != HatchSourceKind::RgbTexture) plan.features.insert("hatching.soft");
   if (received_shadows != ShadowMode::None) plan.features.insert("hatching.received_shadow");
+  if (folded) {
+    fold_into_toon_pass(hatch_uniforms(s, plan), plan);
+    return;
+  }
 
   PassPlan pass;
   pass.kind = PassKind::Hatch;

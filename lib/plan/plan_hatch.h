@@ -20,7 +20,8 @@ inline const char* const kHatchTexturePath = "textures/hatch_pattern.png";
 // its toon pass for this): returns `style` with the toon pass's shadows off, noting why.
 StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes);
 
-// Adds the hatch features and, for the layered mode, the hatch pass. `received_shadows` is the
+// Adds the hatch features and, for the layered mode, the hatch pass; for the folded mode, the hatch
+// uniforms, pattern and received shadows join the toon pass instead. `received_shadows` is the
 // style's shadow mode before the toon pass gave it up.
 void plan_hatching(const StyleModel& style, ShadowMode received_shadows, Plan& plan);
 

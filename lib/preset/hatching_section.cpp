@@ -22,7 +22,7 @@ class HatchingReader : FieldReader {
     check_keys(*s, p, {"enabled", "passes", "space", "scale", "rotation_degrees", "source", "tone", "shadow_color",
                        "opacity", "light_shade_opacity", "max_density", "edge_softness", "tone_start"});
     h.enabled = boolean(*s, p, "enabled", true);
-    h.passes = static_cast<HatchPasses>(choice(*s, p, "passes", {"layered"}, 0));
+    h.passes = static_cast<HatchPasses>(choice(*s, p, "passes", {"layered", "folded"}, 0));
     h.space = static_cast<HatchSpace>(choice(*s, p, "space", {"screen", "object"}, 0));
     h.scale = number(*s, p, "scale", h.scale, 0, 100);
     h.rotation_degrees = number(*s, p, "rotation_degrees", h.rotation_degrees, -360, 360);

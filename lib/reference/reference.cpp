@@ -416,9 +416,12 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
     const double* ic = style.hatching.shadow_color;
     ink = lin(Color{ic[0], ic[1], ic[2]});
   }
-  // Blending reads the target's stored toon color: an 8-bit UNORM target has clamped it to 1.
+  // Layered, blending reads the target's stored toon color: an 8-bit UNORM target has clamped it
+  // to 1. Folded, the toon shader mixes the ink into its own, unclamped color before the store.
+  bool folded = style.hatching.passes == HatchPasses::Folded;
   auto hatched = [&](const Vec3& toon, size_t idx) {
-    return hatch.pixels.empty() ? toon : lerp(clamp01(toon), ink, hatch.pixels[idx].alpha);
+    if (hatch.pixels.empty()) return toon;
+    return lerp(folded ? toon : clamp01(toon), ink, hatch.pixels[idx].alpha);
   };
 
   const int W = scene.width, H = scene.height;

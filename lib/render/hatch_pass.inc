@@ -19,10 +19,16 @@ bool check_hatch_pattern(const RenderInput& input, bool needed, RenderError* err
     *error = {RenderErrorKind::BadInput, "the shader samples `hatch_pattern` but no hatch texture was given"};
     return false;
   }
-  if (input.hatch.enabled && input.hatch.plan_known && input.hatch.hatch_texture != needed) {
-    *error = {RenderErrorKind::BadInput, std::string("the hatch pass plan says hatch_texture=") +
-                                             (input.hatch.hatch_texture ? "true" : "false") +
-                                             " but its shaders declare " + (needed ? "" : "no ") + "hatch_pattern"};
+  return true;
+}
+
+// The plan and a pass's shaders must agree on the pattern: the hatch pass, or the toon pass when
+// hatching is folded into it.
+bool check_pass_hatch_pattern(const PassInput& in, bool declared, RenderError* error) {
+  if (in.plan_known && in.hatch_texture != declared) {
+    *error = {RenderErrorKind::BadInput, "the " + in.material_block + " pass plan says hatch_texture=" +
+                                             (in.hatch_texture ? "true" : "false") + " but its shaders declare " +
+                                             (declared ? "" : "no ") + "hatch_pattern"};
     return false;
   }
   return true;

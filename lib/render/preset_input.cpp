@@ -60,7 +60,8 @@ bool make_render_input(const BuildResult& build, Target target, RenderInput* inp
       !fill_pass(build, target, PassKind::Outline, &input->outline, error) ||
       !fill_pass(build, target, PassKind::Hatch, &input->hatch, error))
     return false;
-  if (input->hatch.enabled && input->hatch.hatch_texture &&
+  // The hatch pass samples the pattern, or the toon pass when hatching is folded into it.
+  if (((input->hatch.enabled && input->hatch.hatch_texture) || input->toon.hatch_texture) &&
       !hatch_texture_image(build.style.hatching, &input->hatch_pattern, error))
     return false;
   if (!input->toon.enabled) {

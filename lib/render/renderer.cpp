@@ -531,15 +531,18 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   uint32_t frame_size = 0, shadow_block_size = 0;
   for (PassObjects& p : passes) {
     if (!collect_bindings(*p.input, &p.bindings, error)) return false;
-    bool pass_lut = false, pass_shadow = false;
+    bool pass_lut = false, pass_shadow = false, pass_hatch = false;
     for (auto& [b, use] : p.bindings) {
       const std::string& n = use.resource.name;
       if (n == "band_curve" || n == "band_curve_sampler") pass_lut = true;
       if (n == "shadow_map" || n == "shadow_sampler" || n == "Shadow") pass_shadow = true;
       if (n == "Frame") frame_size = std::max(frame_size, use.resource.size);
       if (n == "Shadow") shadow_block_size = std::max(shadow_block_size, use.resource.size);
-      if (n == "hatch_pattern" || n == "hatch_pattern_sampler") need_hatch = true;
+      if (n == "hatch_pattern" || n == "hatch_pattern_sampler") pass_hatch = true;
     }
+    // The hatch pass, or the toon pass with hatching folded in (render/hatch_pass.inc).
+    if (!check_pass_hatch_pattern(*p.input, pass_hatch, error)) return false;
+    need_hatch = need_hatch || pass_hatch;
     // The plan and the emitted shader must agree on the optional resources.
     const PassInput& in = *p.input;
     if (in.plan_known && (in.band_curve_texture != pass_lut || in.shadow_map != pass_shadow)) {

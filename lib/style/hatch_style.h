@@ -7,9 +7,9 @@
 namespace toonc {
 
 // How the layer is drawn: "layered" is a second draw blended over the toon pass (Godot: the
-// toon material's next_pass with an alpha mask, as in the study). A one-pass "folded" mode (the
-// hatch mixed into the toon shader) is not implemented yet.
-enum class HatchPasses { Layered };
+// toon material's next_pass with an alpha mask, as in the study); "folded" mixes the ink into the
+// toon pass itself: one draw, no hatch pass (docs/hatching.md#one-pass-folded).
+enum class HatchPasses { Layered, Folded };
 // Where the pattern lives: on the screen (from the fragment position, aspect-stable) or on the
 // object (triplanar projection of object-space position).
 enum class HatchSpace { Screen, Object };

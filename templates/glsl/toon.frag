@@ -1,9 +1,16 @@
 #version 450
 // {{header}}
-// Toon pass, fragment stage. Interface: docs/shader-interface.md.
+// Toon pass, fragment stage{{#hatching_folded}}, with the hatch ink mixed in (hatching.passes "folded",
+// docs/hatching.md: one draw, no hatch pass){{/hatching_folded}}. Interface: docs/shader-interface.md.
 
 layout(location = 0) in vec3 view_position;
 layout(location = 1) in vec3 view_normal;
+{{#hatching_folded}}
+{{#hatching_triplanar}}
+layout(location = 2) in vec3 object_position;
+layout(location = 3) in vec3 object_normal;
+{{/hatching_triplanar}}
+{{/hatching_folded}}
 
 layout(location = 0) out vec4 out_color;
 
@@ -17,7 +24,7 @@ layout(set = 0, binding = 2) uniform texture2D band_curve;
 layout(set = 0, binding = 3) uniform sampler band_curve_sampler;
 
 {{/diffuse_curve}}
-{{#shadow}}
+{{#toon_shadow_map}}
 // Depth of the scene seen from light 0, and the matrix from view space to its clip space.
 layout(set = 0, binding = 4) uniform texture2D shadow_map;
 layout(set = 0, binding = 5) uniform sampler shadow_sampler;
@@ -26,7 +33,15 @@ layout(std140, set = 0, binding = 6) uniform Shadow {
 	vec4 shadow_params;  // x: depth bias
 };
 
-{{/shadow}}
+{{/toon_shadow_map}}
+{{#hatching_folded}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
+layout(set = 0, binding = 7) uniform texture2D hatch_pattern;
+layout(set = 0, binding = 8) uniform sampler hatch_pattern_sampler;
+
+{{/hatch_texture}}
+{{/hatching_folded}}
 {{helpers}}
 
 {{#diffuse_curve}}
@@ -36,7 +51,7 @@ float toon_sample_band_curve(float x) {
 }
 
 {{/diffuse_curve}}
-{{#shadow}}
+{{#toon_shadow_map}}
 // 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
 float toon_received_shadow(vec3 p) {
 	vec4 s = view_to_shadow * vec4(p, 1.0);
@@ -47,11 +62,52 @@ float toon_received_shadow(vec3 p) {
 	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
 }
 
-{{/shadow}}
+{{/toon_shadow_map}}
 {{lighting}}
 
 {{host}}
 
+{{#hatching_folded}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	return float(textureSize(sampler2D(hatch_pattern, hatch_pattern_sampler), 0).x);
+}
+
+vec4 hatch_texel(vec2 uv, float lod) {
+	return textureLod(sampler2D(hatch_pattern, hatch_pattern_sampler), uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+// The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
+float toon_hatch_alpha() {
+{{#hatching_received_shadow}}
+	float shadow = toon_received_shadow(view_position);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+	float shadow = 1.0;
+{{/hatching_received_shadow}}
+	float depth = hatch_shadow_depth(hatch_key_n_dot_l(view_position, view_normal), shadow);
+{{#hatching_screen}}
+	float coverage = hatch_coverage(gl_FragCoord.xy, viewport.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+	float coverage = hatch_coverage(object_position, object_normal, depth);
+{{/hatching_triplanar}}
+	return hatch_alpha(coverage, depth);
+}
+
+{{/hatching_folded}}
 void main() {
+{{#hatching_folded}}
+	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
+	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
+	vec3 toon = toon_shade(view_position, view_normal);
+	out_color = vec4(mix(toon, hatch_color, toon_hatch_alpha()), 1.0);
+{{/hatching_folded}}
+{{^hatching_folded}}
 	out_color = vec4(toon_shade(view_position, view_normal), 1.0);
+{{/hatching_folded}}
 }

@@ -1,7 +1,9 @@
 // {{header}}
 // Toon pass for Godot 4.3+. Edit the look in the inspector: every uniform below has a range.
 // Lighting runs in light(), once per light; ambient comes from the preset (the scene's
-// environment ambient is disabled for this material so it does not add an unstyled term).
+// environment ambient is disabled for this material so it does not add an unstyled term).{{#hatching_folded}}
+// The hatch ink is folded in (hatching.passes "folded", docs/hatching.md): the directional (key)
+// light mixes it over the toon color in light(); there is no hatch next_pass.{{/hatching_folded}}
 shader_type spatial;
 render_mode ambient_light_disabled;
 
@@ -12,6 +14,19 @@ render_mode ambient_light_disabled;
 uniform sampler2D band_curve : filter_linear, repeat_disable;
 
 {{/diffuse_curve}}
+{{#hatching_folded}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
+uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;
+
+{{/hatch_texture}}
+{{#hatching_triplanar}}
+// Object-space position and normal, for the triplanar hatch projection.
+varying vec3 object_position;
+varying vec3 object_normal;
+
+{{/hatching_triplanar}}
+{{/hatching_folded}}
 {{helpers}}
 
 {{#diffuse_curve}}
@@ -26,6 +41,28 @@ float toon_sample_band_curve(float x) {
 {{/diffuse_curve}}
 {{lighting}}
 
+{{#hatching_folded}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	return float(textureSize(hatch_pattern, 0).x);
+}
+
+vec4 hatch_texel(vec2 uv, float lod) {
+	return textureLod(hatch_pattern, uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+{{#hatching_triplanar}}
+void vertex() {
+	object_position = VERTEX;
+	object_normal = NORMAL;
+}
+
+{{/hatching_triplanar}}
+{{/hatching_folded}}
 void fragment() {
 	ALBEDO = base_color;
 {{#ambient}}
@@ -47,9 +84,38 @@ void light() {
 	vec3 specular = vec3(0.0, 0.0, 0.0);
 {{/specular}}
 	toon_light(NORMAL, VIEW, LIGHT, radiance{{#shadow}}, shadow{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+{{#hatching_folded}}
+	// Folded hatch: the ink's alpha from the key light (the directional light, as the layered
+	// pass uses). The engine sums ALBEDO * DIFFUSE_LIGHT + SPECULAR_LIGHT + EMISSION, so this
+	// light's share is scaled by (1 - ink) and the ink color added where ALBEDO does not touch it;
+	// the ambient EMISSION is taken back by ink x ambient, which makes the sum exactly
+	// mix(toon, hatch_color, ink) with one directional light. Other lights are not darkened under
+	// the ink (they cannot know the key light's mask): see docs/hatching.md.
+	float ink = 0.0;
+	if (LIGHT_IS_DIRECTIONAL) {
+{{#hatching_received_shadow}}
+		float depth = hatch_shadow_depth(dot(NORMAL, LIGHT), ATTENUATION);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+		float depth = hatch_shadow_depth(dot(NORMAL, LIGHT), 1.0);
+{{/hatching_received_shadow}}
+{{#hatching_screen}}
+		float coverage = hatch_coverage(FRAGCOORD.xy, VIEWPORT_SIZE.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+		float coverage = hatch_coverage(object_position, object_normal, depth);
+{{/hatching_triplanar}}
+		ink = hatch_alpha(coverage, depth);
+	}
+	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
+	DIFFUSE_LIGHT += diffuse * (1.0 - ink);
+	SPECULAR_LIGHT += {{#specular}}specular * (1.0 - ink) + {{/specular}}ink * (hatch_color{{#ambient}} - base_color * ambient_color{{/ambient}});
+{{/hatching_folded}}
+{{^hatching_folded}}
 	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
 	DIFFUSE_LIGHT += diffuse;
 {{#specular}}
 	SPECULAR_LIGHT += specular;
 {{/specular}}
+{{/hatching_folded}}
 }

@@ -1,5 +1,6 @@
 // {{header}}
-// Toon pass for HLSL (Shader Model 5.0+): vertex entry toon_vs, pixel entry toon_ps.
+// Toon pass for HLSL (Shader Model 5.0+): vertex entry toon_vs, pixel entry toon_ps.{{#hatching_folded}}
+// The hatch ink is mixed in here (hatching.passes "folded", docs/hatching.md: no hatch pass).{{/hatching_folded}}
 // The same resources as the GLSL version (docs/shader-interface.md); [[vk::binding]] gives the
 // Vulkan set/binding, register() the D3D slot.
 
@@ -13,7 +14,7 @@
 [[vk::binding(3, 0)]] SamplerState band_curve_sampler : register(s3);
 
 {{/diffuse_curve}}
-{{#shadow}}
+{{#toon_shadow_map}}
 // Depth of the scene seen from light 0, and the matrix from view space to its clip space.
 [[vk::binding(4, 0)]] Texture2D shadow_map : register(t4);
 [[vk::binding(5, 0)]] SamplerState shadow_sampler : register(s5);
@@ -22,7 +23,15 @@
 	float4 shadow_params;  // x: depth bias
 };
 
-{{/shadow}}
+{{/toon_shadow_map}}
+{{#hatching_folded}}
+{{#hatch_texture}}
+// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
+[[vk::binding(7, 0)]] Texture2D hatch_pattern : register(t7);
+[[vk::binding(8, 0)]] SamplerState hatch_pattern_sampler : register(s8);
+
+{{/hatch_texture}}
+{{/hatching_folded}}
 struct ToonVertexInput {
 	[[vk::location(0)]] float3 position : POSITION;
 	[[vk::location(1)]] float3 normal : NORMAL;
@@ -32,6 +41,12 @@ struct ToonVaryings {
 	float4 clip_position : SV_Position;
 	[[vk::location(0)]] float3 view_position : TEXCOORD0;
 	[[vk::location(1)]] float3 view_normal : TEXCOORD1;
+{{#hatching_folded}}
+{{#hatching_triplanar}}
+	[[vk::location(2)]] float3 object_position : TEXCOORD2;
+	[[vk::location(3)]] float3 object_normal : TEXCOORD3;
+{{/hatching_triplanar}}
+{{/hatching_folded}}
 };
 
 {{helpers}}
@@ -44,7 +59,7 @@ float toon_sample_band_curve(float x) {
 }
 
 {{/diffuse_curve}}
-{{#shadow}}
+{{#toon_shadow_map}}
 // 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
 float toon_received_shadow(float3 p) {
 	float4 s = mul(view_to_shadow, float4(p, 1.0));
@@ -55,20 +70,71 @@ float toon_received_shadow(float3 p) {
 	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
 }
 
-{{/shadow}}
+{{/toon_shadow_map}}
 {{lighting}}
 
 {{host}}
 
+{{#hatching_folded}}
+{{#hatch_texture}}
+// Texels per tile side (the pattern is square).
+float hatch_texture_size() {
+	uint width, height;
+	hatch_pattern.GetDimensions(width, height);
+	return float(width);
+}
+
+float4 hatch_texel(float2 uv, float lod) {
+	return hatch_pattern.SampleLevel(hatch_pattern_sampler, uv, lod);
+}
+
+{{/hatch_texture}}
+{{hatch_math}}
+
+// The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
+float toon_hatch_alpha(ToonVaryings input) {
+{{#hatching_received_shadow}}
+	float shadow = toon_received_shadow(input.view_position);
+{{/hatching_received_shadow}}
+{{^hatching_received_shadow}}
+	float shadow = 1.0;
+{{/hatching_received_shadow}}
+	float depth = hatch_shadow_depth(hatch_key_n_dot_l(input.view_position, input.view_normal), shadow);
+{{#hatching_screen}}
+	// SV_Position.xy in the pixel stage is the pixel centre, as gl_FragCoord.xy.
+	float coverage = hatch_coverage(input.clip_position.xy, viewport.y, depth);
+{{/hatching_screen}}
+{{#hatching_triplanar}}
+	float coverage = hatch_coverage(input.object_position, input.object_normal, depth);
+{{/hatching_triplanar}}
+	return hatch_alpha(coverage, depth);
+}
+
+{{/hatching_folded}}
 ToonVaryings toon_vs(ToonVertexInput input) {
 	ToonVaryings output;
 	float4 p = mul(model_view, float4(input.position, 1.0));
 	output.view_position = p.xyz;
 	output.view_normal = mul((float3x3)normal_matrix, input.normal);
+{{#hatching_folded}}
+{{#hatching_triplanar}}
+	// The folded hatch pattern is projected in object space, so it sticks to the object.
+	output.object_position = input.position;
+	output.object_normal = input.normal;
+{{/hatching_triplanar}}
+{{/hatching_folded}}
 	output.clip_position = mul(projection, p);
 	return output;
 }
 
 float4 toon_ps(ToonVaryings input) : SV_Target0 {
+{{#hatching_folded}}
+	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
+	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
+	float3 toon = toon_shade(input.view_position, input.view_normal);
+	return float4(lerp(toon, hatch_color, toon_hatch_alpha(input)), 1.0);
+{{/hatching_folded}}
+{{^hatching_folded}}
 	return float4(toon_shade(input.view_position, input.view_normal), 1.0);
+{{/hatching_folded}}
 }

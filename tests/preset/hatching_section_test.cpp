@@ -36,6 +36,11 @@ TEST(HatchingSection, ReadsEveryField) {
   EXPECT_DOUBLE_EQ(h.tone_start, 0.4);
   EXPECT_DOUBLE_EQ(h.rotation_degrees, -30);
   EXPECT_NEAR(h.shadow_color[2], 0x30 / 255.0, 1e-12);
+  EXPECT_EQ(h.passes, HatchPasses::Layered);  // the default
+  Diagnostics f;
+  auto folded = read(R"({"name": "h", "hatching": {"passes": "folded"}})", f);
+  ASSERT_TRUE(folded) << f.format();
+  EXPECT_EQ(folded->hatching.passes, HatchPasses::Folded);
   Diagnostics off;
   auto absent = read(R"({"name": "h"})", off);
   ASSERT_TRUE(absent);
@@ -46,14 +51,15 @@ TEST(HatchingSection, ErrorsArePositioned) {
   Diagnostics d;
   auto s = read("{\"name\": \"h\",\n \"hatching\": {\"scale\": -1, \"tone\": \"banded\", \"tone_start\": 0.3,\n"
                 "  \"source\": {\"kind\": \"procedural\", \"texture\": \"x.png\", \"patern\": \"lines\"},\n"
-                "  \"passes\": \"folded\"}}", d);
+                "  \"passes\": \"one_pass\"}}", d);
   EXPECT_FALSE(s);
   std::string all = d.format();
   EXPECT_NE(all.find("look.json:2:24: error: `scale` is -1, outside its range [0, 100]"), std::string::npos) << all;
   EXPECT_NE(all.find("look.json:2:46: error: `tone_start` applies only when `tone` is \"continuous\""), std::string::npos) << all;
   EXPECT_NE(all.find("look.json:3:36: error: `texture` is used only by the texture kinds"), std::string::npos) << all;
   EXPECT_NE(all.find("unknown field `patern` in `hatching/source`; did you mean `pattern`?"), std::string::npos) << all;
-  EXPECT_NE(all.find("look.json:4:13: error: `passes` is `folded`; expected one of `layered`"), std::string::npos) << all;
+  EXPECT_NE(all.find("look.json:4:13: error: `passes` is `one_pass`; expected one of `layered`, `folded`"),
+            std::string::npos) << all;
   Diagnostics p2;
   EXPECT_FALSE(read(R"({"name": "h", "hatching": {"source": {"texture_size": 100}}})", p2));
   EXPECT_NE(p2.format().find("must be a power of two"), std::string::npos);

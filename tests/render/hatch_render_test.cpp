@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "compare/render_check.h"
 #include "pipeline/pipeline.h"
 #include "reference/hatch_reference.h"
 #include "render/preset_input.h"
@@ -56,7 +57,10 @@ const BuildResult& built(const StyleModel& style) {
   static std::vector<std::pair<StyleModel, BuildResult>> cache;
   auto same = [&](const StyleModel& a) {
     const HatchStyle &x = a.hatching, &y = style.hatching;
-    return x.enabled == y.enabled && x.source.kind == y.source.kind && x.source.pattern == y.source.pattern &&
+    return x.enabled == y.enabled && x.passes == y.passes && x.space == y.space &&
+           std::equal(x.shadow_color, x.shadow_color + 3, y.shadow_color) && a.base_color == style.base_color &&
+           a.ambient_color == style.ambient_color && a.shade_color == style.shade_color &&
+           x.source.kind == y.source.kind && x.source.pattern == y.source.pattern &&
            x.tone == y.tone && x.scale == y.scale && x.rotation_degrees == y.rotation_degrees &&
            x.tone_start == y.tone_start && x.max_density == y.max_density && a.diffuse.shape == style.diffuse.shape &&
            a.diffuse.mode == style.diffuse.mode && a.diffuse.threshold == style.diffuse.threshold;
@@ -351,6 +355,98 @@ TEST(HatchStability, DepthExactlyZeroAndOne) {
     Rendered back = render_style(s, scene, Target::Hlsl);
     expect_finite(back, "depth 1");
   }
+}
+
+// ---- folded: the toon pass mixes the ink itself (hatching.passes "folded") -----------------
+
+StyleModel folded(StyleModel s) {
+  s.hatching.passes = HatchPasses::Folded;
+  return s;
+}
+
+// The same measurement as the layered pass: black ink, alpha = 1 - hatched / toon.
+TEST(HatchFolded, ThresholdTextureMatchesTheCpuReference) {
+  expect_gpu_matches_reference(folded(hatch_style()), sphere(96));
+}
+
+TEST(HatchFolded, ContinuousProceduralMatchesTheCpuReference) {
+  StyleModel s = folded(hatch_style());
+  s.hatching.tone = HatchTone::Continuous;
+  s.hatching.source.kind = HatchSourceKind::Procedural;
+  s.hatching.source.pattern = HatchPattern::CrossHatch;
+  expect_gpu_matches_reference(s, sphere(96));
+}
+
+// Where nothing is clamped (a float target, a toon under 1), one pass and two give the same
+// image: mix(toon, ink, a) in the shader is the blend src * a + dst * (1 - a). Colored ink, every
+// source, screen and object space, both targets.
+TEST(HatchFolded, RendersTheLayeredImageWhereTheToonIsNotClamped) {
+  render::Scene scene = sphere(64);
+  std::vector<StyleModel> cases = every_source();
+  StyleModel triplanar = hatch_style();
+  triplanar.hatching.space = HatchSpace::Object;
+  triplanar.hatching.source.kind = HatchSourceKind::Procedural;
+  triplanar.hatching.source.pattern = HatchPattern::Dots;
+  triplanar.hatching.scale = 0.3;
+  cases.push_back(triplanar);
+  for (StyleModel layered : cases) {
+    layered.hatching.shadow_color[0] = 0.55, layered.hatching.shadow_color[1] = 0.2, layered.hatching.shadow_color[2] = 0.35;
+    for (Target t : {Target::Glsl, Target::Hlsl}) {
+      Rendered two = render_style(layered, scene, t), one = render_style(folded(layered), scene, t);
+      ASSERT_TRUE(two.ok && one.ok) << two.error << one.error;
+      double worst = 0, brightest = 0, inked = 0;
+      for (size_t i = 0; i < one.out.linear.size(); ++i) {
+        worst = std::max(worst, double(std::abs(one.out.linear[i] - two.out.linear[i])));
+        brightest = std::max(brightest, double(one.out.linear[i]));
+      }
+      StyleModel plain = layered;
+      plain.hatching.enabled = false;
+      Rendered bare = render_style(plain, scene, t);
+      ASSERT_TRUE(bare.ok) << bare.error;
+      for (size_t i = 0; i < one.out.linear.size(); ++i)
+        inked = std::max(inked, double(std::abs(one.out.linear[i] - bare.out.linear[i])));
+      std::printf("hatch folded vs layered %s, source %d tone %d space %d: max %.7f (ink changes up to %.3f, "
+                  "brightest %.3f)\n", target_name(t), int(layered.hatching.source.kind), int(layered.hatching.tone),
+                  int(layered.hatching.space), worst, inked, brightest);
+      EXPECT_LT(brightest, 1.0);  // the premise: no channel needed a clamp
+      EXPECT_GT(inked, 0.1);      // and the ink is really there
+      EXPECT_LE(worst, 1e-4);
+    }
+  }
+}
+
+// Where the toon exceeds 1 the modes differ, as documented: layered blends over the stored, clamped
+// toon; folded mixes into the unclamped one. Each matches the full CPU reference of its own mode on
+// an 8-bit target, and the two images differ in the bright shade.
+TEST(HatchFolded, BrightToonMatchesTheReferenceOfEachMode) {
+  StyleModel layered = hatch_style();
+  layered.base_color = {1, 1, 1};
+  layered.ambient_color = {0.9, 0.9, 0.9};  // shade: 0.9 + 0.6 > 1, clamped by the target
+  layered.hatching.shadow_color[0] = 0.3, layered.hatching.shadow_color[1] = 0.1, layered.hatching.shadow_color[2] = 0.2;
+  std::string why;
+  render::Renderer* r = testing::shared_renderer(&why);
+  ASSERT_TRUE(r) << why;
+  compare::RenderCheck checks[2];
+  StyleModel styles[2] = {layered, folded(layered)};
+  for (int m = 0; m < 2; ++m) {
+    BuildOptions options;
+    options.targets = {Target::Glsl};
+    BuildResult build = compile_style(styles[m], "bright.json", options);
+    ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+    render::RenderError error;
+    ASSERT_TRUE(compare::check_against_reference(*r, build, Target::Glsl, sphere(96), {}, {}, compare::kProbeTolerance,
+                                                 &checks[m], &error))
+        << error.message;
+    std::printf("bright toon, %s: %s\n", m ? "folded" : "layered", checks[m].report.summary().c_str());
+    EXPECT_TRUE(checks[m].report.pass) << checks[m].report.summary();
+    EXPECT_GT(checks[m].report.psnr, 30.0);
+  }
+  compare::CompareReport between = compare::compare_images(checks[0].gpu.image, checks[1].gpu.image, {});
+  compare::CompareReport refs = compare::compare_images(checks[0].reference.srgb, checks[1].reference.srgb, {});
+  std::printf("bright toon, folded vs layered: gpu max %d levels, references max %d levels\n", between.max_abs,
+              refs.max_abs);
+  EXPECT_GT(between.max_abs, 8);
+  EXPECT_GT(refs.max_abs, 8);
 }
 
 }  // namespace

@@ -60,7 +60,7 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
   const PassPlan* outline = plan.pass(PassKind::Outline);
   const PassPlan* hatch = plan.pass(PassKind::Hatch);
   bool curve = toon->band_curve_texture || (hatch && hatch->band_curve_texture);
-  bool pattern = hatch && hatch->hatch_texture;
+  bool pattern = (hatch && hatch->hatch_texture) || toon->hatch_texture;  // toon: hatching folded in
   int load_steps = 1 + 1 + (outline ? 2 : 0) + (curve ? 2 : 0) + (hatch ? 2 : 0) + (pattern ? 1 : 0);
   std::string out = "[gd_resource type=\"ShaderMaterial\" load_steps=" + std::to_string(load_steps) + " format=3]\n\n";
   out += "[ext_resource type=\"Shader\" path=\"toon.gdshader\" id=\"1_toon\"]\n";
@@ -84,6 +84,7 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
   else if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
   out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon, plan.baked);
   if (toon->band_curve_texture) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
+  if (toon->hatch_texture) out += "shader_parameter/hatch_pattern = ExtResource(\"4_hatch_pattern\")\n";
   return out;
 }
 
