@@ -369,11 +369,10 @@ TEST(HatchFolded, ThresholdTextureMatchesTheCpuReference) {
   expect_gpu_matches_reference(folded(hatch_style()), sphere(96));
 }
 
-TEST(HatchFolded, ContinuousProceduralMatchesTheCpuReference) {
+TEST(HatchFolded, ContinuousToneMatchesTheCpuReference) {
   StyleModel s = folded(hatch_style());
   s.hatching.tone = HatchTone::Continuous;
-  s.hatching.source.kind = HatchSourceKind::Procedural;
-  s.hatching.source.pattern = HatchPattern::CrossHatch;
+  s.hatching.source.pattern = HatchPattern::Dots;
   expect_gpu_matches_reference(s, sphere(96));
 }
 
@@ -396,6 +395,7 @@ TEST(HatchFolded, RendersTheLayeredImageWhereTheToonIsNotClamped) {
       ASSERT_TRUE(two.ok && one.ok) << two.error << one.error;
       double worst = 0, brightest = 0, inked = 0;
       for (size_t i = 0; i < one.out.linear.size(); ++i) {
+        if (i % 4 == 3) continue;  // RGB only: alpha is 1 in both
         worst = std::max(worst, double(std::abs(one.out.linear[i] - two.out.linear[i])));
         brightest = std::max(brightest, double(one.out.linear[i]));
       }
@@ -405,7 +405,7 @@ TEST(HatchFolded, RendersTheLayeredImageWhereTheToonIsNotClamped) {
       ASSERT_TRUE(bare.ok) << bare.error;
       for (size_t i = 0; i < one.out.linear.size(); ++i)
         inked = std::max(inked, double(std::abs(one.out.linear[i] - bare.out.linear[i])));
-      std::printf("hatch folded vs layered %s, source %d tone %d space %d: max %.7f (ink changes up to %.3f, "
+      std::printf("hatch folded vs layered %s, source %d tone %d space %d: max %.2e (ink changes up to %.3f, "
                   "brightest %.3f)\n", target_name(t), int(layered.hatching.source.kind), int(layered.hatching.tone),
                   int(layered.hatching.space), worst, inked, brightest);
       EXPECT_LT(brightest, 1.0);  // the premise: no channel needed a clamp
