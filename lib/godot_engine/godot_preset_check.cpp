@@ -9,6 +9,7 @@
 #include "emit/shader_context.h"
 #include "godot_engine/edges_variant.h"
 #include "plan/plan_edges.h"
+#include "plan/plan_hatch.h"
 #include "image/image.h"
 #include "io/file_io.h"
 
@@ -87,6 +88,13 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
             if (!write_png(png.string(), curve_texture_image(r->style), &error)) return png.string() + ": " + error;
             job.params.emplace_back("band_curve", "@" + png.string());
           }
+          // Hatching folded into the toon shader: its pattern, so the screenshot shows the ink.
+          for (const auto& b : r->binaries)
+            if (pass->hatch_texture && b.path == kHatchTexturePath) {
+              fs::path png = fs::path(work) / name / "hatch_pattern_godot.png";
+              if (!write_text(png, std::string(b.bytes.begin(), b.bytes.end()))) return "cannot write " + png.string();
+              job.params.emplace_back("hatch_pattern", "@" + png.string());
+            }
         }
       }
       out->jobs.push_back(std::move(job));
