@@ -1,18 +1,62 @@
 // hatching.passes "folded" in the real Godot 4.6 (`toonc godot-check`, the Compatibility renderer
 // of the web export): the toon shader with the ink folded into light() compiles without errors or
 // warnings, Godot sees the hatch uniforms in the toon material, and there is no hatch shader.
-// Needs the harness (scripts/install-godot-check.sh); fails, not skips, without it.
+// The engine test needs the harness (scripts/install-godot-check.sh) and fails, not skips, without
+// it; the screenshot-plan test needs no browser.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "godot_engine/godot_preset_check.h"
+#include "image/image.h"
+#include "pipeline/pipeline.h"
 #include "test_support.h"
 
 namespace toonc {
 namespace {
 
+namespace fs = std::filesystem;
+namespace ge = toonc::godot_engine;
 using nlohmann::json;
+
+// The screenshot job of a folded toon shader sets `hatch_pattern` to the build's PNG (the bytes
+// of textures/hatch_pattern.png), so Godot's image shows the ink; a procedural source sets none.
+TEST(GodotEngineParser, FoldedScreenshotBindsTheHatchPattern) {
+  fs::path work = fs::temp_directory_path() / ("toonc_godot_folded_" + std::to_string(::getpid()));
+  fs::remove_all(work);
+  BuildOptions o;
+  o.targets = {Target::Godot};
+  BuildResult textured = compile_preset_file(test::source_path("tests/golden/inputs/hatch_folded.json"), o);
+  BuildResult procedural = compile_preset_file(test::source_path("examples/hatching/folded.json"), o);
+  ASSERT_TRUE(textured.shaders_ok && procedural.shaders_ok) << textured.diagnostics.format();
+  ge::PresetCheckOptions opt;
+  opt.work_dir = work.string();
+  opt.screenshot_dir = (work / "shots").string();
+  ge::PlannedCheck planned;
+  ASSERT_EQ(ge::plan_godot_check({&textured, &procedural}, opt, &planned), "");
+  std::map<std::string, std::string> pattern;  // screenshot job -> its hatch_pattern parameter
+  for (const auto& j : planned.jobs)
+    if (!j.screenshot.empty())
+      for (const auto& [k, v] : j.params)
+        if (k == "hatch_pattern") pattern[j.display_path] = v;
+  ASSERT_EQ(pattern.size(), 1u);
+  const std::string& v = pattern["hatch_folded/godot/toon.gdshader"];
+  ASSERT_EQ(v.substr(0, 1), "@");
+  ImageRGBA8 img;
+  std::string error;
+  ASSERT_TRUE(read_png(v.substr(1), &img, &error)) << error;
+  EXPECT_EQ(img.width, 64);  // the golden's texture_size
+  std::string bytes;
+  for (const auto& b : textured.binaries)
+    if (b.path == "textures/hatch_pattern.png") bytes.assign(b.bytes.begin(), b.bytes.end());
+  EXPECT_EQ(test::read_text(v.substr(1)), bytes);
+  fs::remove_all(work);
+}
 
 TEST(GodotEngine, FoldedHatchCompilesInTheToonShader) {
   // Object-space procedural dots with specular and ambient (the example), and a screen-space
