@@ -18,9 +18,11 @@ struct HatchPatternResources {
   uint32_t levels = 0;
 };
 
-// Refuses a shader that samples `hatch_pattern` without a texture, or a plan that disagrees with
-// what the shaders declare.
+// Refuses a shader that samples `hatch_pattern` when no hatch texture was given.
 bool check_hatch_pattern(const RenderInput& input, bool needed, RenderError* error);
+// Refuses a pass whose plan and shaders disagree on the pattern (`declared`: its reflection names
+// `hatch_pattern`): the hatch pass, or the toon pass when hatching is folded into it.
+bool check_pass_hatch_pattern(const PassInput& in, bool declared, RenderError* error);
 // Creates the pattern image with its mip chain, its staging buffer and the repeat sampler.
 bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pattern, HatchPatternResources* out,
                         RenderError* error);
