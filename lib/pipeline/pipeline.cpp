@@ -5,16 +5,16 @@
 #include <regex>
 #include <sstream>
 
-#include "pipeline/lut_texture.h"
-#include "plan/plan_hatch.h"
-#include "texture/hatch_texture.h"
-#include "pipeline/manifest.h"
 #include "emit/glsl/glsl_writer.h"
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"
 #include "io/file_io.h"
+#include "pipeline/lut_texture.h"
+#include "pipeline/manifest.h"
 #include "plan/plan_edges.h"
+#include "plan/plan_hatch.h"
 #include "preset/preset_reader.h"
+#include "texture/hatch_texture.h"
 #include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
 #include "validate/godot_scene_check.h"

@@ -1,10 +1,9 @@
 #include "plan/plan.h"
 
-#include "plan/plan_edges.h"
-
 #include <algorithm>
 #include <cmath>
 
+#include "plan/plan_edges.h"
 #include "plan/plan_hatch.h"
 
 namespace toonc {
