@@ -92,6 +92,17 @@ std::string render_common(const std::string& file, const TemplateContext& ctx) {
   return text;
 }
 
+// A resource lookup written once per target (it reads target-specific texture syntax, so it is not
+// in the common library) and shared by the skeletons that bind the resource (toon and hatch).
+std::string render_target_piece(Target target, const std::string& name, const TemplateContext& ctx) {
+  static const char* kExtension[] = {"gdshader", "glsl", "hlsl"};
+  std::string path = std::string("templates/") + target_name(target) + "/" + name + "." +
+                     kExtension[static_cast<int>(target)];
+  std::string text = render_template(embedded_file(path), ctx, path);
+  while (!text.empty() && text.back() == '\n') text.pop_back();  // the skeleton places the spacing
+  return text;
+}
+
 void add_shading_library(TemplateContext& ctx, Target target) {
   auto piece = [&](const std::string& file) {
     std::string glsl = render_common(file, ctx);
@@ -103,6 +114,9 @@ void add_shading_library(TemplateContext& ctx, Target target) {
   ctx.values["outline_math"] = piece("outline_math.glsl");
   ctx.values["hatch_math"] = ctx.flags.count("hatching") ? piece("hatch_math.glsl") : "";
   ctx.values["frame_block"] = target == Target::Godot ? "" : frame_block(target);
+  ctx.values["band_curve_sampler"] = render_target_piece(target, "band_curve_sampler", ctx);
+  // Godot's engine applies received shadows through ATTENUATION: no lookup of its own.
+  ctx.values["received_shadow"] = target == Target::Godot ? "" : render_target_piece(target, "received_shadow", ctx);
 }
 
 }  // namespace toonc

@@ -52,23 +52,11 @@ struct ToonVaryings {
 {{helpers}}
 
 {{#diffuse_curve}}
-float toon_sample_band_curve(float x) {
-	uint width, height;
-	band_curve.GetDimensions(width, height);
-	return band_curve.SampleLevel(band_curve_sampler, float2(toon_lut_uv(x, float(width)), 0.5), 0.0).r;
-}
+{{band_curve_sampler}}
 
 {{/diffuse_curve}}
 {{#toon_shadow_map}}
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-float toon_received_shadow(float3 p) {
-	float4 s = mul(view_to_shadow, float4(p, 1.0));
-	float3 ndc = s.xyz / s.w;
-	float2 uv = ndc.xy * 0.5 + 0.5;
-	if (any(uv < 0.0) || any(uv > 1.0) || ndc.z > 1.0) return 1.0;
-	float occluder = shadow_map.SampleLevel(shadow_sampler, uv, 0.0).r;
-	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
-}
+{{received_shadow}}
 
 {{/toon_shadow_map}}
 {{lighting}}
