@@ -10,6 +10,7 @@ endif()
 
 option(TOONC_BUILD_TESTS "Build the test suite" ON)
 option(TOONC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+include(cmake/sanitizers.cmake)   # TOONC_SANITIZE, TOONC_FUZZ: flags for every target below
 
 # --- dependencies: Debian 12 packages only (scripts/install-deps.sh) ---------------------------
 find_package(Threads REQUIRED)            # glslang 12's package needs Threads::Threads first
@@ -65,4 +66,7 @@ if(TOONC_BUILD_TESTS)
 endif()
 if(TOONC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(TOONC_FUZZ)
+  add_subdirectory(fuzz)
 endif()

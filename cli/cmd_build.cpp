@@ -40,7 +40,8 @@ int run_build(const BuildArgs& args, const GlobalOptions& global, bool write) {
     Diagnostics scene_diags;
     auto scene = read_scene_file(args.scene, scene_diags);
     if (!scene) {
-      std::cerr << scene_diags.format() << "toonc: nothing written\n";
+      if (global.json) std::cout << error_report(kBadPreset, "", scene_diags) << "\n";
+      else std::cerr << scene_diags.format() << "toonc: nothing written\n";
       return kBadPreset;
     }
     options.plan.scene = *scene;
@@ -58,7 +59,7 @@ int run_build(const BuildArgs& args, const GlobalOptions& global, bool write) {
     std::cout << json_report(runs, code, write ? args.out_dir : "", write_error) << "\n";
   } else {
     print_diagnostics(runs);
-    if (!write_error.empty()) std::cerr << "toonc: error: " << write_error << "\n";
+    if (!write_error.empty()) std::cerr << "toonc: error: " << printable_text(write_error) << "\n";
     for (const auto& r : runs) {
       if (code != kOk) break;
       std::cout << (write ? "wrote " + args.out_dir + "/" + r.result.style.name + "/" : "ok " + r.preset_path) << " ("

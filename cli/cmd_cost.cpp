@@ -7,6 +7,7 @@
 #include "command_registry.h"
 #include "exit_codes.h"
 #include "preset/preset_reader.h"
+#include "preset_runs.h"
 #include "scene/scene_model.h"
 
 namespace toonc::cli {
@@ -28,6 +29,13 @@ nlohmann::ordered_json rows_json(const std::vector<StageCostRow>& rows) {
   return a;
 }
 
+// With --json the diagnostics go into the report on stdout, never to stderr.
+int report_failure(const GlobalOptions& global, int code, const Diagnostics& diags) {
+  if (global.json) std::cout << error_report(code, "", diags) << "\n";
+  else std::cerr << diags.format();
+  return code;
+}
+
 int run_cost(const CostArgs& args, const GlobalOptions& global) {
   BuildOptions options;
   options.targets = {Target::Glsl, Target::Hlsl};
@@ -36,17 +44,12 @@ int run_cost(const CostArgs& args, const GlobalOptions& global) {
   Diagnostics diags;
   if (!args.scene.empty()) {
     auto scene = read_scene_file(args.scene, diags);
-    if (!scene) {
-      std::cerr << diags.format();
-      return kBadPreset;
-    }
+    if (!scene) return report_failure(global, kBadPreset, diags);
     options.plan.scene = *scene;
   }
   BuildResult mine = compile_preset_file(args.preset, options);
-  if (!mine.preset_ok || !mine.shaders_ok) {
-    std::cerr << mine.diagnostics.format();
-    return mine.preset_ok ? kValidationFailed : kBadPreset;
-  }
+  if (!mine.preset_ok || !mine.shaders_ok)
+    return report_failure(global, mine.preset_ok ? kValidationFailed : kBadPreset, mine.diagnostics);
   // The comparison: every feature on, the default scene, uniforms kept.
   BuildOptions full_options = options;
   full_options.plan = PlanOptions{};
@@ -56,7 +59,7 @@ int run_cost(const CostArgs& args, const GlobalOptions& global) {
   if (global.json) {
     nlohmann::ordered_json j = {{"preset", rows_json(mine_rows)}, {"everything_on", rows_json(full_rows)},
                                 {"handwritten_study", rows_json({study})}, {"notes", mine.plan.notes}};
-    std::cout << j.dump(2) << "\n";
+    std::cout << dump_report(j) << "\n";
   } else {
     std::cout << cost_table(mine_rows, full_rows, study);
     for (const auto& n : mine.plan.notes) std::cout << "note: " << n << "\n";

@@ -26,10 +26,7 @@ bool write_atomically(const fs::path& path, const std::vector<uint8_t>& bytes, s
   fs::create_directories(path.parent_path(), ec);
   fs::path temp = path;
   temp += ".tmp";
-  if (!write_file_text(temp.string(), std::string(bytes.begin(), bytes.end()))) {
-    *error = "cannot write " + temp.string();
-    return false;
-  }
+  if (!write_file_text(temp.string(), std::string(bytes.begin(), bytes.end()), error)) return false;
   fs::rename(temp, path, ec);
   if (ec) *error = "cannot rename " + temp.string() + " to " + path.string() + ": " + ec.message();
   return !ec;
@@ -44,7 +41,7 @@ int run_textures(const TexturesArgs& args, const GlobalOptions&) {
   bool bad = false;
   for (const auto& path : args.presets) {
     results.push_back(compile_preset_file(path, options));
-    std::cerr << results.back().diagnostics.format();
+    std::cerr << results.back().diagnostics.format();  // escaped when added (lib/diag)
     bad = bad || !results.back().preset_ok || results.back().diagnostics.has_errors();
   }
   if (bad) {

@@ -4,6 +4,7 @@
 
 #include "command_registry.h"
 #include "exit_codes.h"
+#include "preset_runs.h"
 
 namespace toonc::cli {
 
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
       try {
         return run();
       } catch (const std::exception& e) {
-        std::cerr << "toonc: error: " << e.what() << "\n";
+        // --json promises a report on stdout and nothing on stderr, even for an internal error.
+        if (global.json) std::cout << error_report(kInternalError, e.what(), toonc::Diagnostics{}) << "\n";
+        else std::cerr << "toonc: error: " << toonc::printable_text(e.what()) << "\n";
         return kInternalError;
       }
     }

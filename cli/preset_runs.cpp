@@ -45,8 +45,8 @@ void print_diagnostics(const std::vector<PresetRun>& runs) {
 nlohmann::ordered_json diagnostics_json(const Diagnostics& diags) {
   auto out = nlohmann::ordered_json::array();
   for (const auto& d : diags.all()) {
-    out.push_back({{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
-                   {"severity", severity_name(d.severity)}, {"message", d.message}});
+    out.push_back({{"file", printable_text(d.file)}, {"line", d.pos.line}, {"col", d.pos.col},
+                   {"severity", severity_name(d.severity)}, {"message", printable_text(d.message)}});
   }
   return out;
 }
@@ -56,15 +56,15 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
   nlohmann::ordered_json report;
   report["ok"] = exit_code == kOk;
   report["exit_code"] = exit_code;
-  if (!extra_error.empty()) report["error"] = extra_error;
+  if (!extra_error.empty()) report["error"] = printable_text(extra_error);
   nlohmann::ordered_json presets = nlohmann::ordered_json::array();
   for (const auto& r : runs) {
     nlohmann::ordered_json p;
-    p["preset"] = r.preset_path;
+    p["preset"] = printable_text(r.preset_path);
     p["name"] = r.result.style.name;
     p["preset_ok"] = r.result.preset_ok;
     p["shaders_ok"] = r.result.shaders_ok;
-    if (!out_dir.empty() && exit_code == 0) p["output"] = out_dir + "/" + r.result.style.name;
+    if (!out_dir.empty() && exit_code == 0) p["output"] = printable_text(out_dir + "/" + r.result.style.name);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});
     p["files"] = files;
@@ -72,7 +72,22 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
     presets.push_back(p);
   }
   report["presets"] = presets;
-  return report.dump(2);
+  return dump_report(report);
+}
+
+std::string dump_report(const nlohmann::ordered_json& report) {
+  // Every string in a report went through printable_text; `replace` is the guarantee that no
+  // byte sequence can make dump() throw and leave --json without its report.
+  return report.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+std::string error_report(int exit_code, const std::string& error, const Diagnostics& diags) {
+  nlohmann::ordered_json report;
+  report["ok"] = false;
+  report["exit_code"] = exit_code;
+  if (!error.empty()) report["error"] = printable_text(error);
+  report["diagnostics"] = diagnostics_json(diags);
+  return dump_report(report);
 }
 
 std::set<Target> parse_targets(const std::vector<std::string>& names) {

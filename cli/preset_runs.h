@@ -25,6 +25,12 @@ void print_diagnostics(const std::vector<PresetRun>& runs);
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
                         const std::string& extra_error);
 
+// A --json report of a run that stopped before any preset ran (a bad scene file, an internal
+// error): {ok: false, exit_code, error, diagnostics}.
+std::string error_report(int exit_code, const std::string& error, const Diagnostics& diags);
+// Every --json report is printed through this (2-space indent; never throws on odd bytes).
+std::string dump_report(const nlohmann::ordered_json& report);
+
 // Diagnostics as a JSON array of {file, line, col, severity, message}, for --json reports.
 nlohmann::ordered_json diagnostics_json(const Diagnostics& diags);
 

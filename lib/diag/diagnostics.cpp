@@ -25,16 +25,79 @@ std::string format_diagnostic(const Diagnostic& d) {
   return out;
 }
 
+namespace {
+
+// Length of the well-formed UTF-8 sequence at `s[i]` (2 to 4 bytes), or 0 when it is not one
+// (overlong forms, surrogates and code points above U+10FFFF are not well-formed).
+size_t utf8_sequence_length(const std::string& s, size_t i) {
+  auto byte = [&](size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0u; };
+  auto tail = [&](size_t k, unsigned lo = 0x80, unsigned hi = 0xBF) { return byte(k) >= lo && byte(k) <= hi; };
+  unsigned c = byte(i);
+  if (c >= 0xC2 && c <= 0xDF) return tail(i + 1) ? 2 : 0;
+  if (c == 0xE0) return tail(i + 1, 0xA0) && tail(i + 2) ? 3 : 0;
+  if (c == 0xED) return tail(i + 1, 0x80, 0x9F) && tail(i + 2) ? 3 : 0;
+  if (c >= 0xE1 && c <= 0xEF) return tail(i + 1) && tail(i + 2) ? 3 : 0;
+  if (c == 0xF0) return tail(i + 1, 0x90) && tail(i + 2) && tail(i + 3) ? 4 : 0;
+  if (c >= 0xF1 && c <= 0xF3) return tail(i + 1) && tail(i + 2) && tail(i + 3) ? 4 : 0;
+  if (c == 0xF4) return tail(i + 1, 0x80, 0x8F) && tail(i + 2) && tail(i + 3) ? 4 : 0;
+  return 0;
+}
+
+void append_hex_escape(std::string& out, unsigned byte) {
+  static const char digits[] = "0123456789abcdef";
+  out += "\\x";
+  out += digits[(byte >> 4) & 0xF];
+  out += digits[byte & 0xF];
+}
+
+}  // namespace
+
+std::string printable_text(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (size_t i = 0; i < text.size();) {
+    unsigned c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (c < 0x80 || c == 0x7F) {  // C0 controls and DEL
+      if (c == '\n') out += "\\n";
+      else if (c == '\t') out += "\\t";
+      else if (c == '\r') out += "\\r";
+      else if (c == 0) out += "\\0";
+      else append_hex_escape(out, c);
+      ++i;
+    } else if (size_t n = utf8_sequence_length(text, i)) {
+      // C1 controls (U+0080..U+009F, e.g. CSI) are escaped like the C0 ones.
+      if (n == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0) {
+        append_hex_escape(out, c), append_hex_escape(out, static_cast<unsigned char>(text[i + 1]));
+      } else {
+        out.append(text, i, n);
+      }
+      i += n;
+    } else {
+      append_hex_escape(out, c);
+      ++i;
+    }
+  }
+  return out;
+}
+
 void Diagnostics::error(std::string file, SourcePos pos, std::string message) {
-  items_.push_back({Severity::Error, std::move(file), pos, std::move(message)});
+  add({Severity::Error, std::move(file), pos, std::move(message)});
 }
 void Diagnostics::warning(std::string file, SourcePos pos, std::string message) {
-  items_.push_back({Severity::Warning, std::move(file), pos, std::move(message)});
+  add({Severity::Warning, std::move(file), pos, std::move(message)});
 }
 void Diagnostics::note(std::string file, SourcePos pos, std::string message) {
-  items_.push_back({Severity::Note, std::move(file), pos, std::move(message)});
+  add({Severity::Note, std::move(file), pos, std::move(message)});
 }
-void Diagnostics::add(Diagnostic d) { items_.push_back(std::move(d)); }
+void Diagnostics::add(Diagnostic d) {
+  // The one place untrusted text enters a message: escape it here, for every renderer.
+  d.file = printable_text(d.file);
+  d.message = printable_text(d.message);
+  items_.push_back(std::move(d));
+}
 void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }

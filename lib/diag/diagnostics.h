@@ -44,4 +44,12 @@ class Diagnostics {
 std::string format_diagnostic(const Diagnostic& d);
 const char* severity_name(Severity s);
 
+// `text` made safe to print on one line of a terminal, a CI log or a JSON string: control
+// characters (C0, DEL, C1) become `\n`, `\t`, `\r`, `\0` or `\xNN`, and bytes that are not
+// valid UTF-8 become `\xNN`; everything else is kept. A backslash is kept as is, so applying it
+// twice changes nothing. Every diagnostic passes through it when it is added (Diagnostics::add),
+// so no renderer (text, JSON, SARIF) can print a forged `file:1:1: error:` line or a terminal
+// escape from a preset's strings; other untrusted text a command prints (file names) uses it too.
+std::string printable_text(const std::string& text);
+
 }  // namespace toonc

@@ -39,4 +39,13 @@ bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::stri
 bool decode_png(const std::vector<uint8_t>& bytes, ImageRGBA8* image, std::string* error);
 bool decode_png(const std::vector<uint8_t>& bytes, ImageGray16* image, std::string* error);
 
+// Width and height from the PNG header (IHDR) alone, so a caller can refuse a size before any
+// pixel memory is allocated. False with *error when `bytes` do not start like a PNG.
+bool png_dimensions(const std::vector<uint8_t>& bytes, int* width, int* height, std::string* error);
+// Every decode refuses an image wider or taller than this (before allocating its pixels), and
+// libpng refuses ancillary chunks larger than kMaxPngChunkBytes: a small file cannot claim
+// gigabytes.
+constexpr int kMaxPngSide = 16384;
+constexpr size_t kMaxPngChunkBytes = 8u << 20;
+
 }  // namespace toonc

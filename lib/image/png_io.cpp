@@ -97,6 +97,8 @@ bool decode(const std::vector<uint8_t>& bytes, bool want_gray16, int* width, int
     return false;
   }
   png_set_read_fn(png, &cursor, read_from_memory);
+  png_set_user_limits(png, kMaxPngSide, kMaxPngSide);  // libpng refuses the IHDR, before any row
+  png_set_chunk_malloc_max(png, kMaxPngChunkBytes);
   png_read_info(png, info);
   int color_type = png_get_color_type(png, info);
   int bit_depth = png_get_bit_depth(png, info);
@@ -166,6 +168,25 @@ bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::stri
     }
   }
   return encode_rows(image.width, image.height, PNG_COLOR_TYPE_GRAY, 16, rows, bytes, error);
+}
+
+bool png_dimensions(const std::vector<uint8_t>& bytes, int* width, int* height, std::string* error) {
+  // Signature (8 bytes), then the IHDR chunk: length (4), "IHDR" (4), width (4), height (4).
+  if (bytes.size() < 24 || png_sig_cmp(bytes.data(), 0, 8) != 0 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0) {
+    if (error) *error = "not a png file";
+    return false;
+  }
+  auto be32 = [&](size_t at) {
+    return (uint32_t(bytes[at]) << 24) | (uint32_t(bytes[at + 1]) << 16) | (uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
+  };
+  uint32_t w = be32(16), h = be32(20);
+  if (w == 0 || h == 0 || w > 0x7FFFFFFF || h > 0x7FFFFFFF) {
+    if (error) *error = "the png header gives an invalid size";
+    return false;
+  }
+  *width = static_cast<int>(w);
+  *height = static_cast<int>(h);
+  return true;
 }
 
 bool decode_png(const std::vector<uint8_t>& bytes, ImageRGBA8* image, std::string* error) {

@@ -195,7 +195,8 @@ std::string make_manifest(const BuildResult& result, const std::string& preset_s
   m["uniforms"] = uniform_entries(result.plan);
   m["textures"] = texture_entries(result);
   m["bindings"] = binding_entries(result);
-  return m.dump(2) + "\n";
+  // Names come from the file system and may not be UTF-8: `replace` keeps dump() from throwing.
+  return m.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace toonc

@@ -215,18 +215,19 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
     cross_check_reflection(r, display_root);
   }
   r.shaders_ok = !r.diagnostics.has_errors();
-  r.manifest_json = make_manifest(r, std::filesystem::path(display_path).filename().string());
+  // A file name need not be UTF-8; the manifest (JSON) names it escaped.
+  r.manifest_json = make_manifest(r, printable_text(std::filesystem::path(display_path).filename().string()));
   return r;
 }
 
 BuildResult compile_preset_file(const std::string& path, const BuildOptions& options) {
-  std::string text;
-  if (!read_file_text(path, &text)) {
+  CheckedRead file = read_checked_file(path, {kMaxDocumentBytes, "", "the preset file"});
+  if (!file.ok) {
     BuildResult r;
-    r.diagnostics.error(path, {}, "cannot open the preset file");
+    r.diagnostics.error(path, {}, file.error);
     return r;
   }
-  return compile_preset_text(text, path, options);
+  return compile_preset_text(file.bytes, path, options);
 }
 
 }  // namespace toonc

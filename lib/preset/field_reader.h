@@ -83,6 +83,13 @@ class FieldReader {
     }
   }
 
+  // A value quoted in a message exactly as the file writes it ("64.0000001", not "64"); the
+  // formatted number when the source is not at hand.
+  std::string as_written(const std::string& pointer, double value) const {
+    std::string source = doc_.value_source(pointer);
+    return source.empty() ? field_reader_detail::format_number(value) : source;
+  }
+
   // Returns the member's JSON value, or nullptr when absent.
   const json* member(const json& obj, const std::string& key) {
     auto it = obj.find(key);
@@ -100,7 +107,7 @@ class FieldReader {
     }
     double d = v->get<double>();
     if (!std::isfinite(d) || d < min || d > max) {
-      error(p, "`" + key + "` is " + field_reader_detail::format_number(d) + ", outside its range [" + field_reader_detail::format_number(min) + ", " +
+      error(p, "`" + key + "` is " + as_written(p, d) + ", outside its range [" + field_reader_detail::format_number(min) + ", " +
                    field_reader_detail::format_number(max) + "]");
       return fallback;
     }
@@ -115,10 +122,12 @@ class FieldReader {
       error(p, "`" + key + "` must be an integer, got " + field_reader_detail::json_type_name(*v));
       return fallback;
     }
-    long long i = v->get<long long>();
-    if (i < min || i > max) {
-      error(p, "`" + key + "` is " + std::to_string(i) + ", outside its range [" + std::to_string(min) + ", " +
-                   std::to_string(max) + "]");
+    // Above INT64_MAX nlohmann keeps an unsigned value; get<long long> would wrap it negative.
+    bool too_large = v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(max);
+    long long i = too_large ? max : v->get<long long>();
+    if (too_large || i < min || i > max) {
+      error(p, "`" + key + "` is " + as_written(p, static_cast<double>(i)) + ", outside its range [" +
+                   std::to_string(min) + ", " + std::to_string(max) + "]");
       return fallback;
     }
     return static_cast<int>(i);

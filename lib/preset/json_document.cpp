@@ -1,5 +1,7 @@
 #include "preset/json_document.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <vector>
 
@@ -24,18 +26,21 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
       : doc_(doc), text_(text), diags_(diags), builder_(doc.root_, false) {}
 
   bool duplicate_key_found() const { return duplicate_; }
+  bool limit_hit() const { return limit_hit_; }
 
-  bool null() override { record_value(next_token()); return builder_.null(); }
-  bool boolean(bool v) override { record_value(next_token()); return builder_.boolean(v); }
-  bool number_integer(number_integer_t v) override { record_value(next_token()); return builder_.number_integer(v); }
-  bool number_unsigned(number_unsigned_t v) override { record_value(next_token()); return builder_.number_unsigned(v); }
-  bool number_float(number_float_t v, const string_t& s) override { record_value(next_token()); return builder_.number_float(v, s); }
-  bool string(string_t& v) override { record_value(next_token()); return builder_.string(v); }
-  bool binary(binary_t& v) override { record_value(next_token()); return builder_.binary(v); }
+  bool null() override { record_value(next_token()); return !limit_hit_ && builder_.null(); }
+  bool boolean(bool v) override { record_value(next_token()); return !limit_hit_ && builder_.boolean(v); }
+  bool number_integer(number_integer_t v) override { record_value(next_token()); return !limit_hit_ && builder_.number_integer(v); }
+  bool number_unsigned(number_unsigned_t v) override { record_value(next_token()); return !limit_hit_ && builder_.number_unsigned(v); }
+  bool number_float(number_float_t v, const string_t& s) override { record_value(next_token()); return !limit_hit_ && builder_.number_float(v, s); }
+  bool string(string_t& v) override { record_value(next_token()); return !limit_hit_ && builder_.string(v); }
+  bool binary(binary_t& v) override { record_value(next_token()); return !limit_hit_ && builder_.binary(v); }
 
   bool start_object(std::size_t n) override {
-    frames_.push_back({record_value(next_token()), false, 0, {}});
-    return builder_.start_object(n);
+    size_t at = next_token();
+    if (!open_level(at)) return false;
+    frames_.push_back({record_value(at), false, 0, {}});
+    return !limit_hit_ && builder_.start_object(n);
   }
   bool key(string_t& k) override {
     size_t at = next_token();
@@ -46,22 +51,25 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
     }
     pending_key_ = json_pointer_append(f.pointer, k);
     doc_.key_offsets_[pending_key_] = at;
+    if (!count(at, pending_key_.size())) return false;
     return builder_.key(k);
   }
   bool end_object() override { next_token(); frames_.pop_back(); return builder_.end_object(); }
   bool start_array(std::size_t n) override {
-    frames_.push_back({record_value(next_token()), true, 0, {}});
-    return builder_.start_array(n);
+    size_t at = next_token();
+    if (!open_level(at)) return false;
+    frames_.push_back({record_value(at), true, 0, {}});
+    return !limit_hit_ && builder_.start_array(n);
   }
   bool end_array() override { next_token(); frames_.pop_back(); return builder_.end_array(); }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
-    // nlohmann's message starts with "[json.exception.parse_error.101] parse error at line ..":
-    // keep only the reason after the last ": ".
-    std::string what = ex.what();
-    auto cut = what.rfind(": ");
-    std::string reason = cut == std::string::npos ? what : what.substr(cut + 2);
-    size_t at = position > 0 ? position - 1 : 0;
-    diags_.error(doc_.file_, doc_.offset_to_pos(at), "invalid JSON: " + reason);
+  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) override {
+    // `position` is just past the offending token: point at the token's first character (the
+    // `t` of `tru}`, the first digit of `1e400`), or at the end when the text ran out. nlohmann
+    // spells control characters in the token as <U+XXXX>, so its length is not the source's then.
+    size_t at = position;
+    if (last_token.find("<U+") != std::string::npos) at = position > 0 ? position - 1 : 0;
+    else if (!last_token.empty()) at = position >= last_token.size() ? position - last_token.size() : 0;
+    diags_.error(doc_.file_, doc_.offset_to_pos(at), "invalid JSON: " + syntax_error_reason(ex, last_token));
     return false;
   }
 
@@ -85,7 +93,61 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
   std::string record_value(size_t offset) {
     std::string pointer = path_for_next_value();
     doc_.value_offsets_[pointer] = offset;
+    count(offset, pointer.size());
     return pointer;
+  }
+
+  // Counts one more value (or key) and the pointer bytes kept for it; past a bound, reports at
+  // `offset` and stops the parse. The pointer bound matters for long keys nested deep.
+  bool count(size_t offset, size_t pointer_bytes) {
+    if (limit_hit_) return false;
+    ++values_;
+    pointer_bytes_ += pointer_bytes;
+    if (values_ > kMaxJsonValues) {
+      limit(offset, "the document holds more than " + std::to_string(kMaxJsonValues) +
+                        " values; a preset or scene needs a few hundred");
+    } else if (pointer_bytes_ > kMaxPointerBytes) {
+      limit(offset, "the document's keys are too long and too deeply nested (more than " +
+                        std::to_string(kMaxPointerBytes >> 20) + " MiB of key paths)");
+    }
+    return !limit_hit_;
+  }
+  bool open_level(size_t offset) {
+    if (frames_.size() >= static_cast<size_t>(kMaxJsonDepth))
+      limit(offset, "nesting deeper than " + std::to_string(kMaxJsonDepth) + " levels; a preset or scene nests 5");
+    return !limit_hit_;
+  }
+  void limit(size_t offset, const std::string& message) {
+    diags_.error(doc_.file_, doc_.offset_to_pos(offset), message);
+    limit_hit_ = true;
+  }
+
+  // nlohmann's message without its internal id ("[json.exception.parse_error.101] parse error at
+  // line 1, column 5: syntax error while parsing value - invalid literal; last read: 'tru}'"),
+  // turned into "invalid literal `tru}` (while parsing a value)".
+  static std::string syntax_error_reason(const nlohmann::detail::exception& ex, const std::string& last_token) {
+    std::string what = ex.what();
+    if (what.find("number overflow") != std::string::npos)
+      return "the number " + last_token + " is too large (beyond a double's range)";
+    size_t id_end = what.find("] ");
+    if (id_end != std::string::npos) what = what.substr(id_end + 2);
+    size_t column = what.find(", column ");
+    if (what.rfind("parse error", 0) == 0 && column != std::string::npos) {
+      size_t colon = what.find(": ", column);
+      if (colon != std::string::npos) what = what.substr(colon + 2);
+    }
+    if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
+    size_t dash = what.find(" - ");
+    if (dash == std::string::npos) return what;
+    std::string context = what.substr(0, dash), detail = what.substr(dash + 3);
+    const std::string last_read = "; last read: '";
+    size_t lr = detail.find(last_read);
+    if (lr != std::string::npos) {
+      std::string read = detail.substr(lr + last_read.size());
+      if (!read.empty() && read.back() == '\'') read.pop_back();
+      detail = detail.substr(0, lr) + " at `" + read + "`";
+    }
+    return detail + " (" + context + ")";
   }
 
   // Offset of the next token's first character; moves past the token.
@@ -117,6 +179,13 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
   std::string pending_key_;
   size_t cursor_ = 0;
   bool duplicate_ = false;
+  bool limit_hit_ = false;
+  size_t values_ = 0;
+  size_t pointer_bytes_ = 0;
+  static constexpr size_t kMaxPointerBytes = 64u << 20;
+
+ public:
+  void start_at(size_t offset) { cursor_ = offset; }
 };
 
 bool JsonDocument::parse(const std::string& text, const std::string& file, Diagnostics& diags) {
@@ -125,22 +194,65 @@ bool JsonDocument::parse(const std::string& text, const std::string& file, Diagn
   root_ = nlohmann::json();
   value_offsets_.clear();
   key_offsets_.clear();
+  bom_ = text_.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+  index_lines();
+  // nlohmann reads a NUL byte as the end of the text and would ignore what follows it; a JSON
+  // text has no NUL byte anywhere (inside a string it must be written \u0000).
+  size_t nul = text_.find('\0');
+  if (nul != std::string::npos) {
+    diags.error(file_, offset_to_pos(nul), "invalid JSON: a NUL byte (a JSON text has none; write \\u0000 inside a string)");
+    return false;
+  }
   PositionRecorder recorder(*this, text_, diags);
+  recorder.start_at(bom_);  // nlohmann skips the byte order mark itself
   bool ok = nlohmann::json::sax_parse(text_, &recorder, nlohmann::json::input_format_t::json, true);
-  return ok && !recorder.duplicate_key_found();
+  return ok && !recorder.duplicate_key_found() && !recorder.limit_hit();
+}
+
+void JsonDocument::index_lines() {
+  line_starts_.assign(1, 0);
+  continuation_checkpoints_.clear();
+  uint32_t continuation = 0;
+  for (size_t i = 0; i < text_.size(); ++i) {
+    if (i % 256 == 0) continuation_checkpoints_.push_back(continuation);
+    unsigned char c = static_cast<unsigned char>(text_[i]);
+    if (c == '\n') line_starts_.push_back(i + 1);
+    if ((c & 0xC0) == 0x80) ++continuation;
+  }
+  continuation_checkpoints_.push_back(continuation);
+}
+
+// UTF-8 continuation bytes in text_[0, offset): a checkpoint plus at most 255 bytes.
+size_t JsonDocument::continuation_bytes_before(size_t offset) const {
+  size_t block = offset / 256;
+  size_t n = continuation_checkpoints_[std::min(block, continuation_checkpoints_.size() - 1)];
+  for (size_t i = block * 256; i < offset; ++i) n += (static_cast<unsigned char>(text_[i]) & 0xC0) == 0x80;
+  return n;
 }
 
 SourcePos JsonDocument::offset_to_pos(size_t offset) const {
-  SourcePos pos{1, 1};
-  for (size_t i = 0; i < offset && i < text_.size(); ++i) {
-    if (text_[i] == '\n') {
-      ++pos.line;
-      pos.col = 1;
-    } else if ((static_cast<unsigned char>(text_[i]) & 0xC0) != 0x80) {
-      ++pos.col;  // count code points, not UTF-8 continuation bytes
-    }
+  if (line_starts_.empty()) return {1, 1};
+  offset = std::min(offset, text_.size());
+  size_t line = static_cast<size_t>(std::upper_bound(line_starts_.begin(), line_starts_.end(), offset) -
+                                    line_starts_.begin()) - 1;
+  size_t start = line == 0 ? std::min(bom_, offset) : line_starts_[line];  // the BOM is no column
+  // Columns count code points, not UTF-8 continuation bytes.
+  size_t col = 1 + (offset - start) - (continuation_bytes_before(offset) - continuation_bytes_before(start));
+  return {static_cast<int>(std::min<size_t>(line + 1, INT32_MAX)), static_cast<int>(std::min<size_t>(col, INT32_MAX))};
+}
+
+std::string JsonDocument::value_source(const std::string& pointer) const {
+  auto it = value_offsets_.find(pointer);
+  if (it == value_offsets_.end()) return "";
+  size_t start = it->second, end = start;
+  if (end < text_.size() && text_[end] == '"') {
+    for (++end; end < text_.size() && text_[end] != '"'; end += text_[end] == '\\' ? 2 : 1) {}
+    end = std::min(end + 1, text_.size());
+  } else {
+    auto stops = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ',' || c == ':' || c == ']' || c == '}'; };
+    while (end < text_.size() && !stops(text_[end])) ++end;
   }
-  return pos;
+  return text_.substr(start, std::min<size_t>(end - start, 200));  // a message quotes at most 200 bytes
 }
 
 SourcePos JsonDocument::value_pos(const std::string& pointer) const {

@@ -19,6 +19,10 @@ using nlohmann::json;
 using field_reader_detail::format_number;
 using field_reader_detail::json_type_name;
 
+// More control points than a curve editor shows, and than the LUT (at most 4096 texels) can
+// tell apart at any useful spacing; a million points would only make a huge .tres.
+constexpr size_t kMaxCurvePoints = 256;
+
 // Words no generated identifier may take: keywords and built-ins of the three languages that
 // a preset name could plausibly collide with.
 const std::set<std::string>& reserved_words() {
@@ -149,8 +153,9 @@ class PresetReader : FieldReader {
     d.lut_size = integer(*c, cp, "lut_size", d.lut_size, 2, 4096);
     const json* pts = member(*c, "points");
     std::string pp = cp + "/points";
-    if (!pts || !pts->is_array() || pts->size() < 2) {
-      error(pts ? pp : cp, "`points` must be an array of at least 2 [x, y] pairs");
+    if (!pts || !pts->is_array() || pts->size() < 2 || pts->size() > kMaxCurvePoints) {
+      error(pts ? pp : cp, "`points` must be an array of 2 to " + std::to_string(kMaxCurvePoints) + " [x, y] pairs" +
+                               (pts && pts->is_array() ? ", got " + std::to_string(pts->size()) : std::string()));
       return;
     }
     for (size_t i = 0; i < pts->size(); ++i) {
@@ -267,12 +272,12 @@ std::optional<StyleModel> read_preset_text(const std::string& text, const std::s
 
 std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics& diags,
                                            const PresetReadOptions& options) {
-  std::string text;
-  if (!read_file_text(path, &text)) {
-    diags.error(path, {}, "cannot open the preset file");
+  CheckedRead file = read_checked_file(path, {kMaxDocumentBytes, "", "the preset file"});
+  if (!file.ok) {
+    diags.error(path, {}, file.error);
     return std::nullopt;
   }
-  return read_preset_text(text, path, diags, options);
+  return read_preset_text(file.bytes, path, diags, options);
 }
 
 }  // namespace toonc

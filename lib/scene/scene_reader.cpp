@@ -75,12 +75,12 @@ std::optional<SceneModel> read_scene_text(const std::string& text, const std::st
 }
 
 std::optional<SceneModel> read_scene_file(const std::string& path, Diagnostics& diags) {
-  std::string text;
-  if (!read_file_text(path, &text)) {
-    diags.error(path, {}, "cannot open the scene file");
+  CheckedRead file = read_checked_file(path, {kMaxDocumentBytes, "", "the scene file"});
+  if (!file.ok) {
+    diags.error(path, {}, file.error);
     return std::nullopt;
   }
-  return read_scene_text(text, path, diags);
+  return read_scene_text(file.bytes, path, diags);
 }
 
 }  // namespace toonc

@@ -2,7 +2,9 @@
 // patterned shadows drawn over the toon shading, as in the study's week 4.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace toonc {
 
@@ -27,9 +29,13 @@ struct HatchSource {
   // Texture kinds: "generated" (toonc draws it, lib/texture/) or the user's PNG. `texture_path`
   // is the path as written in the preset; `resolved_path` the checked file it names (relative
   // to the working directory, resolved against the preset's folder).
+  // `png` holds the file's bytes exactly as the reader checked them (read once, through one
+  // descriptor: lib/io/file_io.h); the build ships and the renderer decodes these, never the
+  // path again.
   bool generated = true;
   std::string texture_path;
   std::string resolved_path;
+  std::vector<uint8_t> png;
   HatchPattern pattern = HatchPattern::Lines;  // procedural kind, and the generated textures' strokes
   int texture_size = 256;                       // generated textures: width = height, a power of two
 };

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include "io/file_io.h"
 
 namespace toonc {
 namespace {
@@ -162,7 +161,7 @@ std::vector<ImageRGBA8> box_mip_chain(const ImageRGBA8& image) {
 }
 
 bool hatch_texture_image(const HatchStyle& h, ImageRGBA8* image, std::string* error) {
-  if (!h.source.generated) return read_png(h.source.resolved_path, image, error);
+  if (!h.source.generated) return decode_png(h.source.png, image, error);
   *image = h.source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(h.source.pattern, h.source.texture_size)
                                                         : generate_threshold_texture(h.source.pattern, h.source.texture_size);
   return true;
@@ -170,12 +169,11 @@ bool hatch_texture_image(const HatchStyle& h, ImageRGBA8* image, std::string* er
 
 bool hatch_texture_png(const HatchStyle& h, std::vector<uint8_t>* png, std::string* error) {
   if (!h.source.generated) {
-    std::string bytes;
-    if (!read_file_text(h.source.resolved_path, &bytes)) {
-      *error = "cannot read the hatch texture " + h.source.resolved_path;
+    if (h.source.png.empty()) {  // a style made in code that names a file but never read it
+      *error = "the hatch texture " + h.source.resolved_path + " was not read by the preset reader";
       return false;
     }
-    png->assign(bytes.begin(), bytes.end());
+    *png = h.source.png;  // the bytes the reader checked, not a second read of the path
     return true;
   }
   ImageRGBA8 image;

@@ -177,7 +177,7 @@ TEST(PresetReader, OutlineWidthRangeDependsOnUnit) {
 TEST(PresetReader, MissingFileIsReported) {
   Diagnostics d;
   EXPECT_FALSE(read_preset_file("/nonexistent/preset.json", d));
-  EXPECT_EQ(d.format(), "/nonexistent/preset.json: error: cannot open the preset file\n");
+  EXPECT_EQ(d.format(), "/nonexistent/preset.json: error: the preset file does not exist\n");
 }
 
 }  // namespace
