@@ -16,13 +16,17 @@ add_custom_target(toonc_fuzz_dict ALL DEPENDS ${TOONC_FUZZ_DICT})
 
 set(TOONC_FUZZ_SMOKE_SECONDS 5 CACHE STRING "Seconds each fuzz target runs under CTest")
 
-# name, seed folders (the first is the target's own corpus in fuzz/corpus)
-function(toonc_fuzz_target name)
+# name, DICT or NODICT (the JSON dictionary helps the JSON readers only), seed folders
+function(toonc_fuzz_target name dict)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE toonc_lib)
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
   add_dependencies(${name}_fuzz toonc_fuzz_dict)
   set(seeds ${ARGN})
+  set(dict_arg "")
+  if(dict STREQUAL "DICT")
+    set(dict_arg -dict=${TOONC_FUZZ_DICT})
+  endif()
   set(work ${CMAKE_BINARY_DIR}/fuzz/smoke-${name})
   # A fresh, writable corpus first (libFuzzer adds what it finds there), then the seeds, read only.
   # -malloc_limit_mb: one allocation above 200 MB is a failure (the issue's memory bound);
@@ -30,14 +34,14 @@ function(toonc_fuzz_target name)
   add_test(NAME fuzz.${name}
            COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec \"$0\" \"$@\"" $<TARGET_FILE:${name}_fuzz>
                    -max_total_time=${TOONC_FUZZ_SMOKE_SECONDS} -timeout=1 -malloc_limit_mb=200 -rss_limit_mb=2048
-                   -dict=${TOONC_FUZZ_DICT} -print_final_stats=1 -artifact_prefix=${work}/ ${work} ${seeds}
+                   ${dict_arg} -print_final_stats=1 -artifact_prefix=${work}/ ${work} ${seeds}
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
 endfunction()
 
 set(corpus ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-toonc_fuzz_target(preset_reader ${corpus}/preset ${CMAKE_SOURCE_DIR}/style_presets ${CMAKE_SOURCE_DIR}/tests/golden/inputs
+toonc_fuzz_target(preset_reader DICT ${corpus}/preset ${CMAKE_SOURCE_DIR}/style_presets ${CMAKE_SOURCE_DIR}/tests/golden/inputs
                   ${CMAKE_SOURCE_DIR}/examples/hatching)
-toonc_fuzz_target(scene_reader ${corpus}/scene ${CMAKE_SOURCE_DIR}/examples/scenes)
-toonc_fuzz_target(png_reader ${corpus}/png)
-toonc_fuzz_target(compile ${corpus}/preset ${CMAKE_SOURCE_DIR}/style_presets ${CMAKE_SOURCE_DIR}/tests/golden/inputs)
+toonc_fuzz_target(scene_reader DICT ${corpus}/scene ${CMAKE_SOURCE_DIR}/examples/scenes)
+toonc_fuzz_target(png_reader NODICT ${corpus}/png)
+toonc_fuzz_target(compile DICT ${corpus}/preset ${CMAKE_SOURCE_DIR}/style_presets ${CMAKE_SOURCE_DIR}/tests/golden/inputs)

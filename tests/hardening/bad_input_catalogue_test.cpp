@@ -100,7 +100,7 @@ std::vector<Case> catalogue() {
   // --- JSON syntax: the parser's reason, at its position, without nlohmann's internal ids.
   c.push_back({"literal_typo", R"({"name": "a", "rim": {"spread": tru}})", "tru}", "invalid JSON: invalid literal at `tru}`"});
   c.push_back({"number_overflow", R"({"name": "a", "rim": {"spread": 1e400}})", "1e400", "invalid JSON: the number 1e400 is too large"});
-  c.push_back({"nul_after_document", std::string("{\"name\": \"a\"}\0{\"x\": 1}", 23), std::string("\0", 1), "invalid JSON: a NUL byte"});
+  c.push_back({"nul_after_document", std::string("{\"name\": \"a\"}\0{\"x\": 1}", 22), std::string("\0", 1), "invalid JSON: a NUL byte"});
   c.push_back({"nul_inside_document", std::string("{\"name\": \0\"a\"}", 14), std::string("\0", 1), "invalid JSON: a NUL byte"});
   c.push_back({"bom_then_error", "\xEF\xBB\xBF{\"name\": \"a\", \"rim\": {\"spread\": 7}}", "7", "`spread` is 7, outside its range [0, 1]"});
   c.push_back({"bom_then_syntax_error", "\xEF\xBB\xBF{\"name\": \"a\",, }", ", }", "invalid JSON:"});
@@ -311,6 +311,32 @@ INSTANTIATE_TEST_SUITE_P(Catalogue, BadInput, ::testing::ValuesIn(catalogue()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
 
 TEST(BadInputCatalogue, HasAtLeastSixtyCases) { EXPECT_GE(catalogue().size(), 60u); }
+
+// A file name is bytes, not UTF-8: a preset whose name is not valid UTF-8 builds like any other,
+// and --json still gives a report (the name escaped as \xNN).
+TEST(BadInputCatalogue, AFileNameThatIsNotUtf8BuildsAndReports) {
+  fs::path dir = fs::temp_directory_path() / ("toonc_latin1_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string preset = (dir / "caf\xE9\x1b.json").string();
+  write_bytes(preset, R"({"name": "latin"})");
+  test::MeasuredRun built = test::run_measured({"build", preset, "-o", (dir / "out").string()});
+  EXPECT_EQ(built.exit_code, 0) << built.err;
+  EXPECT_TRUE(fs::exists(dir / "out/latin/manifest.json"));
+  auto manifest = nlohmann::json::parse(test::read_text((dir / "out/latin/manifest.json").string()));
+  EXPECT_EQ(manifest["preset"]["source"], "caf\\xe9\\x1b.json") << manifest["preset"].dump();
+  test::MeasuredRun json = test::run_measured({"--json", "check", preset});
+  EXPECT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_EQ(json.err, "");
+  nlohmann::json report;
+  ASSERT_NO_THROW(report = nlohmann::json::parse(json.out)) << json.out;
+  EXPECT_EQ(report["presets"][0]["preset"], (dir / "caf\\xe9\\x1b.json").string());
+  write_bytes(preset, R"({"name": 5})");
+  test::MeasuredRun bad = test::run_measured({"check", preset});
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_NE(bad.err.find((dir / "caf\\xe9\\x1b.json").string() + ":1:10: error: `name` must be a string"), std::string::npos) << bad.err;
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace toonc
