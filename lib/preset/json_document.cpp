@@ -1,6 +1,7 @@
 #include "preset/json_document.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <set>
 #include <vector>
@@ -62,14 +63,39 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
     return !limit_hit_ && builder_.start_array(n);
   }
   bool end_array() override { next_token(); frames_.pop_back(); return builder_.end_array(); }
-  bool parse_error(std::size_t position, const std::string& last_token, const nlohmann::detail::exception& ex) override {
-    // `position` is just past the offending token: point at the token's first character (the
-    // `t` of `tru}`, the first digit of `1e400`), or at the end when the text ran out. nlohmann
-    // spells control characters in the token as <U+XXXX>, so its length is not the source's then.
-    size_t at = position;
-    if (last_token.find("<U+") != std::string::npos) at = position > 0 ? position - 1 : 0;
-    else if (!last_token.empty()) at = position >= last_token.size() ? position - last_token.size() : 0;
-    diags_.error(doc_.file_, doc_.offset_to_pos(at), "invalid JSON: " + syntax_error_reason(ex, last_token));
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+    std::string reason = syntax_error_reason(ex.what());
+    // `position` is just past the character that broke the parse; point at the start of the
+    // offending literal or number (the `t` of `tru}`, the `1` of `1e400`), or at the end of the
+    // text when it ran out. nlohmann's own "last read" text is not used: for literals it starts
+    // at the previous token.
+    size_t at = std::min(position > 0 ? position - 1 : 0, text_.size());
+    bool ran_out = reason.find("unexpected end of input") != std::string::npos;
+    if (ran_out) at = text_.size();
+    bool literal = reason.rfind("invalid literal", 0) == 0 || reason.rfind("invalid number", 0) == 0 ||
+                   reason.find("number overflow") != std::string::npos;
+    auto literal_char = [&](size_t i) {
+      unsigned char c = static_cast<unsigned char>(text_[i]);
+      return std::isalnum(c) || c == '+' || c == '-' || c == '.';
+    };
+    if (at == text_.size() && at > 0 && !ran_out) --at;  // read past the end
+    if (reason.rfind("unexpected string literal", 0) == 0 && at < text_.size() && text_[at] == '"') {
+      // The whole unexpected string was read: back to its opening quote.
+      while (at > 0 && !(text_[at - 1] == '"' && (at < 2 || text_[at - 2] != '\\'))) --at;
+      if (at > 0) --at;
+    }
+    if (literal && at < text_.size()) {
+      if (at > 0 && !literal_char(at) && literal_char(at - 1)) --at;
+      while (at > 0 && literal_char(at - 1)) --at;
+      size_t end = at;
+      while (end < text_.size() && end - at < 40 && literal_char(end)) ++end;
+      std::string token = text_.substr(at, std::max<size_t>(end - at, 1));
+      if (reason.find("number overflow") != std::string::npos)
+        reason = "the number " + token + " is too large (beyond a double's range)";
+      else
+        reason = insert_token(reason, token);
+    }
+    diags_.error(doc_.file_, doc_.offset_to_pos(at), "invalid JSON: " + reason);
     return false;
   }
 
@@ -122,32 +148,35 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
     limit_hit_ = true;
   }
 
-  // nlohmann's message without its internal id ("[json.exception.parse_error.101] parse error at
-  // line 1, column 5: syntax error while parsing value - invalid literal; last read: 'tru}'"),
-  // turned into "invalid literal `tru}` (while parsing a value)".
-  static std::string syntax_error_reason(const nlohmann::detail::exception& ex, const std::string& last_token) {
-    std::string what = ex.what();
-    if (what.find("number overflow") != std::string::npos)
-      return "the number " + last_token + " is too large (beyond a double's range)";
+  // nlohmann's message without its internal id, its position (ours is better) and its "last
+  // read" text: "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error
+  // while parsing value - invalid literal; last read: 'tru}'" becomes "invalid literal (while
+  // parsing value)".
+  static std::string syntax_error_reason(std::string what) {
     size_t id_end = what.find("] ");
-    if (id_end != std::string::npos) what = what.substr(id_end + 2);
+    if (what.rfind("[json.exception.", 0) == 0 && id_end != std::string::npos) what = what.substr(id_end + 2);
     size_t column = what.find(", column ");
     if (what.rfind("parse error", 0) == 0 && column != std::string::npos) {
       size_t colon = what.find(": ", column);
       if (colon != std::string::npos) what = what.substr(colon + 2);
     }
     if (what.rfind("syntax error ", 0) == 0) what = what.substr(13);
+    const std::string last_read = "; last read: '";
+    size_t lr = what.find(last_read);
+    if (lr != std::string::npos) {
+      size_t close = what.find("'; ", lr + last_read.size());
+      what.erase(lr, close == std::string::npos ? std::string::npos : close + 1 - lr);
+    }
     size_t dash = what.find(" - ");
     if (dash == std::string::npos) return what;
-    std::string context = what.substr(0, dash), detail = what.substr(dash + 3);
-    const std::string last_read = "; last read: '";
-    size_t lr = detail.find(last_read);
-    if (lr != std::string::npos) {
-      std::string read = detail.substr(lr + last_read.size());
-      if (!read.empty() && read.back() == '\'') read.pop_back();
-      detail = detail.substr(0, lr) + " at `" + read + "`";
-    }
-    return detail + " (" + context + ")";
+    return what.substr(dash + 3) + " (" + what.substr(0, dash) + ")";
+  }
+  // "invalid literal (while parsing value)" -> "invalid literal `tru` (while parsing value)".
+  static std::string insert_token(const std::string& reason, const std::string& token) {
+    size_t cut = reason.find_first_of(";(");
+    if (cut == std::string::npos) return reason + " `" + token + "`";
+    size_t at = cut > 0 && reason[cut - 1] == ' ' ? cut - 1 : cut;
+    return reason.substr(0, at) + " `" + token + "`" + reason.substr(at);
   }
 
   // Offset of the next token's first character; moves past the token.

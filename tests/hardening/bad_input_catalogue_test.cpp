@@ -98,7 +98,7 @@ std::string many_unknown_keys() {
 std::vector<Case> catalogue() {
   std::vector<Case> c;
   // --- JSON syntax: the parser's reason, at its position, without nlohmann's internal ids.
-  c.push_back({"literal_typo", R"({"name": "a", "rim": {"spread": tru}})", "tru}", "invalid JSON: invalid literal at `tru}`"});
+  c.push_back({"literal_typo", R"({"name": "a", "rim": {"spread": tru}})", "tru}", "invalid JSON: invalid literal `tru` (while parsing value)"});
   c.push_back({"number_overflow", R"({"name": "a", "rim": {"spread": 1e400}})", "1e400", "invalid JSON: the number 1e400 is too large"});
   c.push_back({"nul_after_document", std::string("{\"name\": \"a\"}\0{\"x\": 1}", 22), std::string("\0", 1), "invalid JSON: a NUL byte"});
   c.push_back({"nul_inside_document", std::string("{\"name\": \0\"a\"}", 14), std::string("\0", 1), "invalid JSON: a NUL byte"});
@@ -110,9 +110,9 @@ std::vector<Case> catalogue() {
   c.push_back({"garbage_after_document", R"({"name": "a"} x)", "x", "invalid JSON:"});
   c.push_back({"empty_file", "", "<END>", "invalid JSON:"});
   c.push_back({"whitespace_only", "   \n  ", "<END>", "invalid JSON:"});
-  c.push_back({"invalid_utf8_in_string", "{\"name\": \"a\", \"description\": \"caf\xC3\x28\"}", "\"caf", "invalid JSON:"});
+  c.push_back({"invalid_utf8_in_string", "{\"name\": \"a\", \"description\": \"caf\xC3\x28\"}", "\x28\"}", "invalid JSON:"});
   c.push_back({"invalid_utf8_outside_string", "{\"name\": \"a\", \xFF: 1}", "\xFF", "invalid JSON:"});
-  c.push_back({"lone_surrogate", R"({"name": "a", "description": "\ud800"})", "\"\\ud800", "invalid JSON:"});
+  c.push_back({"lone_surrogate", R"({"name": "a", "description": "\ud800"})", "\"}", "invalid JSON:"});
   c.push_back({"control_char_in_string", "{\"name\": \"a\x01\"}", "\x01", "invalid JSON:"});
   c.push_back({"duplicate_key", R"({"name": "a", "name": "b"})", "\"name\": \"b\"", "key `name` is given twice in this object"});
   c.push_back({"top_level_array", R"([{"name": "a"}])", "[", "a preset must be a JSON object, got an array"});

@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -117,12 +119,9 @@ TEST_F(CheckedRead_, SwappingTheTextureForALinkNeverShipsAnotherFile) {
   std::thread swapper([&] {
     for (int i = 0; !stop; ++i) {
       std::error_code ec;
-      if (i % 2 == 0) {
-        fs::copy_file(root_ / "in/real.png", root_ / "in/next.png", fs::copy_options::overwrite_existing, ec);
-      } else {
-        fs::remove(root_ / "in/next.png", ec);
-        fs::create_symlink(root_ / "secret.png", root_ / "in/next.png", ec);
-      }
+      fs::remove(root_ / "in/next.png", ec);
+      if (i % 2 == 0) fs::create_hard_link(root_ / "in/real.png", root_ / "in/next.png", ec);
+      else fs::create_symlink(root_ / "secret.png", root_ / "in/next.png", ec);
       fs::rename(root_ / "in/next.png", root_ / "in/ink.png", ec);
       ++swaps;
     }
@@ -131,7 +130,11 @@ TEST_F(CheckedRead_, SwappingTheTextureForALinkNeverShipsAnotherFile) {
   options.validate = false;
   options.targets = {Target::Glsl};
   int shipped = 0, refused = 0;
-  for (int round = 0; round < 400; ++round) {
+  // At least 400 builds, and on until the race was seen both ways over at least 1000 swaps (a
+  // loaded machine may starve the swapper for a while); never more than 30 s.
+  auto start = std::chrono::steady_clock::now();
+  for (int round = 0; round < 400 || swaps < 1000 || shipped == 0 || refused == 0; ++round) {
+    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(30)) break;
     BuildResult r = compile_preset_file((root_ / "in/look.json").string(), options);
     bool any = false;
     for (const auto& b : r.binaries) {
@@ -141,12 +144,18 @@ TEST_F(CheckedRead_, SwappingTheTextureForALinkNeverShipsAnotherFile) {
       ASSERT_NE(bytes, secret) << "round " << round << " shipped the file behind the link";
       ASSERT_EQ(bytes, real) << "round " << round;
     }
-    if (any) ++shipped;
-    else ++refused, EXPECT_TRUE(r.diagnostics.has_errors());
+    if (any) {
+      ++shipped;
+    } else {
+      ++refused;
+      EXPECT_TRUE(r.diagnostics.has_errors());
+    }
   }
   stop = true;
   swapper.join();
-  EXPECT_GT(swaps.load(), 100) << "the race needs many swaps to mean anything";
+  std::printf("swap race: %d builds, %d swaps, %d shipped the real PNG, %d refused the link\n", shipped + refused,
+              swaps.load(), shipped, refused);
+  EXPECT_GE(swaps.load(), 1000) << "the race needs many swaps to mean anything";
   EXPECT_GT(shipped, 0);
   EXPECT_GT(refused, 0) << "never caught the link: the test did not race";
 }
