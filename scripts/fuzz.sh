@@ -30,10 +30,12 @@ for t in "${targets[@]}"; do
   corpus="$build_dir/fuzz/corpus-$t" findings="$build_dir/fuzz/findings-$t"
   mkdir -p "$corpus" "$findings"
   dict=(-dict="$build_dir/fuzz/json.dict")
+  timeout=1
+  if [ "$t" = compile ]; then timeout=60; fi   # a valid preset may draw a 1024 px hatch texture
   if [ "$t" = png_reader ]; then dict=(); fi
   echo "fuzz: $t for $seconds s"
   # shellcheck disable=SC2046
-  "$build_dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout=1 -malloc_limit_mb=200 -rss_limit_mb=2048 \
+  "$build_dir/fuzz/${t}_fuzz" -max_total_time="$seconds" -timeout="$timeout" -malloc_limit_mb=200 -rss_limit_mb=2048 \
     "${dict[@]}" -print_final_stats=1 -artifact_prefix="$findings/" \
     "$corpus" $(seeds "$t")
 done
