@@ -65,35 +65,15 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
   bool end_array() override { next_token(); frames_.pop_back(); return builder_.end_array(); }
   bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
     std::string reason = syntax_error_reason(ex.what());
-    // `position` is just past the character that broke the parse; point at the start of the
-    // offending literal or number (the `t` of `tru}`, the `1` of `1e400`), or at the end of the
-    // text when it ran out. nlohmann's own "last read" text is not used: for literals it starts
-    // at the previous token.
-    size_t at = std::min(position > 0 ? position - 1 : 0, text_.size());
-    bool ran_out = reason.find("unexpected end of input") != std::string::npos;
-    if (ran_out) at = text_.size();
+    size_t at = offending_offset(position, reason);
     bool literal = reason.rfind("invalid literal", 0) == 0 || reason.rfind("invalid number", 0) == 0 ||
                    reason.find("number overflow") != std::string::npos;
-    auto literal_char = [&](size_t i) {
-      unsigned char c = static_cast<unsigned char>(text_[i]);
-      return std::isalnum(c) || c == '+' || c == '-' || c == '.';
-    };
-    if (at == text_.size() && at > 0 && !ran_out) --at;  // read past the end
-    if (reason.rfind("unexpected string literal", 0) == 0 && at < text_.size() && text_[at] == '"') {
-      // The whole unexpected string was read: back to its opening quote.
-      while (at > 0 && !(text_[at - 1] == '"' && (at < 2 || text_[at - 2] != '\\'))) --at;
-      if (at > 0) --at;
-    }
     if (literal && at < text_.size()) {
-      if (at > 0 && !literal_char(at) && literal_char(at - 1)) --at;
-      while (at > 0 && literal_char(at - 1)) --at;
-      size_t end = at;
-      while (end < text_.size() && end - at < 40 && literal_char(end)) ++end;
-      std::string token = text_.substr(at, std::max<size_t>(end - at, 1));
-      if (reason.find("number overflow") != std::string::npos)
-        reason = "the number " + token + " is too large (beyond a double's range)";
-      else
-        reason = insert_token(reason, token);
+      at = literal_start(at);
+      std::string token = literal_at(at);
+      reason = reason.find("number overflow") != std::string::npos
+                   ? "the number " + token + " is too large (beyond a double's range)"
+                   : insert_token(reason, token);
     }
     diags_.error(doc_.file_, doc_.offset_to_pos(at), "invalid JSON: " + reason);
     return false;
@@ -146,6 +126,38 @@ class PositionRecorder : public nlohmann::json_sax<nlohmann::json> {
   void limit(size_t offset, const std::string& message) {
     diags_.error(doc_.file_, doc_.offset_to_pos(offset), message);
     limit_hit_ = true;
+  }
+
+  // Where a syntax error points. nlohmann's `position` is just past the character that broke
+  // the parse; its own "last read" text is not used (for literals it starts at the previous
+  // token). Points at the end when the text ran out, at an unexpected string's opening quote.
+  size_t offending_offset(size_t position, const std::string& reason) const {
+    bool ran_out = reason.find("unexpected end of input") != std::string::npos;
+    if (ran_out) return text_.size();
+    size_t at = std::min(position > 0 ? position - 1 : 0, text_.size());
+    if (at == text_.size() && at > 0) --at;  // the lexer read past the last byte
+    if (reason.rfind("unexpected string literal", 0) == 0 && at < text_.size() && text_[at] == '"') {
+      while (at > 0 && !(text_[at - 1] == '"' && (at < 2 || text_[at - 2] != '\\'))) --at;
+      if (at > 0) --at;
+    }
+    return at;
+  }
+  bool literal_char(size_t i) const {
+    unsigned char c = static_cast<unsigned char>(text_[i]);
+    return std::isalnum(c) || c == '+' || c == '-' || c == '.';
+  }
+  // The first character of the literal or number that contains (or just precedes) `at`: the
+  // `t` of `tru}`, the `1` of `1e400`.
+  size_t literal_start(size_t at) const {
+    if (at > 0 && !literal_char(at) && literal_char(at - 1)) --at;
+    while (at > 0 && literal_char(at - 1)) --at;
+    return at;
+  }
+  // The literal that starts at `at` (at most 40 bytes; at least the one byte there).
+  std::string literal_at(size_t at) const {
+    size_t end = at;
+    while (end < text_.size() && end - at < 40 && literal_char(end)) ++end;
+    return text_.substr(at, std::max<size_t>(end - at, 1));
   }
 
   // nlohmann's message without its internal id, its position (ours is better) and its "last
