@@ -11,8 +11,7 @@ seconds="${1:-3600}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then targets=(preset_reader scene_reader png_reader compile); fi
-bash scripts/install-deps.sh
-bash scripts/install-fuzz-deps.sh
+bash scripts/install-deps.sh --sanitizers
 build_dir="${TOONC_FUZZ_BUILD_DIR:-build-fuzz}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \

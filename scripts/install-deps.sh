@@ -14,6 +14,12 @@ packages=(
   libpng-dev
   python3-jsonschema                 # tests: bundled presets against the published schema
 )
+# --sanitizers: also what the sanitizer and fuzzing builds need (scripts/test-sanitizers.sh,
+# scripts/fuzz.sh): clang 14, its runtimes (libclang_rt.fuzzer, .asan, .ubsan) and
+# llvm-symbolizer. Not part of the Quick start's install.
+if [ "${1:-}" = "--sanitizers" ]; then
+  packages+=(clang-14 libclang-rt-14-dev llvm-14)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

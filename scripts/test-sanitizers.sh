@@ -7,8 +7,7 @@
 # (the Godot engine in Chromium): see docs/fuzzing.md for why and for the measured times.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-bash scripts/install-fuzz-deps.sh
+bash scripts/install-deps.sh --sanitizers
 build_dir="${TOONC_SANITIZE_BUILD_DIR:-build-asan}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
