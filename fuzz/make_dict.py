@@ -18,7 +18,7 @@ def walk(node, out):
             walk(value, out)
 
 tokens = {"{", "}", "[", "]", ":", ",", '""', "true", "false", "null", "-0", "1e400", "0.5",
-          "18446744073709551616", '"\\u0000"', '"\\ud800"', '"#ff00ff"', "\xef\xbb\xbf"}
+          "18446744073709551616", '"\\u0000"', '"\\ud800"', '"#ff00ff"', "\ufeff"}
 names = set()
 for path in sys.argv[2:]:
     with open(path, encoding="utf-8") as f:
