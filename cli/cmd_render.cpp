@@ -9,6 +9,7 @@
 #include "compare/edges_check.h"
 #include "compare/render_check.h"
 #include "exit_codes.h"
+#include "godot_render_setup.h"
 #include "image/image.h"
 #include "render/preset_input.h"
 #include "render_setup.h"
@@ -26,6 +27,8 @@ struct RenderArgs {
   std::string diff;
   std::string reference_out;
   double probe_tolerance = compare::kProbeTolerance;
+  std::string engine_dir;   // --target godot: the installed harness
+  std::string work_dir;     // --target godot: keep the pack and the harness output here
   SceneArgs scene;
 };
 
@@ -47,6 +50,102 @@ nlohmann::json report_json(const compare::RenderCheck& c) {
           {"reference_ms", c.reference.ms}};
 }
 
+// `--target godot`: the preset's Godot material in the real Godot 4.6 engine on the same scene
+// (lib/godot_render); with --compare, checked against the lavapipe GLSL render of that scene.
+int run_render_godot(const RenderArgs& a, const render::Scene& scene, const GlobalOptions& global) {
+  int code = kOk;
+  BuildResult build;
+  if (!compile_for_godot_render(a.preset, &build, &code)) return code;
+  godot_engine::EngineLocation engine;
+  if (!locate_godot(a.engine_dir, &engine, &code)) return code;
+  GodotWorkDir work(a.work_dir);
+  if (!work.ok()) {
+    std::cerr << "toonc: error: cannot create a work folder for Godot\n";
+    return kInternalError;
+  }
+  godot_render::ParityRun parity;
+  godot_render::GodotFrame frame;
+  if (a.compare) {
+    auto renderer = open_renderer(a.device, &code);
+    if (!renderer) return code;
+    godot_render::ParityOptions options;
+    options.samples = a.aa;
+    options.probe_tolerance = a.probe_tolerance;
+    options.work_dir = work.path();
+    std::string error;
+    bool missing = false;
+    if (!godot_render::check_godot_parity(*renderer, {&build}, scene, engine, options, &parity, &error, &missing)) {
+      std::cerr << "toonc: error: " << error << "\n";
+      return missing ? kEnvironmentMissing : kUsageError;
+    }
+    frame = parity.presets[0].godot;
+  } else {
+    auto run = godot_render::render_in_godot(engine, {godot_render::parity_job(build, scene, a.aa)}, {}, work.path());
+    parity.godot = run;
+    if (!run.frames.empty()) frame = run.frames[0];
+  }
+  if (!parity.godot.error.empty() && !frame.rendered) {
+    for (const auto& d : frame.diagnostics)
+      std::cerr << d.file << (d.pos.line ? ":" + std::to_string(d.pos.line) + ":1" : "") << ": error: " << d.message
+                << "\n";
+    std::cerr << "toonc: error: " << parity.godot.error << "\n";
+    return parity.godot.environment_missing ? kEnvironmentMissing : kValidationFailed;
+  }
+  std::string error;
+  if (frame.rendered && !write_png(a.out, frame.image, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (frame.has_errors() || !frame.rendered) code = kValidationFailed;
+  else if (a.compare && !parity.presets[0].pass()) code = kCompareFailed;
+  if (a.compare && !a.diff.empty() && frame.rendered &&
+      !write_png(a.diff, compare::diff_image(frame.image, parity.presets[0].glsl, {}), &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, parity.presets[0].glsl, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  if (global.json) {
+    nlohmann::json j = {{"preset", a.preset},
+                        {"target", "godot"},
+                        {"engine", parity.godot.engine_version},
+                        {"renderer", parity.godot.renderer},
+                        {"webgl", parity.godot.webgl},
+                        {"output", a.out},
+                        {"width", scene.width},
+                        {"height", scene.height},
+                        {"samples", a.aa},
+                        {"godot_ms", parity.godot.wall_ms},
+                        {"exit_code", code}};
+    nlohmann::json diags = nlohmann::json::array();
+    for (const auto& d : frame.diagnostics)
+      diags.push_back({{"file", d.file}, {"line", d.pos.line}, {"severity", d.severity == Severity::Error ? "error" : "warning"},
+                       {"message", d.message}});
+    j["diagnostics"] = diags;
+    if (a.compare) {
+      const auto& p = parity.presets[0];
+      compare::RenderCheck as_check;
+      as_check.report = p.report;
+      as_check.probes = p.probes;
+      as_check.probes_pass = p.probes_pass;
+      j["compare"] = report_json(as_check);
+      j["compare"]["against"] = "glsl (lavapipe)";
+    }
+    std::cout << j.dump(2) << "\n";
+    return code;
+  }
+  for (const auto& d : frame.diagnostics)
+    std::cerr << d.file << (d.pos.line ? ":" + std::to_string(d.pos.line) + ":1" : "") << ": "
+              << (d.severity == Severity::Error ? "error" : "warning") << ": " << d.message << "\n";
+  if (frame.rendered)
+    std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", godot, " << parity.godot.engine_version
+              << ", " << parity.godot.wall_ms << " ms with the engine boot)\n";
+  if (a.compare) print_parity(parity.presets[0]);
+  return code;
+}
+
 int run_render(const RenderArgs& a, const GlobalOptions& global) {
   int code = kOk;
   render::Scene scene;
@@ -56,6 +155,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     bool built_in = a.scene.scene == "sphere" || a.scene.scene == "objects" || a.scene.scene == "edges";
     return built_in ? kUsageError : kBadPreset;
   }
+  if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
   if (!compile_for_render(a.preset, &build, &code)) return code;
   auto renderer = open_renderer(a.device, &code);
@@ -150,12 +250,14 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
 
 CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& global) -> CommandRun {
   auto a = std::make_shared<RenderArgs>();
-  auto* cmd = app.add_subcommand("render", "Render a preset's GLSL or HLSL with Vulkan (lavapipe) to a PNG");
+  auto* cmd = app.add_subcommand("render", "Render a preset's GLSL or HLSL with Vulkan (lavapipe), or its Godot material in Godot 4.6, to a PNG");
   cmd->add_option("preset", a->preset, "Preset file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", a->out, "Output PNG")->capture_default_str();
   cmd->add_option("--target", a->target, "Shader language to render")
-      ->check(CLI::IsMember({"glsl", "hlsl"}))
+      ->check(CLI::IsMember({"glsl", "hlsl", "godot"}))
       ->capture_default_str();
+  cmd->add_option("--engine-dir", a->engine_dir, "--target godot: the installed Godot harness (see godot-check)");
+  cmd->add_option("--work-dir", a->work_dir, "--target godot: keep the resource pack and the engine's output here");
   cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_flag("--compare", a->compare,

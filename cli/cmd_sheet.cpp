@@ -3,11 +3,14 @@
 // can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
 // Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). Nothing generated is committed; docs/rendering.md shows how
 // to make one.
+#include <deque>
 #include <filesystem>
+#include <map>
 #include <iostream>
 
 #include "command_registry.h"
 #include "exit_codes.h"
+#include "godot_render_setup.h"
 #include "image/compose.h"
 #include "image/image.h"
 #include "compare/edges_check.h"
@@ -25,7 +28,39 @@ struct SheetArgs {
   int size = 160;
   int aa = 4;
   std::string godot_shots;  // `toonc godot-check --screenshot-dir` output: <dir>/<preset name>.png
+  bool godot = false;       // render the Godot column in Godot 4.6 on the sheet's sphere scene
+  std::string engine_dir;
 };
+
+// The Godot column: every preset's material on the sheet's own sphere scene, rendered by Godot
+// 4.6 in one engine boot (lib/godot_render). Fills `frames` by preset name.
+int render_godot_column(const SheetArgs& a, const render::Scene& sphere, std::map<std::string, ImageRGBA8>* frames) {
+  int code = kOk;
+  std::deque<BuildResult> builds;
+  std::vector<godot_render::GodotRenderJob> jobs;
+  for (const std::string& preset : a.presets) {
+    builds.emplace_back();
+    if (!compile_for_godot_render(preset, &builds.back(), &code)) return code;
+    jobs.push_back(godot_render::parity_job(builds.back(), sphere, a.aa));
+  }
+  godot_engine::EngineLocation engine;
+  if (!locate_godot(a.engine_dir, &engine, &code)) return code;
+  GodotWorkDir work("");
+  auto run = godot_render::render_in_godot(engine, jobs, {}, work.path());
+  for (const auto& f : run.frames) {
+    for (const auto& d : f.diagnostics) std::cerr << format_diagnostic(d) << "\n";
+    if (!f.rendered) {
+      std::cerr << "toonc: error: Godot rendered no frame for " << f.id << (run.error.empty() ? "" : ": " + run.error) << "\n";
+      return run.environment_missing ? kEnvironmentMissing : kValidationFailed;
+    }
+    (*frames)[f.id.substr(0, f.id.rfind('.'))] = f.image;
+  }
+  if (run.frames.empty()) {
+    std::cerr << "toonc: error: " << run.error << "\n";
+    return run.environment_missing ? kEnvironmentMissing : kInternalError;
+  }
+  return kOk;
+}
 
 std::vector<render::Scene> sheet_scenes(int size) {
   render::Scene sphere = render::make_sphere_scene(size);
@@ -50,6 +85,8 @@ int run_sheet(const SheetArgs& a) {
   int code = kOk;
   auto renderer = open_renderer(a.device, &code);
   if (!renderer) return code;
+  std::map<std::string, ImageRGBA8> godot_frames;
+  if (a.godot && (code = render_godot_column(a, sheet_scenes(a.size)[0], &godot_frames)) != kOk) return code;
   const int label_h = 14;
   std::vector<ImageRGBA8> rows;
   for (const std::string& preset : a.presets) {
@@ -77,7 +114,7 @@ int run_sheet(const SheetArgs& a) {
     };
     auto scenes = sheet_scenes(a.size);
     if (!draw(scenes[0], input)) return code;
-    if (!a.godot_shots.empty()) {
+    if (a.godot || !a.godot_shots.empty()) {
       // Beside the GLSL sphere: the HLSL one, then Godot's own render of the .gdshader.
       Target other = parse_render_target(a.target) == Target::Glsl ? Target::Hlsl : Target::Glsl;
       render::RenderInput other_input;
@@ -86,6 +123,9 @@ int run_sheet(const SheetArgs& a) {
         return kValidationFailed;
       }
       if (!draw(scenes[0], other_input)) return code;
+      if (a.godot) {
+        cells.push_back(godot_frames[build.style.name]);
+      } else {
       ImageRGBA8 shot;
       std::string shot_path = (std::filesystem::path(a.godot_shots) / (build.style.name + ".png")).string();
       if (!read_png(shot_path, &shot, &error)) {
@@ -94,6 +134,7 @@ int run_sheet(const SheetArgs& a) {
         return kUsageError;
       }
       cells.push_back(resize_box(shot, a.size, a.size));
+      }
     }
     if (!draw(scenes[1], input)) return code;
     if (build.plan.pass(PassKind::Edges)) {
@@ -140,6 +181,10 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
   cmd->add_option("--godot-shots", a->godot_shots,
                   "Also show the other shader language and Godot's own render (from godot-check --screenshot-dir)")
       ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--godot", a->godot,
+                "Also show the other shader language and the preset's Godot material rendered by Godot 4.6 on the "
+                "same sphere scene (one engine boot; see docs/godot.md)");
+  cmd->add_option("--engine-dir", a->engine_dir, "With --godot: the installed Godot harness");
   return [a] { return run_sheet(*a); };
 });
 

@@ -341,23 +341,12 @@ EngineRun parse_harness_output(const std::string& stdout_text, const std::vector
   return run;
 }
 
-EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& jobs,
-                     const std::vector<std::string>& sources, const std::string& work_dir, int timeout_s) {
+HarnessProcess run_harness_process(const EngineLocation& engine, const std::vector<std::string>& harness_args,
+                                   const std::string& out_path, const std::string& err_path, int timeout_s) {
   const auto t0 = std::chrono::steady_clock::now();
-  EngineRun failed;
-  std::string jobs_path = work_dir + "/jobs.json";
-  std::string out_path = work_dir + "/harness.stdout";
-  std::string err_path = work_dir + "/harness.stderr";
-  {
-    std::ofstream j(jobs_path, std::ios::binary);
-    j << jobs_json(jobs);
-    if (!j) {
-      failed.error = "cannot write " + jobs_path;
-      return failed;
-    }
-  }
-  std::string script = engine.harness_dir + "/godot-check";
-  std::vector<std::string> args = {engine.node, script, "--json", "--timing", "--jobs", jobs_path};
+  HarnessProcess result;
+  std::vector<std::string> args = {engine.node};
+  args.insert(args.end(), harness_args.begin(), harness_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -387,12 +376,10 @@ EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& 
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
-    failed.environment_missing = true;
-    failed.error = "cannot start " + engine.node + ": " + std::strerror(rc);
-    return failed;
+    result.spawn_error = "cannot start " + engine.node + ": " + std::strerror(rc);
+    return result;
   }
   int status = 0;
-  bool timed_out = false;
   const auto deadline = t0 + std::chrono::seconds(timeout_s);
   for (;;) {
     // Wait without reaping, so the group can still be killed safely once node has exited.
@@ -401,7 +388,7 @@ EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& 
     if (w == 0 && info.si_pid == pid) break;
     if (w < 0 && errno != EINTR) break;
     if (std::chrono::steady_clock::now() > deadline) {
-      timed_out = true;
+      result.timed_out = true;
       ::kill(-pid, SIGTERM);
       std::this_thread::sleep_for(std::chrono::seconds(2));
       ::kill(-pid, SIGKILL);
@@ -410,17 +397,45 @@ EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& 
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  if (!timed_out) {
+  if (!result.timed_out) {
     ::kill(-pid, SIGKILL);  // nothing of it may outlive the check (a stray Chromium)
     ::waitpid(pid, &status, 0);
   }
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  result.wall_ms = static_cast<int>(
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count());
+  return result;
+}
+
+EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& jobs,
+                     const std::vector<std::string>& sources, const std::string& work_dir, int timeout_s) {
+  EngineRun failed;
+  std::string jobs_path = work_dir + "/jobs.json";
+  std::string out_path = work_dir + "/harness.stdout";
+  std::string err_path = work_dir + "/harness.stderr";
+  {
+    std::ofstream j(jobs_path, std::ios::binary);
+    j << jobs_json(jobs);
+    if (!j) {
+      failed.error = "cannot write " + jobs_path;
+      return failed;
+    }
+  }
+  HarnessProcess process = run_harness_process(
+      engine, {engine.harness_dir + "/godot-check", "--json", "--timing", "--jobs", jobs_path}, out_path, err_path,
+      timeout_s);
+  if (!process.spawn_error.empty()) {
+    failed.environment_missing = true;
+    failed.error = process.spawn_error;
+    return failed;
+  }
+  const bool timed_out = process.timed_out;
   std::string out = read_file(out_path);
   std::string err = read_file(err_path);
   EngineRun run = parse_harness_output(out, jobs, sources);
   run.harness_stderr = err;
-  run.harness_exit = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-  run.wall_ms = static_cast<int>(
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - t0).count());
+  run.harness_exit = process.exit_status;
+  run.wall_ms = process.wall_ms;
   if (timed_out) {
     run.error = "the Godot check did not finish within " + std::to_string(timeout_s) + " s and was stopped";
   } else if (!run.booted) {

@@ -92,6 +92,17 @@ FileResult map_file_record(const std::string& record_json, const CheckJob& job, 
 EngineRun run_engine(const EngineLocation& engine, const std::vector<CheckJob>& jobs,
                      const std::vector<std::string>& sources, const std::string& work_dir, int timeout_s);
 
+// One run of a harness script (`node <args>`), stdout and stderr to files, in its own process
+// group: at most `timeout_s` seconds, then the whole group (node and its Chromium) is killed.
+struct HarnessProcess {
+  std::string spawn_error;  // node could not be started
+  bool timed_out = false;
+  int exit_status = -1;     // 128 + signal when killed
+  int wall_ms = 0;
+};
+HarnessProcess run_harness_process(const EngineLocation& engine, const std::vector<std::string>& harness_args,
+                                   const std::string& out_path, const std::string& err_path, int timeout_s);
+
 // Godot's message for a feature only the Forward+ renderer has: the web export cannot check it.
 bool is_forward_plus_only_message(const std::string& message);
 

@@ -9,6 +9,27 @@ render_mode ambient_light_disabled;
 
 {{uniforms}}
 
+{{^baked}}
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
+// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+	}
+	return linear;
+}
+
+{{/baked}}
 {{#diffuse_curve}}
 // The band curve (a CurveTexture in the material), sampled at texel centres only.
 uniform sampler2D band_curve : filter_linear, repeat_disable;
@@ -60,7 +81,12 @@ void vertex() {
 void fragment() {
 	ALBEDO = base_color;
 {{#ambient}}
+{{^baked}}
+	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
+{{/baked}}
+{{#baked}}
 	EMISSION = base_color * ambient_color;
+{{/baked}}
 {{/ambient}}
 }
 
@@ -103,7 +129,12 @@ void light() {
 	}
 	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
 	DIFFUSE_LIGHT += diffuse * (1.0 - ink);
+{{^baked}}
+	SPECULAR_LIGHT += {{#specular}}specular * (1.0 - ink) + {{/specular}}ink * (toon_linear_color(hatch_color){{#ambient}} - toon_linear_color(base_color) * toon_linear_color(ambient_color){{/ambient}});
+{{/baked}}
+{{#baked}}
 	SPECULAR_LIGHT += {{#specular}}specular * (1.0 - ink) + {{/specular}}ink * (hatch_color{{#ambient}} - base_color * ambient_color{{/ambient}});
+{{/baked}}
 {{/hatching_folded}}
 {{^hatching_folded}}
 	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.

@@ -1,5 +1,7 @@
 #include "emit/godot/godot_writer.h"
 
+#include <regex>
+
 #include "emit/edges_emit.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
@@ -12,6 +14,33 @@ std::string render_skeleton(const std::string& name, TemplateContext ctx, const 
   ctx.values["uniforms"] = godot_uniforms(pass, baked);
   std::string path = "templates/godot/" + name;
   return render_template(embedded_file(path), ctx, path);
+}
+
+// The shading library reads the pass's color uniforms by name; in a Godot toon shader they go
+// through toon_linear_color() (templates/godot/toon.gdshader says why: the Compatibility
+// renderer hands source_color uniforms over sRGB-encoded). Baked constants are left as they are.
+std::string linear_color_reads(const std::string& code, const PassPlan& pass) {
+  std::vector<std::regex> names;
+  std::vector<std::string> replacements;
+  for (const auto& u : pass.uniforms) {
+    if (u.type != UniformType::Color) continue;
+    names.emplace_back("\\b" + u.name + "\\b");
+    replacements.push_back("toon_linear_color(" + u.name + ")");
+  }
+  std::string out;
+  size_t start = 0;
+  while (start < code.size()) {
+    size_t end = code.find('\n', start);
+    if (end == std::string::npos) end = code.size();
+    std::string line = code.substr(start, end - start);
+    size_t comment = line.find("//");  // comments keep the plain names
+    std::string body = line.substr(0, comment);
+    for (size_t i = 0; i < names.size(); ++i) body = std::regex_replace(body, names[i], replacements[i]);
+    out += body + (comment == std::string::npos ? "" : line.substr(comment));
+    if (end < code.size()) out += '\n';
+    start = end + 1;
+  }
+  return out;
 }
 
 std::string godot_color(const std::vector<double>& v) {
@@ -101,7 +130,10 @@ std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) 
     f.pass = pass.kind;
     f.path = std::string("godot/") + pass_name(pass.kind) + ".gdshader";
     if (pass.kind == PassKind::Edges) set_edges_values(ctx, plan, Target::Godot, false);
-    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass, plan.baked);
+    TemplateContext pass_ctx = ctx;
+    if (pass.kind == PassKind::Toon && !plan.baked)
+      pass_ctx.values["lighting"] = linear_color_reads(ctx.values["lighting"], pass);
+    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", pass_ctx, pass, plan.baked);
     f.godot_shader_type = "spatial";
     files.push_back(std::move(f));
   }
