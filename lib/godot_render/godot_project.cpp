@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "image/image.h"
 #include "render/mesh.h"
+#include "texture/hatch_texture.h"
 
 namespace toonc::godot_render {
 namespace {
@@ -51,6 +53,47 @@ std::string mesh_bytes(const render::Mesh& mesh) {
     out.append(reinterpret_cast<const char*>(tri), sizeof tri);
   }
   return out;
+}
+
+void put32(std::string& out, uint32_t v) {
+  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
+}
+void put16(std::string& out, uint16_t v) {
+  out.push_back(static_cast<char>(v & 0xff));
+  out.push_back(static_cast<char>(v >> 8));
+}
+
+// A texture the way an exported Godot project holds it: CompressedTexture2D's .ctex, as Godot's
+// importer writes it for "VRAM Uncompressed" (ResourceImporterTexture::_save_ctex and
+// save_to_ctex_format; read by CompressedTexture2D::_load_data / load_image_from_file):
+//   "GST2", format version 1, width, height (u32), flags 0, mipmap limit -1, 3 reserved u32;
+//   data format 0 (DATA_FORMAT_IMAGE), width, height (u16), mip count, Image::FORMAT_RGBA8 (5),
+//   then every level's RGBA8 bytes, level 0 first.
+// The mip levels are toonc's own box chain (texture/hatch_texture.h), the ones the lavapipe
+// renderer uploads, so the trilinear lookups agree; a chain that stops above 1x1 (odd sides) is
+// not a Godot mip chain, and the texture then has level 0 only.
+std::string ctex_bytes(const ImageRGBA8& image) {
+  std::vector<ImageRGBA8> chain = box_mip_chain(image);
+  if (chain.empty() || chain.back().width != 1 || chain.back().height != 1) chain.resize(1);
+  std::string out = "GST2";
+  put32(out, 1);
+  put32(out, image.width);
+  put32(out, image.height);
+  put32(out, 0);
+  put32(out, 0xffffffffu);
+  for (int i = 0; i < 3; ++i) put32(out, 0);
+  put32(out, 0);
+  put16(out, static_cast<uint16_t>(image.width));
+  put16(out, static_cast<uint16_t>(image.height));
+  put32(out, static_cast<uint32_t>(chain.size() - 1));
+  put32(out, 5);
+  for (const auto& level : chain) out.append(reinterpret_cast<const char*>(level.pixels.data()), level.pixels.size());
+  return out;
+}
+
+// The .import remap Godot's loader follows from the .tres's `res://.../x.png` to the .ctex.
+std::string import_remap(const std::string& ctex_path) {
+  return "[remap]\n\nimporter=\"texture\"\ntype=\"CompressedTexture2D\"\npath=\"res://" + ctex_path + "\"\n";
 }
 
 bool valid_id(const std::string& id) {
@@ -141,7 +184,17 @@ bool make_godot_project(const std::vector<GodotRenderJob>& jobs, const ProjectOp
         if (f.language == Target::Godot) by_path[pack_path(*job.build, f.path)] = f.text;
       }
       for (const auto& b : job.build->binaries) {
-        by_path[pack_path(*job.build, b.path)] = std::string(b.bytes.begin(), b.bytes.end());
+        const std::string path = pack_path(*job.build, b.path);
+        ImageRGBA8 image;
+        std::string why;
+        if (path.size() < 4 || path.substr(path.size() - 4) != ".png" || !decode_png(b.bytes, &image, &why)) {
+          by_path[path] = std::string(b.bytes.begin(), b.bytes.end());
+          continue;
+        }
+        std::string ctex = ".godot/imported/" + job.build->style.name + "_" +
+                           b.path.substr(b.path.rfind('/') + 1) + ".ctex";
+        by_path[ctex] = ctex_bytes(image);
+        by_path[path + ".import"] = import_remap(ctex);
       }
     }
   }

@@ -174,7 +174,9 @@ std::string library_as_glsl(const std::vector<std::string>& lines, const std::ve
       for (int l = f.first_line; l <= f.last_line; ++l) blank[l] = true;
   // Godot's built-in preprocessor macros (shader preprocessor docs), as Forward+ defines them.
   std::string out = "#version 450\n#define RENDERER_COMPATIBILITY 0\n#define RENDERER_MOBILE 1\n"
-                    "#define RENDERER_FORWARD_PLUS 2\n#define CURRENT_RENDERER RENDERER_FORWARD_PLUS\n#line 1\n";
+                    "#define RENDERER_FORWARD_PLUS 2\n#define CURRENT_RENDERER RENDERER_FORWARD_PLUS\n"
+                    // A global built-in (true only in the Compatibility renderer).
+                    "const bool OUTPUT_IS_SRGB = false;\n#line 1\n";
   int binding = 0;
   for (size_t i = 0; i < lines.size(); ++i) {
     std::string code = strip_comment(lines[i]);

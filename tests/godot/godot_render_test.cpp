@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "godot_engine/godot_engine.h"
+#include "compare/edges_check.h"
+#include "godot_render/godot_edges.h"
 #include "godot_render/godot_parity.h"
 #include "godot_render/godot_project.h"
 #include "godot_render/godot_render.h"
@@ -205,6 +207,7 @@ TEST(GodotParity, EveryBundledPresetMatchesItsGlslRenderInGodot) {
   ASSERT_NE(at, std::string::npos);
   tres->text.replace(at, 20, "path=\"no_such_toon.gdshader\"");
 
+  std::string error;
   std::vector<const BuildResult*> all;
   for (const auto& b : builds) all.push_back(&b);
   std::string work = (fs::temp_directory_path() / ("toonc-godot-parity-" + std::to_string(::getpid()))).string();
@@ -228,8 +231,24 @@ TEST(GodotParity, EveryBundledPresetMatchesItsGlslRenderInGodot) {
   example.scene.width = 160;
   example.scene.height = 90;
   options.extra_jobs.push_back(example);
+  // The edge lines: edges_quad.tscn on the edges scene (the Compatibility variant where the
+  // emitted shader reads the normal buffer), and the same scene without it, per edge preset.
+  std::deque<BuildResult> variants;
+  std::vector<gr::EdgesOverlay> overlays;
+  const render::Scene edges_scene = render::make_edges_scene(128);
+  for (size_t i = 0; i < bundled; ++i) {
+    if (!builds[i].plan.pass(PassKind::Edges)) continue;
+    gr::EdgesOverlay o;
+    ASSERT_TRUE(gr::edges_overlay_job(builds[i], edges_scene, &variants, &options.project, &o, &error)) << error;
+    overlays.push_back(o);
+    options.extra_jobs.push_back(o.job);
+    gr::GodotRenderJob plain = o.job;
+    plain.id += ".plain";
+    plain.overlay.clear();
+    options.extra_jobs.push_back(plain);
+  }
+  ASSERT_GE(overlays.size(), 1u);
   gr::ParityRun run;
-  std::string error;
   bool env_missing = false;
   ASSERT_TRUE(gr::check_godot_parity(*renderer, all, render::make_sphere_scene(128), engine, options, &run, &error,
                                      &env_missing))
@@ -264,8 +283,31 @@ TEST(GodotParity, EveryBundledPresetMatchesItsGlslRenderInGodot) {
   EXPECT_TRUE(at_tres) << said;
   EXPECT_NE(said.find("no_such_toon.gdshader"), std::string::npos) << said;
   std::printf("[ godot    ] broken_tres:\n%s", said.c_str());
-  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1);
-  const gr::GodotFrame& ex = run.godot.frames.back();
+  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1 + 2 * overlays.size());
+  const gr::GodotFrame& ex = run.godot.frames[builds.size()];
+  for (size_t k = 0; k < overlays.size(); ++k) {
+    const gr::GodotFrame& lines = run.godot.frames[builds.size() + 1 + 2 * k];
+    const gr::GodotFrame& plain = run.godot.frames[builds.size() + 2 + 2 * k];
+    std::string lines_said;
+    for (const auto& d : lines.diagnostics) lines_said += format_diagnostic(d) + "\n";
+    EXPECT_TRUE(lines.rendered && plain.rendered) << lines.id << "\n" << lines_said;
+    EXPECT_FALSE(lines.has_errors()) << lines.id << "\n" << lines_said;
+    if (!lines.rendered || !plain.rendered) continue;
+    // The quad drew lines: a share of the pixels changed against the same scene without it.
+    compare::CompareReport drawn = compare::compare_images(lines.image, plain.image, {});
+    EXPECT_GT(drawn.fraction_over, 0.01) << lines.id << ": the edge quad drew nothing";
+    // Against the lavapipe edge pass of the same (variant) shaders on the same scene.
+    compare::EdgesCheck glsl;
+    render::RenderError rerr;
+    ASSERT_TRUE(compare::check_edges(*renderer, *overlays[k].compared, Target::Glsl, edges_scene, &glsl, &rerr))
+        << rerr.message;
+    compare::CompareReport vs = compare::compare_images(lines.image, glsl.gpu.image, {});
+    std::printf("[ godot    ] %s%s: lines change %.1f%% of the pixels; vs lavapipe edge pass: %s\n", lines.id.c_str(),
+                overlays[k].variant ? " (Compatibility variant)" : "", drawn.fraction_over * 100, vs.summary().c_str());
+    std::string ignored;
+    write_png(work + "/" + lines.id + ".godot.png", lines.image, &ignored);
+    write_png(work + "/" + lines.id + ".glsl.png", glsl.gpu.image, &ignored);
+  }
   std::string ex_said;
   for (const auto& d : ex.diagnostics) ex_said += format_diagnostic(d) + "\n";
   EXPECT_TRUE(ex.rendered) << ex_said;
