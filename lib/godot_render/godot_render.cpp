@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace toonc::godot_render {
@@ -18,6 +19,11 @@ std::string read_text(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A string member, or "" when it is absent, null or not a string (the harness sends nulls).
+std::string string_of(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : std::string();
 }
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
@@ -74,14 +80,52 @@ Diagnostic map_godot_message(Severity severity, const std::string& message, cons
   static const std::regex res_path(R"(res://([A-Za-z0-9_./-]+?)(?::(\d+))?(?=$|[\s'"):,]))");
   Diagnostic d{severity, fallback, {}, message};
   std::smatch m;
-  if (std::regex_search(message, m, res_path)) {
+  if (std::regex_search(message, m, res_path) || std::regex_search(at_line, m, res_path)) {
     d.file = m[1].str();
-    if (m[2].matched) d.pos = {std::stoi(m[2].str()), 1};
-  } else if (std::regex_search(at_line, m, res_path)) {
-    d.file = m[1].str();
+    while (!d.file.empty() && d.file.back() == '.') d.file.pop_back();  // "... resource: res://a.tres."
     if (m[2].matched) d.pos = {std::stoi(m[2].str()), 1};
   }
   return d;
+}
+
+namespace {
+
+// "a/b/../c" -> "a/c".
+std::string normalize(const std::string& path) {
+  return fs::path(path).lexically_normal().generic_string();
+}
+
+}  // namespace
+
+void attribute_missing_files(GodotFrame* frame, const GodotRenderJob& job) {
+  if (!job.build) return;
+  std::set<std::string> present;
+  for (const auto& f : job.build->files)
+    if (f.language == Target::Godot) present.insert(pack_path(*job.build, f.path));
+  static const std::regex ext_path(R"re(^\[ext_resource [^\]]*path="([^"]+)")re");
+  for (auto& d : frame->diagnostics) {
+    if (present.count(d.file) || d.file.rfind(job.build->style.name + "/", 0) != 0) continue;
+    // A file the pack does not hold: point at the line of the resource that asks for it.
+    for (const auto& f : job.build->files) {
+      if (f.language != Target::Godot || f.kind == "shader") continue;
+      const std::string referrer = pack_path(*job.build, f.path);
+      std::istringstream lines(f.text);
+      std::string line;
+      int n = 0;
+      while (std::getline(lines, line)) {
+        ++n;
+        std::smatch m;
+        if (!std::regex_search(line, m, ext_path)) continue;
+        std::string target = m[1].str();
+        target = target.rfind("res://", 0) == 0 ? target.substr(6)
+                                                 : normalize(fs::path(referrer).parent_path().generic_string() + "/" + target);
+        if (target == d.file) {
+          d.file = referrer;
+          d.pos = {n, 1};
+        }
+      }
+    }
+  }
 }
 
 GodotRenderRun parse_render_output(const std::string& json_text, const std::vector<GodotRenderJob>& jobs) {
@@ -91,7 +135,7 @@ GodotRenderRun parse_render_output(const std::string& json_text, const std::vect
     run.error = "godot-render printed no readable report";
     return run;
   }
-  run.webgl = r.value("webgl", std::string());
+  run.webgl = string_of(r, "webgl");
   if (r.contains("timings") && r["timings"].is_object()) {
     const json& t = r["timings"];
     if (t.contains("browserMs") && t["browserMs"].is_number() && t.contains("startGameMs") && t["startGameMs"].is_number())
@@ -113,8 +157,8 @@ GodotRenderRun parse_render_output(const std::string& json_text, const std::vect
   for (size_t k = 0; k < log.size(); ++k) {
     const json& e = log[k];
     if (!e.is_object()) continue;
-    const std::string kind = e.value("kind", std::string());
-    const std::string text = e.value("text", std::string());
+    const std::string kind = string_of(e, "kind");
+    const std::string text = string_of(e, "text");
     if (kind == "print") {
       if (starts_with(text, "Godot Engine v")) run.engine_version = text;
       else if (starts_with(text, "OpenGL API")) run.renderer = text;
@@ -156,7 +200,7 @@ GodotRenderRun parse_render_output(const std::string& json_text, const std::vect
       if (message.rfind("Shader compilation failed", 0) == 0) continue;  // repeats the SHADER ERROR before it
       std::string at;
       if (k + 1 < log.size() && log[k + 1].is_object()) {
-        std::string next = log[k + 1].value("text", std::string());
+        std::string next = string_of(log[k + 1], "text");
         if (next.find("at:") != std::string::npos) at = next;
       }
       if (current >= 0) {
@@ -168,15 +212,16 @@ GodotRenderRun parse_render_output(const std::string& json_text, const std::vect
       run.boot_diagnostics.push_back({Severity::Error, "godot", {}, "the page: " + text});
     }
   }
-  std::string boot_error = r.value("bootError", std::string());
+  std::string boot_error = string_of(r, "bootError");
   if (!boot_error.empty()) {
     run.environment_missing = true;
     run.error = "Godot did not boot: " + boot_error;
   } else if (!done && run.error.empty()) {
-    run.error = r.value("timedOut", false) ? "Godot's runner did not finish before the timeout"
+    run.error = r.contains("timedOut") && r["timedOut"].is_boolean() && r["timedOut"].get<bool>() ? "Godot's runner did not finish before the timeout"
                                            : "Godot's runner stopped before its last job";
   }
   run.booted = done && boot_error.empty();
+  for (size_t i = 0; i < jobs.size(); ++i) attribute_missing_files(&run.frames[i], jobs[i]);
   return run;
 }
 

@@ -50,6 +50,10 @@ GodotRenderRun render_in_godot(const godot_engine::EngineLocation& engine, const
 Diagnostic map_godot_message(Severity severity, const std::string& message, const std::string& at_line,
                              const std::string& fallback);
 
+// A message about a file the pack does not hold (a broken ext_resource path) is moved to the
+// line of the .tres / .tscn that refers to it: "x/godot/toon_material.tres:3:1".
+void attribute_missing_files(GodotFrame* frame, const GodotRenderJob& job);
+
 std::string base64_decode(const std::string& text, bool* ok);
 
 }  // namespace toonc::godot_render
