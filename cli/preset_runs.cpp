@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "pipeline/targets.h"
 
 namespace toonc::cli {
 
@@ -76,9 +77,10 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
 }
 
 std::set<Target> parse_targets(const std::vector<std::string>& names) {
-  if (names.empty()) return {Target::Godot, Target::Glsl, Target::Hlsl};
+  if (names.empty()) return all_targets();
   std::set<Target> out;
-  for (const auto& n : names) out.insert(n == "godot" ? Target::Godot : n == "glsl" ? Target::Glsl : Target::Hlsl);
+  for (const auto& n : names)
+    if (auto target = target_from_name(n)) out.insert(*target);  // cmd_build checks the names
   return out;
 }
 

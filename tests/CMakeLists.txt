@@ -8,18 +8,18 @@ add_executable(toonc_tests ${TOONC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tes
 target_include_directories(toonc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(toonc_tests PRIVATE toonc_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(toonc_tests PRIVATE
-  TOONC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TOONC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TOONC_CLI_PATH="$<TARGET_FILE:toonc>")
 add_dependencies(toonc_tests toonc)
-gtest_discover_tests(toonc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+gtest_discover_tests(toonc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)
 
 # The bundled presets and the JSON Schema agree (checked by a real JSON Schema validator).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME schema.bundled_presets_validate
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_presets.py
-                 ${CMAKE_SOURCE_DIR}/style_presets
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR}/style_presets
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The Godot harness's own unit tests (no browser), in the copy scripts/install-godot-check.sh
 # installs; the engine itself is exercised by tests/godot/godot_engine_test.cpp.
@@ -28,3 +28,13 @@ add_test(NAME schema.bundled_presets_validate
 add_test(NAME godot_check.harness_unit_tests
          COMMAND sh -c "exec node --test test/unit.test.js"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/godot-check)
+
+# The layering is enforced by the build (lib/CMakeLists.txt): an upward include does not compile.
+# The probe is an emit-layer object that includes a pipeline header; building it must fail on
+# exactly that include.
+add_library(toonc_layering_probe OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/layering/upward_include.cpp)
+target_link_libraries(toonc_layering_probe PRIVATE toonc_emit)
+add_test(NAME layering.upward_include_fails
+         COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target toonc_layering_probe)
+set_tests_properties(layering.upward_include_fails PROPERTIES
+                     PASS_REGULAR_EXPRESSION "pipeline/pipeline.h: No such file or directory")

@@ -7,14 +7,18 @@
 #include <vector>
 
 #include "plan/plan.h"
-#include "validate/cost.h"
-#include "validate/reflection.h"
+#include "shader_interface/reflection.h"
+#include "shader_interface/shader_cost.h"
 
 namespace toonc {
 
 struct StageResult {
   std::string stage;                 // "vertex", "fragment" (GLSL) / "vertex", "pixel" (HLSL)
   std::string entry;                 // "main" for GLSL; the HLSL entry point
+  // The program the stage belongs to, the same name in every target: its pass, or e.g.
+  // "edges_dilate" for the edge pass's second program. Stages of one program and stage kind are
+  // cross-checked between targets.
+  std::string program;
   std::vector<uint32_t> spirv;       // empty when it did not compile
   Reflection reflection;
   bool valid = false;                // compiled and passed spirv-val

@@ -30,9 +30,6 @@ void add_hatch_flags(const Plan& plan, TemplateContext& ctx) {
   ctx.set_flag("hatching_thresholds", procedural || plan.has("hatching.threshold_texture"));
   ctx.set_flag("hatch_texture", hatch_uses_texture(plan));
   ctx.set_flag("hatch_band_curve", plan.has("hatching.banded") && plan.has("diffuse.curve"));
-  // The toon pass declares the shadow map for its own attenuation or, folded, for the hatch mask.
-  ctx.set_flag("toon_shadow_map", plan.has("shadows.fold") || plan.has("shadows.after") ||
-                                      (plan.has("hatching.folded") && plan.has("hatching.received_shadow")));
   ctx.values["hatch_band_lines"] = plan.has("hatching.banded") && plan.has("diffuse.bands") ? hatch_band_lines(plan) : "";
 }
 

@@ -7,8 +7,7 @@
 
 namespace toonc {
 
-// Sets `hatching_procedural`, `hatching_thresholds`, `hatch_texture`, `hatch_band_curve`,
-// `toon_shadow_map` (the toon skeletons declare the shadow map: own shadows or folded hatch) and the
+// Sets `hatching_procedural`, `hatching_thresholds`, `hatch_texture`, `hatch_band_curve` and the
 // value `hatch_band_lines` (bands mode: one line per band of the banded mask).
 void add_hatch_flags(const Plan& plan, TemplateContext& ctx);
 

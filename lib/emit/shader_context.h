@@ -1,6 +1,7 @@
 // What every target's skeleton shares: the feature flags, the shading library rendered for this
-// plan, the header line, number formatting. The per-target writers add only their own pieces
-// (resource declarations, texture access) and never decide which features exist.
+// plan, the header line, number formatting. The per-target backends (lib/emit/<target>/) add
+// only their own pieces (resource declarations, texture access) and never decide which
+// features exist; what differs between targets here is read from their TargetTraits.
 #pragma once
 
 #include <string>
@@ -10,21 +11,42 @@
 
 namespace toonc {
 
+// What shared emit code needs to know about a target, given by its backend.
+struct TargetTraits {
+  Target target = Target::Glsl;
+  const char* extension = "";  // of its template pieces: templates/<target>/<piece>.<extension>
+  // The shading library (templates/common, GLSL subset) in the target's language: the text as is
+  // for GLSL and Godot, subset_to_hlsl for HLSL.
+  std::string (*write_library)(const std::string& glsl, const std::string& library_path) = nullptr;
+  // The engine runs the light loop and applies received shadows (Godot's light() and
+  // ATTENUATION): no Frame block, no host light loop, no shadow lookup of its own.
+  bool engine_lights = false;
+};
+
 // Flags for templates: each plan feature with '.' turned to '_' (e.g. "diffuse_curve"), plus
-// `shadow`, `any_feather`, `any_hard_step`, and the target's name (`godot`, `glsl`, `hlsl`).
-// Target adaptations (Godot has no accumulate policy) are applied here, once.
-TemplateContext make_shader_context(const Plan& plan, Target target);
+// `shadow`, `any_feather`, `any_hard_step`, and one flag per target name (`godot`, `glsl`,
+// `hlsl`), on for this one.
+TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target);
 
 // The common library pieces, rendered for `ctx`, in the GLSL subset (HLSL translates them).
 std::string render_common(const std::string& file, const TemplateContext& ctx);
 
-// Sets ctx's `helpers`, `lighting`, `host`, `outline_math` (the shading library, translated to
-// HLSL for that target) and `frame_block`, the values every skeleton may use.
-void add_shading_library(TemplateContext& ctx, Target target);
+// templates/<target>/<name>.<extension>, rendered for `ctx`, without its trailing newlines.
+std::string render_target_piece(const TargetTraits& target, const std::string& name, const TemplateContext& ctx);
+
+// Sets ctx's `helpers`, `lighting`, `host`, `outline_math`, `hatch_math` (the shading library in
+// the target's language), `band_curve_sampler` and `received_shadow`.
+void add_shading_library(TemplateContext& ctx, const TargetTraits& target);
 
 // A float as shader source: shortest round-trip, fixed notation, always with a '.'.
 std::string format_float(double v);
 // Three floats as "vec3(r, g, b)" (GLSL/Godot spelling).
 std::string format_vec3(const std::vector<double>& v);
+
+// The comment printed beside a uniform: its range (floats) or "linear RGB" (colors).
+std::string uniform_comment(const UniformSpec& u);
+
+// Drops the trailing newline a list of lines ends with (the template line supplies its own).
+std::string without_last_newline(std::string text);
 
 }  // namespace toonc

@@ -5,95 +5,55 @@
 namespace toonc {
 namespace {
 
-struct FrameField {
-  const char* glsl_type;
-  const char* hlsl_type;
-  const char* name;
-  int array_size;  // 0 = not an array
-  const char* comment;
-};
-
-// The Frame block of docs/shader-interface.md, in order.
-constexpr FrameField kFrameFields[] = {
-    {"mat4", "float4x4", "model_view", 0, "object -> view space"},
-    {"mat4", "float4x4", "projection", 0, "view -> clip space (Vulkan clip: y down, z in [0, 1])"},
-    {"mat4", "float4x4", "normal_matrix", 0, "inverse-transpose of model_view (upper 3x3 used)"},
-    {"vec4", "float4", "viewport", 0, "(width, height, 1 / width, 1 / height) in pixels"},
-    {"vec4", "float4", "light_position", 4, "view space; w = 0: unit vector toward the light, w = 1: position"},
-    {"vec4", "float4", "light_color", 4, "linear RGB radiance; w = point light range"},
-    {"ivec4", "int4", "light_count", 0, "x = number of active lights, 0..4"},
-};
-
-std::string block_open(Target target, const std::string& name, int binding) {
-  std::string b = std::to_string(binding);
-  if (target == Target::Hlsl) return "[[vk::binding(" + b + ", 0)]] cbuffer " + name + " : register(b" + b + ") {\n";
-  return "layout(std140, set = 0, binding = " + b + ") uniform " + name + " {\n";
+std::string glsl_block_open(const std::string& name, int binding) {
+  return "layout(std140, set = 0, binding = " + std::to_string(binding) + ") uniform " + name + " {\n";
 }
 
-std::string uniform_comment(const UniformSpec& u) {
-  if (u.type == UniformType::Color) return u.comment + "; linear RGB";
-  return "[" + format_float(u.min) + ", " + format_float(u.max) + "] " + u.comment;
-}
+std::string glsl_type_name(const std::string& glsl_type) { return glsl_type; }
 
 }  // namespace
 
-std::string frame_block(Target target) {
-  std::string out = "// Per-draw camera, viewport and lights (docs/shader-interface.md).\n";
-  out += block_open(target, "Frame", 0);
-  for (const auto& f : kFrameFields) {
-    std::string decl = std::string(target == Target::Hlsl ? f.hlsl_type : f.glsl_type) + " " + f.name;
-    if (f.array_size) decl += "[" + std::to_string(f.array_size) + "]";
-    out += "\t" + decl + ";  // " + f.comment + "\n";
+const BlockSyntax& glsl_block_syntax() {
+  static const BlockSyntax syntax{glsl_block_open, glsl_type_name, format_vec3, "const "};
+  return syntax;
+}
+
+std::string print_block(const std::string& name, int binding, const std::vector<BlockMemberSpec>& members,
+                        const BlockSyntax& syntax) {
+  std::string out = syntax.block_open(name, binding);
+  for (const auto& m : members) {
+    std::string decl = syntax.type_name(m.type) + " " + m.name;
+    if (m.array_size) decl += "[" + std::to_string(m.array_size) + "]";
+    out += "\t" + decl + ";" + (m.comment.empty() ? "" : "  // " + m.comment) + "\n";
   }
-  out += "};";
-  return out;
+  return out + "};";
+}
+
+std::string frame_block(const PassPlan& pass, const BlockSyntax& syntax) {
+  const ResourceSpec* frame = pass.resource(ResourceId::Frame);
+  return "// " + frame->comment + "\n" + print_block(frame->name, frame->binding, frame->block_members, syntax);
 }
 
 // `const vec3 name = vec3(...);  // comment` in the target's spelling, with the linear value.
-std::string baked_constants(const PassPlan& pass, Target target) {
+std::string baked_constants(const PassPlan& pass, const BlockSyntax& syntax) {
   std::string out = "// The look, baked from the preset (toonc build --bake): constants, not uniforms.\n";
   for (const auto& u : pass.uniforms) {
     std::vector<double> v = u.shader_value();
-    std::string value = u.type == UniformType::Color ? format_vec3(v) : format_float(v[0]);
-    std::string type = u.type == UniformType::Color ? "vec3" : "float";
-    if (target == Target::Hlsl) {
-      if (u.type == UniformType::Color) value = "float3" + value.substr(4);
-      type = u.type == UniformType::Color ? "float3" : "float";
-    }
-    out += std::string(target == Target::Hlsl ? "static const " : "const ") + type + " " + u.name + " = " + value +
+    bool color = u.type == UniformType::Color;
+    std::string value = color ? syntax.vec3_value(v) : format_float(v[0]);
+    out += std::string(syntax.constant) + syntax.type_name(color ? "vec3" : "float") + " " + u.name + " = " + value +
            ";  // " + uniform_comment(u) + "\n";
   }
-  if (!out.empty()) out.pop_back();
-  return out;
+  return without_last_newline(out);
 }
 
-std::string material_block(const PassPlan& pass, Target target, bool baked) {
-  if (baked) return baked_constants(pass, target);
-  std::string out = "// The look: the preset's values, set by the host (defaults in manifest.json).\n";
-  out += block_open(target, pass.material_block, 1);
-  for (const auto& u : pass.uniforms) {
-    const char* type = u.type == UniformType::Color ? (target == Target::Hlsl ? "float3" : "vec3") : "float";
-    out += "\t" + std::string(type) + " " + u.name + ";  // " + uniform_comment(u) + "\n";
-  }
-  out += "};";
-  return out;
-}
-
-std::string godot_uniforms(const PassPlan& pass, bool baked) {
-  if (baked) return baked_constants(pass, Target::Godot);
-  std::string out;
-  for (const auto& u : pass.uniforms) {
-    out += "// " + u.comment + "\n";
-    if (u.type == UniformType::Color) {
-      out += "uniform vec3 " + u.name + " : source_color = " + format_vec3(u.value) + ";\n";
-    } else {
-      double step = (u.max - u.min) > 10 ? 0.01 : 0.001;
-      out += "uniform float " + u.name + " : hint_range(" + format_float(u.min) + ", " + format_float(u.max) + ", " +
-             format_float(step) + ") = " + format_float(u.value[0]) + ";\n";
-    }
-  }
-  if (!out.empty()) out.pop_back();
-  return out;
+std::string material_block(const PassPlan& pass, const BlockSyntax& syntax, bool baked) {
+  const ResourceSpec* block = pass.resource(ResourceId::Material);
+  if (baked || !block) return baked_constants(pass, syntax);
+  std::vector<BlockMemberSpec> members;
+  for (const auto& u : pass.uniforms)
+    members.push_back({u.type == UniformType::Color ? "vec3" : "float", u.name, uniform_comment(u), 0});
+  return "// " + block->comment + "\n" + print_block(block->name, block->binding, members, syntax);
 }
 
 }  // namespace toonc

@@ -82,7 +82,7 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
         job.screenshot = (fs::path(shots) / (name + ".png")).string();
         if (const PassPlan* pass = r->plan.pass(PassKind::Toon)) {
           job.params = uniform_params(*pass);
-          if (pass->band_curve_texture) {
+          if (pass->uses(ResourceId::BandCurve)) {
             fs::path png = fs::path(work) / name / "band_curve_godot.png";
             std::string error;
             if (!write_png(png.string(), curve_texture_image(r->style), &error)) return png.string() + ": " + error;
@@ -90,7 +90,7 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
           }
           // Hatching folded into the toon shader: its pattern, so the screenshot shows the ink.
           for (const auto& b : r->binaries)
-            if (pass->hatch_texture && b.path == kHatchTexturePath) {
+            if (pass->uses(ResourceId::HatchPattern) && b.path == kHatchTexturePath) {
               fs::path png = fs::path(work) / name / "hatch_pattern_godot.png";
               if (!write_text(png, std::string(b.bytes.begin(), b.bytes.end()))) return "cannot write " + png.string();
               job.params.emplace_back("hatch_pattern", "@" + png.string());
@@ -131,7 +131,7 @@ void cross_check_uniforms(const FileResult& file, const PassPlan* pass, Diagnost
                          "Godot sees uniform `" + u.name + "` as " + it->second + ", the plan has " + want);
     }
   }
-  if (pass->band_curve_texture) {
+  if (pass->uses(ResourceId::BandCurve)) {
     planned.insert("band_curve");
     auto it = seen.find("band_curve");
     if (it == seen.end() || it->second != "sampler2D")

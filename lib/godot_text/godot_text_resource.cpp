@@ -1,4 +1,4 @@
-#include "godot_engine/godot_text_resource.h"
+#include "godot_text/godot_text_resource.h"
 
 #include <cctype>
 #include <filesystem>

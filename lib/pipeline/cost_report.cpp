@@ -1,18 +1,20 @@
 #include "pipeline/cost_report.h"
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "emit/template.h"
+#include "validate/cost.h"
 #include "validate/glslang_compiler.h"
+#include "validate/reflection.h"
 
 namespace toonc {
 namespace {
 
-uint32_t count_uniforms(const Reflection& r) {
-  for (const auto& b : r.resources)
-    if (b.kind == "uniform_buffer" && b.name.ends_with("Material"))
-      return static_cast<uint32_t>(b.members.size());
-  return 0;
+// Members of the stage's material block (0 when baked: the plan has no block).
+uint32_t count_uniforms(const Reflection& r, const std::string& material_block) {
+  const ResourceBinding* block = r.find(material_block);
+  return block && block->kind == "uniform_buffer" ? static_cast<uint32_t>(block->members.size()) : 0;
 }
 
 uint32_t count_samplers(const Reflection& r) {
@@ -29,14 +31,6 @@ std::string cell(const StageCostRow* row) {
   return buf;
 }
 
-// The program a stage belongs to: its pass, or for a pass with two fragment programs (the edge
-// pass's dilation) the GLSL file's or HLSL entry's own name, e.g. "edges_dilate".
-std::string program_name(const EmittedFile& f, const StageResult& s) {
-  std::string name = f.language == Target::Hlsl ? s.entry : f.path.substr(f.path.rfind('/') + 1);
-  size_t cut = f.language == Target::Hlsl ? name.rfind('_') : name.rfind('.');
-  return cut == std::string::npos ? pass_name(f.pass) : name.substr(0, cut);
-}
-
 }  // namespace
 
 std::vector<StageCostRow> stage_costs(const BuildResult& result) {
@@ -44,8 +38,9 @@ std::vector<StageCostRow> stage_costs(const BuildResult& result) {
   for (const auto& f : result.files) {
     for (const auto& s : f.stages) {
       if (!s.cost_measured) continue;
-      rows.push_back({std::string(target_name(f.language)) + " " + program_name(f, s) + " " + s.stage, s.cost,
-                      count_uniforms(s.reflection), count_samplers(s.reflection)});
+      const PassPlan* pass = result.plan.pass(f.pass);
+      rows.push_back({std::string(target_name(f.language)) + " " + s.program + " " + s.stage, s.cost,
+                      count_uniforms(s.reflection, pass ? pass->material_block : ""), count_samplers(s.reflection)});
     }
   }
   return rows;
@@ -66,18 +61,34 @@ StyleModel everything_on(const StyleModel& style) {
   s.outline.enabled = true;
   if (s.outline.width == 0) s.outline.width = s.outline.unit == OutlineUnit::Pixels ? 2 : 0.02;
   if (s.outline.unit == OutlineUnit::Pixels && s.outline.fade_distance == 0) s.outline.fade_distance = 30;
+  // The hatching layer, with its optional parts (rotation, soft stroke edges).
+  HatchStyle& h = s.hatching;
+  h.enabled = true;
+  if (h.opacity == 0 && h.light_shade_opacity == 0) h.opacity = 1;
+  if (h.rotation_degrees == 0) h.rotation_degrees = 45;
+  if (h.edge_softness == 0) h.edge_softness = 0.04;
+  // The edge pass with every source, the grazing mask and the dilation program.
+  EdgeStyle& e = s.edges;
+  e.enabled = true;
+  e.color.enabled = e.normal.enabled = e.depth.enabled = true;
+  e.grazing_mask = true;
+  if (e.thickness_px < 2) e.thickness_px = 2;
   return s;
 }
 
 StageCostRow handwritten_study_cost() {
-  const std::string path = "tests/reference/study_handwritten.frag";
+  const std::string path = "lib/pipeline/study_handwritten.frag";
   std::string source(embedded_file(path));
   CompileOutput out = compile_to_spirv(source, SourceLanguage::Glsl, ShaderStage::Fragment, "main", path);
+  if (!out.ok) {  // the library's own data: a failure is a bug, never an empty row
+    std::string why;
+    for (const auto& m : out.messages) why += "\n" + m;
+    throw std::runtime_error("the study's hand-written shader (" + path + ") does not compile:" + why);
+  }
   StageCostRow row{"hand-written study fragment", {}, 0, 0};
-  if (!out.ok) return row;
   row.cost = measure_cost(out.spirv);
   Reflection r = reflect_spirv(out.spirv);
-  row.uniforms = count_uniforms(r);
+  row.uniforms = count_uniforms(r, "StudyMaterial");
   row.samplers = count_samplers(r);
   return row;
 }

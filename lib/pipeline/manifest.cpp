@@ -1,7 +1,5 @@
 #include "pipeline/manifest.h"
 
-#include "plan/plan_hatch.h"
-
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -62,7 +60,7 @@ ordered_json file_entries(const BuildResult& result) {
     }
     for (const auto& s : f.stages) {
       ordered_json j = base(s.stage);
-      if (f.language == Target::Hlsl) j["entry"] = s.entry;
+      if (f.stages.size() > 1) j["entry"] = s.entry;  // a file of several entry points names each
       j["validation"] = {{"ok", s.valid}, {"checks", "glslang, spirv-val, reflection vs the other language"},
                          {"messages", s.messages}};
       j["reflection"] = reflection_json(s.reflection);
@@ -100,51 +98,78 @@ ordered_json uniform_entries(const Plan& plan) {
   return out;
 }
 
+// A texture's binding numbers, from the plan (plan/resources.cpp allocates them).
+void add_bindings(const ResourceSpec& r, ordered_json& j) {
+  j["binding"] = r.binding;
+  if (r.sampler_binding >= 0) j["sampler_binding"] = r.sampler_binding;
+  if (r.block_binding >= 0) j["block_binding"] = r.block_binding;
+}
+
+ordered_json texture_entry(const ResourceSpec& r, const char* pass) {
+  ordered_json j = {{"name", r.name}, {"pass", pass}};
+  add_bindings(r, j);
+  return j;
+}
+
+// The file a generated texture was written to, when it was.
+const BinaryFile* written(const BuildResult& result, const ResourceSpec& r) {
+  for (const auto& b : result.binaries)
+    if (b.path == r.file) return &b;
+  return nullptr;
+}
+
+// The received-shadow map the host binds; Godot's engine supplies its own.
+ordered_json shadow_entry(const ResourceSpec& r, const char* pass) {
+  ordered_json j = texture_entry(r, pass);
+  j["supplied_by"] = source_name(r.source);
+  j["godot"] = "engine shadows through ATTENUATION";
+  return j;
+}
+
 // The hatch pass's textures: its pattern (written beside the band curve) and, when it owns the
 // received shadows, the shadow map. Folded (no hatch pass), the toon pass samples the pattern and
 // its shadow map entry is the toon pass's own.
 void add_hatch_texture_entries(const BuildResult& result, ordered_json& out) {
   const PassPlan* hatch = result.plan.pass(PassKind::Hatch);
   const PassPlan* toon = result.plan.pass(PassKind::Toon);
-  if (!hatch && toon && toon->hatch_texture) hatch = toon;
+  if (!hatch && toon && toon->uses(ResourceId::HatchPattern)) hatch = toon;
   if (!hatch) return;
-  const char* pass = hatch == toon ? "toon" : "hatch";
-  if (hatch->hatch_texture) {
-    ordered_json t = {{"name", "hatch_pattern"}, {"pass", pass}, {"binding", kHatchPatternBinding},
-                      {"sampler_binding", kHatchPatternSamplerBinding}, {"channel", "rgba"},
-                      {"filter", "linear, mipmaps linear"}, {"address", "repeat"},
-                      {"source", result.style.hatching.source.generated ? "generated" : "preset file"}};
-    for (const auto& b : result.binaries)
-      if (b.path == kHatchTexturePath) t["file"] = b.path, t["png_format"] = "8-bit RGBA, data (not sRGB)";
+  const char* pass = pass_name(hatch->kind);
+  if (const ResourceSpec* pattern = hatch->resource(ResourceId::HatchPattern)) {
+    ordered_json t = texture_entry(*pattern, pass);
+    t["channel"] = "rgba";
+    t["filter"] = filter_name(pattern->filter);
+    t["address"] = address_name(pattern->address);
+    t["source"] = source_name(pattern->source);
+    if (const BinaryFile* b = written(result, *pattern)) t["file"] = b->path, t["png_format"] = "8-bit RGBA, data (not sRGB)";
     if (result.find_file(Target::Godot, hatch->kind)) t["godot"] = "ext_resource Texture2D in godot/toon_material.tres";
     out.push_back(t);
   }
   if (hatch == toon) return;  // its band curve and shadow map are listed as the toon pass's
-  if (hatch->band_curve_texture)
-    out.push_back({{"name", "band_curve"}, {"pass", "hatch"}, {"binding", 2}, {"sampler_binding", 3},
-                   {"supplied_by", "the toon pass's band curve"}});
-  if (hatch->shadow_map)
-    out.push_back({{"name", "shadow_map"}, {"pass", "hatch"}, {"binding", 4}, {"sampler_binding", 5},
-                   {"block_binding", 6}, {"supplied_by", "host"}, {"godot", "engine shadows through ATTENUATION"}});
+  if (const ResourceSpec* curve = hatch->resource(ResourceId::BandCurve)) {
+    ordered_json t = texture_entry(*curve, pass);
+    t["supplied_by"] = "the toon pass's band curve";
+    out.push_back(t);
+  }
+  if (const ResourceSpec* shadow = hatch->resource(ResourceId::ShadowMap)) out.push_back(shadow_entry(*shadow, pass));
 }
 
 ordered_json texture_entries(const BuildResult& result) {
   ordered_json out = ordered_json::array();
   const PassPlan* toon = result.plan.pass(PassKind::Toon);
-  if (toon && toon->band_curve_texture) {
-    ordered_json t = {{"name", "band_curve"}, {"pass", "toon"}, {"binding", 2}, {"sampler_binding", 3},
-                      {"width", result.plan.band_lut.size()}, {"height", 1}, {"channel", "r"},
-                      {"filter", "linear"}, {"address", "clamp_to_edge"}};
-    for (const auto& b : result.binaries)
-      if (b.path == "textures/band_curve.png") t["file"] = b.path, t["png_format"] = "16-bit gray";
+  if (const ResourceSpec* curve = toon ? toon->resource(ResourceId::BandCurve) : nullptr) {
+    ordered_json t = texture_entry(*curve, "toon");
+    t["width"] = result.plan.band_lut.size();
+    t["height"] = 1;
+    t["channel"] = "r";
+    t["filter"] = filter_name(curve->filter);
+    t["address"] = address_name(curve->address);
+    if (const BinaryFile* b = written(result, *curve)) t["file"] = b->path, t["png_format"] = "16-bit gray";
     if (result.find_file(Target::Godot, PassKind::Toon)) t["godot"] = "CurveTexture inside godot/toon_material.tres";
     out.push_back(t);
   }
-  if (toon && toon->shadow_map) {
-    out.push_back({{"name", "shadow_map"}, {"pass", "toon"}, {"binding", 4}, {"sampler_binding", 5},
-                   {"block_binding", 6}, {"supplied_by", "host"},
-                   {"godot", "engine shadows through ATTENUATION"}});
-  }
+  if (const ResourceSpec* shadow = toon ? toon->resource(ResourceId::ShadowMap) : nullptr)
+    out.push_back(shadow_entry(*shadow, "toon"));
   add_edge_texture_entries(result, out);  // pipeline/manifest_edges.cpp
   add_hatch_texture_entries(result, out);
   return out;
@@ -185,9 +210,11 @@ std::string make_manifest(const BuildResult& result, const std::string& preset_s
   m["features"] = result.plan.features;  // std::set: sorted, deterministic
   ordered_json notes = ordered_json::array();
   for (const auto& n : result.plan.notes) {
-    // A note that starts with a target's name is about that target only.
-    bool about_godot = n.rfind("godot:", 0) == 0;
-    if (!about_godot || result.find_file(Target::Godot, PassKind::Toon)) notes.push_back(n);
+    // A note that starts with a target's name is about that target only: kept when it was built.
+    bool keep = true;
+    for (Target t : kAllTargets)
+      if (n.rfind(std::string(target_name(t)) + ":", 0) == 0) keep = result.find_file(t, PassKind::Toon) != nullptr;
+    if (keep) notes.push_back(n);
   }
   m["notes"] = notes;
   m["valid"] = result.shaders_ok;

@@ -3,24 +3,24 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/pipeline.h"
-#include "plan/plan_edges.h"
 
 namespace toonc {
 
 void add_edge_texture_entries(const BuildResult& result, nlohmann::ordered_json& out) {
-  const Plan& plan = result.plan;
-  if (!plan.pass(PassKind::Edges)) return;
-  auto add = [&](const char* name, int binding, const char* what, const char* godot) {
-    out.push_back({{"name", name}, {"pass", "edges"}, {"binding", binding}, {"supplied_by", "host"},
-                   {"content", what}, {"read", "texelFetch / Load at clamped pixels, no sampler"}, {"godot", godot}});
+  const PassPlan* pass = result.plan.pass(PassKind::Edges);
+  if (!pass) return;
+  auto add = [&](ResourceId id, const char* what, const char* godot) {
+    const ResourceSpec* r = pass->resource(id);
+    if (!r) return;
+    out.push_back({{"name", r->name}, {"pass", pass_name(pass->kind)}, {"binding", r->binding},
+                   {"supplied_by", source_name(r->source)}, {"content", what},
+                   {"read", "texelFetch / Load at clamped pixels, no sampler"}, {"godot", godot}});
   };
-  add("scene_color", 2, "the frame's linear color (float target keeps HDR)", "hint_screen_texture");
-  if (edges_reads_normal(plan))
-    add("scene_normal", 3, "view-space normal * 0.5 + 0.5", "hint_normal_roughness_texture (Forward+ only)");
-  if (edges_reads_depth(plan)) add("scene_depth", 4, "the depth buffer, NDC z in [0, 1]", "hint_depth_texture");
-  if (plan.has("edges.dilate"))
-    add("edge_mask", 5, "the detection pass's output, alpha = line mask (dilation pass only)",
-        "none: Godot widens the lines in one pass");
+  add(ResourceId::SceneColor, "the frame's linear color (float target keeps HDR)", "hint_screen_texture");
+  add(ResourceId::SceneNormal, "view-space normal * 0.5 + 0.5", "hint_normal_roughness_texture (Forward+ only)");
+  add(ResourceId::SceneDepth, "the depth buffer, NDC z in [0, 1]", "hint_depth_texture");
+  add(ResourceId::EdgeMask, "the detection pass's output, alpha = line mask (dilation pass only)",
+      "none: Godot widens the lines in one pass");
 }
 
 }  // namespace toonc

@@ -1,24 +1,17 @@
 #include "pipeline/pipeline.h"
 
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
-#include "emit/glsl/glsl_writer.h"
-#include "emit/godot/godot_writer.h"
-#include "emit/hlsl/hlsl_writer.h"
 #include "io/file_io.h"
 #include "pipeline/lut_texture.h"
 #include "pipeline/manifest.h"
+#include "pipeline/targets.h"
 #include "plan/plan_edges.h"
-#include "plan/plan_hatch.h"
 #include "preset/preset_reader.h"
 #include "texture/hatch_texture.h"
 #include "validate/glslang_compiler.h"
-#include "validate/godot_lint.h"
-#include "validate/godot_scene_check.h"
-#include "validate/spirv_validator.h"
+#include "validate/reflection.h"
 
 namespace toonc {
 namespace {
@@ -42,109 +35,28 @@ void add_message(Diagnostics& diags, const std::string& message) {
   diags.add(d);
 }
 
-void validate_stage(const EmittedFile& f, StageResult& s, const std::string& display) {
-  SourceLanguage lang = f.language == Target::Hlsl ? SourceLanguage::Hlsl : SourceLanguage::Glsl;
-  CompileOutput out = compile_to_spirv(f.text, lang, stage_from_name(s.stage), s.entry, display);
-  s.messages = out.messages;
-  if (!out.ok) return;
-  s.spirv = std::move(out.spirv);
-  auto val = validate_spirv(s.spirv, display + " (" + s.entry + ")");
-  s.messages.insert(s.messages.end(), val.begin(), val.end());
-  if (!val.empty()) return;
-  s.reflection = reflect_spirv(s.spirv);
-  s.valid = true;
-}
-
-// The material block each stage sees must hold exactly the plan's uniforms, in order.
-void check_block_against_plan(const Plan& plan, const EmittedFile& f, StageResult& s, const std::string& display) {
-  const PassPlan* pass = plan.pass(f.pass);
-  const ResourceBinding* block = s.reflection.find(pass->material_block);
-  if (!block) return;  // a stage that does not use the material (e.g. a pixel stage of flat color) may omit it
-  bool same = block->members.size() == pass->uniforms.size();
-  for (size_t i = 0; same && i < block->members.size(); ++i) same = block->members[i].name == pass->uniforms[i].name;
-  if (!same) {
-    s.valid = false;
-    s.messages.push_back(display + ": error: block `" + pass->material_block +
-                         "` does not hold the plan's uniforms in plan order");
-  }
-}
-
-// A .tres is plain text: check its section headers and that every ext_resource it names is
-// emitted beside it.
-std::vector<std::string> check_tres(const EmittedFile& tres, const std::vector<EmittedFile>& files,
-                                    const std::vector<BinaryFile>& binaries, const std::string& display) {
-  std::vector<std::string> out;
-  static const std::regex header(R"(^\[(gd_resource|ext_resource|sub_resource|resource)( [^\]]*)?\]$)");
-  static const std::regex ext_path(R"re(path="([^"]+)")re");
-  std::istringstream in(tres.text);
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty() || line[0] != '[') continue;
-    if (!std::regex_match(line, header)) {
-      out.push_back(display + ":" + std::to_string(n) + ":1: error: malformed resource header");
-      continue;
-    }
-    std::smatch m;
-    if (line.rfind("[ext_resource", 0) == 0 && std::regex_search(line, m, ext_path)) {
-      std::string target = std::filesystem::path("godot/" + m[1].str()).lexically_normal().generic_string();
-      bool found = false;
-      for (const auto& f : files) found = found || f.path == target;
-      for (const auto& b : binaries) found = found || b.path == target;  // textures/, beside godot/
-      if (!found) out.push_back(display + ":" + std::to_string(n) + ":1: error: ext_resource `" + m[1].str() + "` is not emitted");
-    }
-  }
-  return out;
-}
-
 void validate_files(BuildResult& r, const std::string& display_root, bool measure) {
-  for (auto& f : r.files) {
-    std::string display = display_root + f.path;
-    if (f.language == Target::Godot) {
-      auto msgs = f.kind == "material" ? check_tres(f, r.files, r.binaries, display)
-                  : f.kind == "scene"  ? check_godot_scene(f, r.files, display)  // validate/godot_scene_check.cpp
-                                       : lint_godot_shader(f.text, display);
-      for (const auto& m : msgs) add_message(r.diagnostics, m);
-      f.valid = msgs.empty();
-      continue;
-    }
-    f.valid = true;
-    for (auto& s : f.stages) {
-      validate_stage(f, s, display);
-      if (s.valid) check_block_against_plan(r.plan, f, s, display);
-      if (s.valid && measure) {
-        s.cost = measure_cost(s.spirv);
-        s.cost_measured = true;
-      }
-      for (const auto& m : s.messages) add_message(r.diagnostics, m);
-      f.valid = f.valid && s.valid;
-    }
-  }
+  ValidationContext ctx{r.plan, r.files, r.binaries, display_root, measure};
+  for (auto& f : r.files)
+    for (const auto& m : backend_for(f.language).validate(f, ctx)) add_message(r.diagnostics, m);
 }
 
-// The HLSL entry that mirrors a GLSL file: glsl/<name>.vert -> <name>_vs, glsl/<name>.frag ->
-// <name>_ps (toon.frag -> toon_ps, edges_dilate.frag -> edges_dilate_ps).
-std::string hlsl_entry_for(const EmittedFile& glsl) {
-  std::string file = glsl.path.substr(glsl.path.rfind('/') + 1);
-  size_t dot = file.rfind('.');
-  return file.substr(0, dot) + (file.substr(dot) == ".vert" ? "_vs" : "_ps");
-}
-
-// The GLSL and HLSL versions of each stage must declare the same interface.
+// Every pair of targets that compile to SPIR-V must declare the same interface for each stage of
+// each program: the later target's file carries the error.
 void cross_check_reflection(BuildResult& r, const std::string& display_root) {
-  for (const EmittedFile& gf : r.files) {
-    if (gf.language != Target::Glsl || gf.stages.empty()) continue;
-    const StageResult& g = gf.stages[0];
-    std::string entry = hlsl_entry_for(gf);
-    for (EmittedFile& hf : r.files) {
-      if (hf.language != Target::Hlsl || hf.pass != gf.pass) continue;
-      for (const StageResult& h : hf.stages) {
-        if (h.entry != entry || !g.valid || !h.valid) continue;
-        for (const auto& d : compare_reflections(g.reflection, "glsl", h.reflection, "hlsl")) {
-          r.diagnostics.error(display_root + hf.path, {}, std::string(pass_name(gf.pass)) + " " + entry +
-                                                              ": reflection mismatch: " + d);
-          hf.valid = false;
+  for (const EmittedFile& a : r.files) {
+    for (EmittedFile& b : r.files) {
+      if (a.language >= b.language || a.pass != b.pass) continue;
+      for (const StageResult& sa : a.stages) {
+        for (const StageResult& sb : b.stages) {
+          if (sa.program != sb.program || stage_from_name(sa.stage) != stage_from_name(sb.stage)) continue;
+          if (!sa.valid || !sb.valid) continue;
+          for (const auto& d : compare_reflections(sa.reflection, target_name(a.language), sb.reflection,
+                                                   target_name(b.language))) {
+            r.diagnostics.error(display_root + b.path, {}, std::string(pass_name(b.pass)) + " " + sb.entry +
+                                                               ": reflection mismatch: " + d);
+            b.valid = false;
+          }
         }
       }
     }
@@ -153,13 +65,50 @@ void cross_check_reflection(BuildResult& r, const std::string& display_root) {
 
 std::vector<EmittedFile> emit_all(const StyleModel& style, const Plan& plan, const std::set<Target>& targets) {
   std::vector<EmittedFile> files;
-  auto append = [&](std::vector<EmittedFile> more) {
-    for (auto& f : more) files.push_back(std::move(f));
-  };
-  if (targets.count(Target::Godot)) append(write_godot(style, plan));
-  if (targets.count(Target::Glsl)) append(write_glsl(plan));
-  if (targets.count(Target::Hlsl)) append(write_hlsl(plan));
+  for (const Backend* backend : backends()) {
+    if (!targets.count(backend->target())) continue;
+    for (auto& f : backend->generate(style, plan)) files.push_back(std::move(f));
+  }
   return files;
+}
+
+// The bytes of a texture the build writes (plan/resources.h: source generated or preset file).
+bool texture_bytes(const ResourceSpec& texture, const BuildResult& r, std::vector<uint8_t>* bytes, std::string* why) {
+  switch (texture.id) {
+    case ResourceId::BandCurve:
+      *bytes = encode_lut_png16(r.plan.band_lut);
+      return true;
+    case ResourceId::HatchPattern:
+      return hatch_texture_png(r.style.hatching, bytes, why);
+    case ResourceId::Frame:
+    case ResourceId::Material:
+    case ResourceId::ShadowMap:
+    case ResourceId::SceneColor:
+    case ResourceId::SceneNormal:
+    case ResourceId::SceneDepth:
+    case ResourceId::EdgeMask:
+      break;  // supplied by the host
+  }
+  *why = std::string("no file for the host's `") + texture.name + "`";
+  return false;
+}
+
+// Each texture file some requested target reads, once (the toon and hatch passes share them).
+void add_texture_files(BuildResult& r, const std::set<Target>& targets, const std::string& display_path) {
+  std::set<ResourceId> written;
+  for (const PassPlan& pass : r.plan.passes) {
+    for (const ResourceSpec& res : pass.resources) {
+      if (res.is_block() || res.source == ResourceSource::Host || written.count(res.id)) continue;
+      bool read = false;
+      for (Target t : targets) read = read || backend_for(t).reads_texture_file(res);
+      if (!read) continue;
+      written.insert(res.id);
+      BinaryFile file{res.file, {}};
+      std::string why;
+      if (texture_bytes(res, r, &file.bytes, &why)) r.binaries.push_back(std::move(file));
+      else r.diagnostics.error(display_path, {}, why);
+    }
+  }
 }
 
 }  // namespace
@@ -194,21 +143,17 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   BuildResult r;
   r.style = style;
   // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
-  for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene, options.targets))
+  for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene))
     r.diagnostics.error(display_path, {}, problem);
   if (r.diagnostics.has_errors()) return r;
-  r.preset_ok = true;
   r.plan = make_plan(r.style, options.plan);
+  // What a requested target cannot generate is a preset error too (e.g. Godot's normal buffer).
+  for (Target t : options.targets)
+    for (const Refusal& refusal : backend_for(t).refusals(r.plan)) r.diagnostics.error(display_path, {}, refusal.message);
+  if (r.diagnostics.has_errors()) return r;
+  r.preset_ok = true;
   r.files = emit_all(r.style, r.plan, options.targets);
-  bool gpu_targets = options.targets.count(Target::Glsl) || options.targets.count(Target::Hlsl);
-  if (gpu_targets && !r.plan.band_lut.empty())
-    r.binaries.push_back({"textures/band_curve.png", encode_lut_png16(r.plan.band_lut)});
-  if (hatch_uses_texture(r.plan)) {  // every target samples it (Godot through the .tres)
-    BinaryFile png{kHatchTexturePath, {}};
-    std::string why;
-    if (hatch_texture_png(r.style.hatching, &png.bytes, &why)) r.binaries.push_back(std::move(png));
-    else r.diagnostics.error(display_path, {}, why);
-  }
+  add_texture_files(r, options.targets, display_path);
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";
   if (options.validate) {
     validate_files(r, display_root, options.measure_cost);

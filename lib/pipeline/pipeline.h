@@ -18,7 +18,7 @@
 namespace toonc {
 
 struct BuildOptions {
-  std::set<Target> targets{Target::Godot, Target::Glsl, Target::Hlsl};
+  std::set<Target> targets{std::begin(kAllTargets), std::end(kAllTargets)};
   bool validate = true;
   PlanOptions plan;             // the scene to specialize for, and --bake
   bool measure_cost = false;    // run spirv-opt -O on each stage and record its cost (manifest `cost`)

@@ -32,6 +32,12 @@ std::vector<double> UniformSpec::shader_value() const {
   return {srgb_to_linear(value[0]), srgb_to_linear(value[1]), srgb_to_linear(value[2])};
 }
 
+const ResourceSpec* PassPlan::resource(ResourceId id) const {
+  for (const auto& r : resources)
+    if (r.id == id) return &r;
+  return nullptr;
+}
+
 const PassPlan* Plan::pass(PassKind kind) const {
   for (const auto& p : passes)
     if (p.kind == kind) return &p;
@@ -152,8 +158,8 @@ PassPlan plan_toon_pass(const StyleModel& s, Plan& plan) {
   }
   if (s.clamp_light) plan.features.insert("lights.clamp");
   pass.uniforms = order_for_block(std::move(u));
-  pass.band_curve_texture = plan.has("diffuse.curve");
-  pass.shadow_map = s.shadows != ShadowMode::None;
+  if (plan.has("diffuse.curve")) pass.resources.push_back(make_resource(ResourceId::BandCurve));
+  if (s.shadows != ShadowMode::None) pass.resources.push_back(make_resource(ResourceId::ShadowMap));
   return pass;
 }
 
@@ -180,6 +186,17 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   }
   pass.uniforms = order_for_block(std::move(u));
   return pass;
+}
+
+// Every pass reads the Frame block and, unless baked, its material block; then the numbers.
+void add_blocks_and_bindings(PassPlan& pass, bool baked) {
+  std::vector<ResourceSpec> blocks{make_resource(ResourceId::Frame)};
+  if (!baked) {
+    blocks.push_back(make_resource(ResourceId::Material));
+    blocks.back().name = pass.material_block;
+  }
+  pass.resources.insert(pass.resources.begin(), blocks.begin(), blocks.end());
+  allocate_bindings(pass.resources);
 }
 
 }  // namespace
@@ -272,6 +289,7 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   plan_hatching(style, style.shadows, plan);
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
   plan_edges(style, plan);  // the screen pass comes last (plan/plan_edges.cpp)
+  for (PassPlan& pass : plan.passes) add_blocks_and_bindings(pass, plan.baked);
   return plan;
 }
 

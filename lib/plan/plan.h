@@ -8,12 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "plan/resources.h"
 #include "scene/scene_model.h"
 #include "style/style_model.h"
 
 namespace toonc {
 
+// Every target has a backend in lib/emit/<target>/, registered in pipeline/targets.cpp.
 enum class Target { Godot, Glsl, Hlsl };
+inline constexpr Target kAllTargets[] = {Target::Godot, Target::Glsl, Target::Hlsl};
 // Toon and Outline draw the geometry; Hatch draws it again over the toon pass (issue: hatched
 // shadows); Edges is a screen pass over the rendered frame (issue: screen-space edge lines).
 enum class PassKind { Toon, Outline, Hatch, Edges };
@@ -39,9 +42,12 @@ struct PassPlan {
   PassKind kind = PassKind::Toon;
   std::string material_block;            // "ToonMaterial" / "OutlineMaterial"
   std::vector<UniformSpec> uniforms;     // in block order (see docs/shader-interface.md)
-  bool band_curve_texture = false;
-  bool shadow_map = false;
-  bool hatch_texture = false;            // hatch pass: samples `hatch_pattern` (lib/plan/plan_hatch.h)
+  // What the pass binds, bindings allocated (plan/resources.h): the Frame block, its material
+  // block (absent when baked), then its textures.
+  std::vector<ResourceSpec> resources;
+
+  const ResourceSpec* resource(ResourceId id) const;
+  bool uses(ResourceId id) const { return resource(id) != nullptr; }
 };
 
 struct Plan {

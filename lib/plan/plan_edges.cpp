@@ -78,14 +78,17 @@ void plan_edges(const StyleModel& style, Plan& plan) {
                            "/edges/line/thickness_px"));
   }
   pass.uniforms = order_for_block(std::move(u));
+  pass.resources.push_back(make_resource(ResourceId::SceneColor));
+  if (edges_reads_normal(plan)) pass.resources.push_back(make_resource(ResourceId::SceneNormal));
+  if (edges_reads_depth(plan)) pass.resources.push_back(make_resource(ResourceId::SceneDepth));
+  if (plan.has("edges.dilate")) pass.resources.push_back(make_resource(ResourceId::EdgeMask));
   plan.passes.push_back(std::move(pass));
 }
 
 bool edges_reads_normal(const Plan& plan) { return plan.has("edges.normal") || plan.has("edges.grazing_mask"); }
 bool edges_reads_depth(const Plan& plan) { return plan.has("edges.depth"); }
 
-std::vector<std::string> edges_scene_problems(const EdgeStyle& e, const SceneModel& scene,
-                                              const std::set<Target>& targets) {
+std::vector<std::string> edges_scene_problems(const EdgeStyle& e, const SceneModel& scene) {
   std::vector<std::string> out;
   if (!e.enabled) return out;
   bool needs_normal = e.normal.enabled || (e.depth.enabled && e.grazing_mask);
@@ -94,10 +97,6 @@ std::vector<std::string> edges_scene_problems(const EdgeStyle& e, const SceneMod
                   "(normal_buffer: false); leave them out or give the scene a normal buffer");
   if (e.depth.enabled && !scene.depth_buffer)
     out.push_back("edges: the depth source reads the depth buffer, but the scene has none (depth_buffer: false)");
-  if (needs_normal && targets.count(Target::Godot) && scene.godot_renderer != GodotRenderer::ForwardPlus)
-    out.push_back(std::string("edges: Godot's normal buffer (hint_normal_roughness_texture) exists only in the "
-                              "Forward+ renderer, but the scene's godot_renderer is \"") +
-                  godot_renderer_name(scene.godot_renderer) + "\"; use the color and depth sources there");
   return out;
 }
 

@@ -18,9 +18,9 @@ void plan_edges(const StyleModel& style, Plan& plan);
 bool edges_reads_normal(const Plan& plan);
 bool edges_reads_depth(const Plan& plan);
 
-// Why the edge pass cannot run in `scene` for `targets`, one sentence each (empty: it can).
-std::vector<std::string> edges_scene_problems(const EdgeStyle& edges, const SceneModel& scene,
-                                              const std::set<Target>& targets);
+// Why the edge pass cannot run in `scene`, one sentence each (empty: it can). What a target
+// cannot do is that target's refusal (emit/backend.h).
+std::vector<std::string> edges_scene_problems(const EdgeStyle& edges, const SceneModel& scene);
 
 // The dilation footprint of a line `thickness` pixels wide: integer offsets (i, j) with
 // (i - c)^2 + (j - c)^2 <= (thickness / 2)^2, c = 0 for odd and 0.5 for even widths, so a

@@ -76,13 +76,20 @@ std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
   return order_for_block(std::move(u));
 }
 
+// The pattern texture: generated from the preset's procedural pattern, or the preset's own PNG.
+ResourceSpec hatch_pattern(const StyleModel& s) {
+  ResourceSpec r = make_resource(ResourceId::HatchPattern);
+  if (!s.hatching.source.generated) r.source = ResourceSource::PresetFile;
+  return r;
+}
+
 // Ink with no opacity anywhere draws nothing: the layer is a no-op.
 bool hatching_draws(const HatchStyle& h) { return h.enabled && (h.opacity > 0 || h.light_shade_opacity > 0); }
 
 // Folded: the toon pass mixes the ink into its own color, so the hatch uniforms join ToonMaterial
 // (the band thresholds it already has are shared: same names, same preset fields) and the toon
 // pass samples the pattern and, when the hatch layer owns them, the received shadows.
-void fold_into_toon_pass(std::vector<UniformSpec> hatch, Plan& plan) {
+void fold_into_toon_pass(const StyleModel& s, std::vector<UniformSpec> hatch, Plan& plan) {
   PassPlan* toon = nullptr;
   for (PassPlan& p : plan.passes)
     if (p.kind == PassKind::Toon) toon = &p;
@@ -93,8 +100,9 @@ void fold_into_toon_pass(std::vector<UniformSpec> hatch, Plan& plan) {
     if (!shared) toon->uniforms.push_back(std::move(u));
   }
   toon->uniforms = order_for_block(std::move(toon->uniforms));
-  toon->hatch_texture = hatch_uses_texture(plan);
-  toon->shadow_map = toon->shadow_map || plan.has("hatching.received_shadow");
+  if (hatch_uses_texture(plan)) toon->resources.push_back(hatch_pattern(s));
+  if (!toon->uses(ResourceId::ShadowMap) && plan.has("hatching.received_shadow"))
+    toon->resources.push_back(make_resource(ResourceId::ShadowMap));
   plan.notes.push_back("hatching: passes \"folded\": the toon pass mixes the ink into its own color (one draw, no "
                        "hatch pass), so the hatch uniforms are part of ToonMaterial");
 }
@@ -127,7 +135,7 @@ void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan)
   if (h.edge_softness > 0 && h.source.kind != HatchSourceKind::RgbTexture) plan.features.insert("hatching.soft");
   if (received_shadows != ShadowMode::None) plan.features.insert("hatching.received_shadow");
   if (folded) {
-    fold_into_toon_pass(hatch_uniforms(s, plan), plan);
+    fold_into_toon_pass(s, hatch_uniforms(s, plan), plan);
     return;
   }
 
@@ -135,9 +143,13 @@ void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan)
   pass.kind = PassKind::Hatch;
   pass.material_block = "HatchMaterial";
   pass.uniforms = hatch_uniforms(s, plan);
-  pass.band_curve_texture = plan.has("hatching.banded") && s.diffuse.mode == BandMode::Curve;
-  pass.shadow_map = plan.has("hatching.received_shadow");
-  pass.hatch_texture = hatch_uses_texture(plan);
+  if (plan.has("hatching.banded") && s.diffuse.mode == BandMode::Curve) {
+    pass.resources.push_back(make_resource(ResourceId::BandCurve));
+    pass.resources.back().comment = "The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.";
+    pass.resources.back().godot_comment = "The toon material's band curve (the same CurveTexture), sampled at texel centres only.";
+  }
+  if (plan.has("hatching.received_shadow")) pass.resources.push_back(make_resource(ResourceId::ShadowMap));
+  if (hatch_uses_texture(plan)) pass.resources.push_back(hatch_pattern(s));
   plan.passes.push_back(std::move(pass));
 }
 

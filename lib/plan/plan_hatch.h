@@ -10,9 +10,6 @@
 
 namespace toonc {
 
-// Bindings of the hatch pattern texture and its sampler (docs/shader-interface.md).
-constexpr int kHatchPatternBinding = 7;
-constexpr int kHatchPatternSamplerBinding = 8;
 // Where the build writes the pattern (generated, or the preset's own PNG copied as is).
 inline const char* const kHatchTexturePath = "textures/hatch_pattern.png";
 

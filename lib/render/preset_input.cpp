@@ -42,9 +42,9 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
   // Baked shaders hold the values as constants: there is no material block to fill.
   if (!build.plan.baked) pass->material = material_values(*plan);
   pass->plan_known = true;
-  pass->band_curve_texture = plan->band_curve_texture;
-  pass->shadow_map = plan->shadow_map;
-  pass->hatch_texture = plan->hatch_texture;
+  pass->band_curve_texture = plan->uses(ResourceId::BandCurve);
+  pass->shadow_map = plan->uses(ResourceId::ShadowMap);
+  pass->hatch_texture = plan->uses(ResourceId::HatchPattern);
   return true;
 }
 

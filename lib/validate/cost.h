@@ -3,19 +3,10 @@
 // manifest's `cost` section print these; docs/scene.md explains the comparison.
 #pragma once
 
-#include <cstdint>
+#include "shader_interface/shader_cost.h"
 #include <vector>
 
 namespace toonc {
-
-struct ShaderCost {
-  uint32_t module_instructions = 0;  // every instruction of the optimized module
-  uint32_t code_instructions = 0;    // instructions inside function bodies
-  uint32_t arithmetic = 0;           // float/int math, dot, matrix products, GLSL.std.450 calls, derivatives
-  uint32_t texture_samples = 0;      // OpImageSample*, OpImageFetch, OpImageGather
-  uint32_t branches = 0;             // conditional branches and switches
-  bool optimized = false;            // spirv-opt succeeded (otherwise counts are of the input)
-};
 
 ShaderCost measure_cost(const std::vector<uint32_t>& spirv);
 

@@ -62,12 +62,6 @@ void add_interface(const spirv_cross::Compiler& comp, const spirv_cross::SmallVe
 
 }  // namespace
 
-const ResourceBinding* Reflection::find(const std::string& name) const {
-  for (const auto& r : resources)
-    if (r.name == name) return &r;
-  return nullptr;
-}
-
 Reflection reflect_spirv(const std::vector<uint32_t>& spirv) {
   spirv_cross::Compiler comp(spirv);
   // Only what the entry point uses: an unused declaration is not part of the interface.

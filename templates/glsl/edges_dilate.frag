@@ -15,7 +15,7 @@ layout(location = 0) out vec4 out_color;  // rgb: scene with lines, linear; a: t
 {{edge_fetches}}
 
 // The first pass's output: alpha holds the one-pixel line mask.
-layout(set = 0, binding = 5) uniform texture2D edge_mask;
+{{edge_mask_declaration}}
 
 float edge_dilate_source(ivec2 q, ivec2 size, vec2 depth_terms, vec4 ray_terms) {
 	return texelFetch(edge_mask, q, 0).a;

@@ -17,28 +17,9 @@ layout(location = 0) out vec4 out_color;
 
 {{material_block}}
 
-{{#hatch_band_curve}}
-// The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.
-layout(set = 0, binding = 2) uniform texture2D band_curve;
-layout(set = 0, binding = 3) uniform sampler band_curve_sampler;
-
-{{/hatch_band_curve}}
-{{#hatching_received_shadow}}
-// Depth of the scene seen from light 0, and the matrix from view space to its clip space.
-layout(set = 0, binding = 4) uniform texture2D shadow_map;
-layout(set = 0, binding = 5) uniform sampler shadow_sampler;
-layout(std140, set = 0, binding = 6) uniform Shadow {
-	mat4 view_to_shadow;
-	vec4 shadow_params;  // x: depth bias
-};
-
-{{/hatching_received_shadow}}
-{{#hatch_texture}}
-// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
-layout(set = 0, binding = 7) uniform texture2D hatch_pattern;
-layout(set = 0, binding = 8) uniform sampler hatch_pattern_sampler;
-
-{{/hatch_texture}}
+{{#texture_declarations}}
+{{texture_declarations}}
+{{/texture_declarations}}
 {{helpers}}
 
 {{#hatch_band_curve}}

@@ -18,30 +18,9 @@ layout(location = 0) out vec4 out_color;
 
 {{material_block}}
 
-{{#diffuse_curve}}
-// The band curve LUT: lut_size x 1, red channel.
-layout(set = 0, binding = 2) uniform texture2D band_curve;
-layout(set = 0, binding = 3) uniform sampler band_curve_sampler;
-
-{{/diffuse_curve}}
-{{#toon_shadow_map}}
-// Depth of the scene seen from light 0, and the matrix from view space to its clip space.
-layout(set = 0, binding = 4) uniform texture2D shadow_map;
-layout(set = 0, binding = 5) uniform sampler shadow_sampler;
-layout(std140, set = 0, binding = 6) uniform Shadow {
-	mat4 view_to_shadow;
-	vec4 shadow_params;  // x: depth bias
-};
-
-{{/toon_shadow_map}}
-{{#hatching_folded}}
-{{#hatch_texture}}
-// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
-layout(set = 0, binding = 7) uniform texture2D hatch_pattern;
-layout(set = 0, binding = 8) uniform sampler hatch_pattern_sampler;
-
-{{/hatch_texture}}
-{{/hatching_folded}}
+{{#texture_declarations}}
+{{texture_declarations}}
+{{/texture_declarations}}
 {{helpers}}
 
 {{#diffuse_curve}}

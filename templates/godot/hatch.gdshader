@@ -8,16 +8,9 @@ render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, spec
 
 {{uniforms}}
 
-{{#hatch_band_curve}}
-// The toon material's band curve (the same CurveTexture), sampled at texel centres only.
-uniform sampler2D band_curve : filter_linear, repeat_disable;
-
-{{/hatch_band_curve}}
-{{#hatch_texture}}
-// The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
-uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;
-
-{{/hatch_texture}}
+{{#texture_declarations}}
+{{texture_declarations}}
+{{/texture_declarations}}
 {{#hatching_triplanar}}
 // Object-space position and normal, for the triplanar projection.
 varying vec3 object_position;

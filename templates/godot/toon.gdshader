@@ -9,17 +9,10 @@ render_mode ambient_light_disabled;
 
 {{uniforms}}
 
-{{#diffuse_curve}}
-// The band curve (a CurveTexture in the material), sampled at texel centres only.
-uniform sampler2D band_curve : filter_linear, repeat_disable;
-
-{{/diffuse_curve}}
+{{#texture_declarations}}
+{{texture_declarations}}
+{{/texture_declarations}}
 {{#hatching_folded}}
-{{#hatch_texture}}
-// The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
-uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;
-
-{{/hatch_texture}}
 {{#hatching_triplanar}}
 // Object-space position and normal, for the triplanar hatch projection.
 varying vec3 object_position;

@@ -8,28 +8,9 @@
 
 {{material_block}}
 
-{{#hatch_band_curve}}
-// The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.
-[[vk::binding(2, 0)]] Texture2D band_curve : register(t2);
-[[vk::binding(3, 0)]] SamplerState band_curve_sampler : register(s3);
-
-{{/hatch_band_curve}}
-{{#hatching_received_shadow}}
-// Depth of the scene seen from light 0, and the matrix from view space to its clip space.
-[[vk::binding(4, 0)]] Texture2D shadow_map : register(t4);
-[[vk::binding(5, 0)]] SamplerState shadow_sampler : register(s5);
-[[vk::binding(6, 0)]] cbuffer Shadow : register(b6) {
-	float4x4 view_to_shadow;
-	float4 shadow_params;  // x: depth bias
-};
-
-{{/hatching_received_shadow}}
-{{#hatch_texture}}
-// The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
-[[vk::binding(7, 0)]] Texture2D hatch_pattern : register(t7);
-[[vk::binding(8, 0)]] SamplerState hatch_pattern_sampler : register(s8);
-
-{{/hatch_texture}}
+{{#texture_declarations}}
+{{texture_declarations}}
+{{/texture_declarations}}
 struct HatchVertexInput {
 	[[vk::location(0)]] float3 position : POSITION;
 	[[vk::location(1)]] float3 normal : NORMAL;

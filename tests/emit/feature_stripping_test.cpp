@@ -27,6 +27,17 @@ json everything_on() {
   })");
 }
 
+// everything_on() with the layers over it as well: the hatch layer (textured, rotated, soft
+// strokes) and the edge pass with every source, the grazing mask and 3 px lines.
+json everything_on_with_layers() {
+  json p = everything_on();
+  p["hatching"] = json::parse(R"({"rotation_degrees": 30, "edge_softness": 0.05,
+    "source": {"kind": "threshold_texture", "pattern": "cross_hatch", "texture_size": 64}})");
+  p["edges"] = json::parse(R"({"grazing_mask": true, "sources": {"color": {}, "normal": {}, "depth": {}},
+    "line": {"thickness_px": 3}})");
+  return p;
+}
+
 // Identifier tokens of every emitted file (and binary file names), comments stripped.
 std::set<std::string> tokens_of(const BuildResult& r, std::set<std::string>* paths = nullptr) {
   static const std::regex comment(R"(//[^\n]*)");
@@ -121,6 +132,57 @@ TEST(FeatureStripping, SwitchedOffFeatureLeavesNoTrace) {
     auto manifest = json::parse(off_result.manifest_json);
     for (const auto& u : manifest["uniforms"])
       for (const auto& id : c.identifiers) EXPECT_NE(u["name"].get<std::string>(), id);
+  }
+}
+
+std::vector<StripCase> layer_cases() {
+  return {
+      {"hatching", [](json& p) { p.erase("hatching"); },
+       {"hatch_color", "hatch_opacity", "hatch_scale", "hatch_max_density", "hatch_pattern", "hatch_pattern_sampler",
+        "hatch_rotation_degrees", "hatch_edge_softness", "hatch_alpha"},
+       {"godot/hatch.gdshader", "glsl/hatch.vert", "glsl/hatch.frag", "hlsl/hatch.hlsl", "textures/hatch_pattern.png"}},
+      {"hatch_rotation", [](json& p) { p["hatching"]["rotation_degrees"] = 0; }, {"hatch_rotation_degrees"}, {}},
+      {"hatch_soft", [](json& p) { p["hatching"]["edge_softness"] = 0; }, {"hatch_edge_softness"}, {}},
+      {"edges", [](json& p) { p.erase("edges"); },
+       {"edge_line_color", "edge_opacity", "scene_color", "scene_normal", "scene_depth", "edge_mask",
+        "screen_texture", "edge_fetch_color"},
+       {"godot/edges.gdshader", "godot/edges_material.tres", "godot/edges_quad.tscn", "glsl/edges.vert",
+        "glsl/edges.frag", "glsl/edges_dilate.frag", "hlsl/edges.hlsl"}},
+      {"edges_dilate", [](json& p) { p["edges"]["line"]["thickness_px"] = 1; },
+       {"edge_thickness_px", "edge_mask", "edges_dilate_ps", "edge_dilate_source"}, {"glsl/edges_dilate.frag"}},
+      {"edges_normal_buffer",
+       [](json& p) {
+         p["edges"]["sources"].erase("normal");
+         p["edges"]["grazing_mask"] = false;
+       },
+       {"scene_normal", "edge_fetch_normal", "normal_roughness_texture", "edge_normal_weight"}, {}},
+      {"edges_depth", [](json& p) {
+         p["edges"]["sources"].erase("depth");
+         p["edges"]["grazing_mask"] = false;
+       },
+       {"scene_depth", "edge_fetch_ndc_depth", "depth_texture", "edge_depth_weight"}, {}},
+  };
+}
+
+// The hatch layer and the edge pass leave no trace either (textures and programs included).
+TEST(FeatureStripping, SwitchedOffLayerLeavesNoTrace) {
+  const auto on_result = build(everything_on_with_layers());
+  std::set<std::string> on_paths;
+  const auto on_tokens = tokens_of(on_result, &on_paths);
+  for (const auto& c : layer_cases()) {
+    SCOPED_TRACE(c.name);
+    json preset = everything_on_with_layers();
+    c.switch_off(preset);
+    std::set<std::string> off_paths;
+    auto off_tokens = tokens_of(build(preset), &off_paths);
+    for (const auto& id : c.identifiers) {
+      EXPECT_TRUE(on_tokens.count(id)) << "`" << id << "` should appear when " << c.name << " is on";
+      EXPECT_FALSE(off_tokens.count(id)) << "`" << id << "` is still emitted with " << c.name << " off";
+    }
+    for (const auto& f : c.files) {
+      EXPECT_TRUE(on_paths.count(f)) << f;
+      EXPECT_FALSE(off_paths.count(f)) << f << " is still emitted with " << c.name << " off";
+    }
   }
 }
 

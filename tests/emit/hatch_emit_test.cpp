@@ -7,7 +7,7 @@
 #include <regex>
 #include <set>
 
-#include "godot_engine/godot_text_resource.h"
+#include "godot_text/godot_text_resource.h"
 #include "pipeline/pipeline.h"
 
 namespace toonc {
@@ -100,8 +100,8 @@ TEST(HatchEmit, TheHatchLayerOwnsTheReceivedShadows) {
   BuildResult r = build(hatched(json::object()));
   EXPECT_FALSE(r.plan.has("shadows.after"));
   EXPECT_TRUE(r.plan.has("hatching.received_shadow"));
-  EXPECT_FALSE(r.plan.pass(PassKind::Toon)->shadow_map);
-  EXPECT_TRUE(r.plan.pass(PassKind::Hatch)->shadow_map);
+  EXPECT_FALSE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
+  EXPECT_TRUE(r.plan.pass(PassKind::Hatch)->uses(ResourceId::ShadowMap));
   EXPECT_EQ(text_of(r, "glsl/toon.frag").find("shadow_map"), std::string::npos);
   EXPECT_NE(text_of(r, "glsl/hatch.frag").find("toon_received_shadow(view_position)"), std::string::npos);
   EXPECT_NE(text_of(r, "godot/hatch.gdshader").find("ATTENUATION"), std::string::npos);
@@ -136,7 +136,7 @@ TEST(HatchEmit, UnusedPatternSourcesLeaveNoCodeAndNoSampler) {
     for (const auto& id : c.present) EXPECT_TRUE(t.count(id)) << c.source.dump() << " lacks " << id;
     for (const auto& id : c.absent) EXPECT_FALSE(t.count(id)) << c.source.dump() << " has " << id;
     EXPECT_EQ(has_binary(r, "textures/hatch_pattern.png"), c.texture) << c.source.dump();
-    EXPECT_EQ(r.plan.pass(PassKind::Hatch)->hatch_texture, c.texture);
+    EXPECT_EQ(r.plan.pass(PassKind::Hatch)->uses(ResourceId::HatchPattern), c.texture);
   }
 }
 
@@ -165,7 +165,7 @@ TEST(HatchEmit, BandsAndCurveMasksFollowTheToonBands) {
   json curve = hatched(json::object());
   curve["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0.5], [1, 1]]}})");
   BuildResult c = build(curve);
-  EXPECT_TRUE(c.plan.pass(PassKind::Hatch)->band_curve_texture);
+  EXPECT_TRUE(c.plan.pass(PassKind::Hatch)->uses(ResourceId::BandCurve));
   EXPECT_NE(text_of(c, "hlsl/hatch.hlsl").find("toon_lut_uv"), std::string::npos);  // clamped
 }
 

@@ -111,7 +111,7 @@ TEST(HatchFoldedEmit, HatchUniformsJoinToonMaterialInBlockOrderSharingTheBandThr
     EXPECT_EQ(tex->binding, 7u);
     EXPECT_EQ(smp->binding, 8u);
   }
-  EXPECT_TRUE(toon->hatch_texture);
+  EXPECT_TRUE(toon->uses(ResourceId::HatchPattern));
   EXPECT_TRUE(has_binary(r, "textures/hatch_pattern.png"));
   // The .tres: one material, the pattern on the toon material.
   const std::string& tres = text_of(r, "godot/toon_material.tres");
@@ -127,7 +127,7 @@ TEST(HatchFoldedEmit, ProceduralFoldedHatchHasNoTextureSamplerOrFile) {
     EXPECT_FALSE(all.count(id)) << id;
   EXPECT_TRUE(all.count("hatch_procedural_value"));
   EXPECT_FALSE(has_binary(r, "textures/hatch_pattern.png"));
-  EXPECT_FALSE(r.plan.pass(PassKind::Toon)->hatch_texture);
+  EXPECT_FALSE(r.plan.pass(PassKind::Toon)->uses(ResourceId::HatchPattern));
   EXPECT_EQ(text_of(r, "godot/toon_material.tres").find("hatch_pattern"), std::string::npos);
 }
 
@@ -135,7 +135,7 @@ TEST(HatchFoldedEmit, TheToonPassSamplesTheReceivedShadowsForTheInkOnly) {
   BuildResult r = build(folded(json::object()));
   EXPECT_FALSE(r.plan.has("shadows.after"));  // the ink owns them, as in the layered mode
   EXPECT_TRUE(r.plan.has("hatching.received_shadow"));
-  EXPECT_TRUE(r.plan.pass(PassKind::Toon)->shadow_map);
+  EXPECT_TRUE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
   const std::string& frag = text_of(r, "glsl/toon.frag");
   EXPECT_NE(frag.find("float shadow = toon_received_shadow(view_position);"), std::string::npos);
   EXPECT_EQ(frag.find("key_shadow"), std::string::npos);  // the toon light itself is unshadowed
@@ -145,7 +145,7 @@ TEST(HatchFoldedEmit, TheToonPassSamplesTheReceivedShadowsForTheInkOnly) {
   p["shadows"]["received"] = "none";
   BuildResult none = build(p);
   EXPECT_FALSE(tokens(none).count("shadow_map"));
-  EXPECT_FALSE(none.plan.pass(PassKind::Toon)->shadow_map);
+  EXPECT_FALSE(none.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
 }
 
 TEST(HatchFoldedEmit, GodotScalesTheKeyLightAndTakesBackTheAmbientUnderTheInk) {

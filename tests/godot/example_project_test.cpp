@@ -9,7 +9,7 @@
 
 #include "pipeline/output_writer.h"
 #include "pipeline/pipeline.h"
-#include "godot_engine/godot_text_resource.h"
+#include "godot_text/godot_text_resource.h"
 #include "test_support.h"
 
 namespace toonc {

@@ -1,14 +1,11 @@
-// GLSL 450 (Vulkan) writer: vertex + fragment for the toon and outline passes, with the
-// interface of docs/shader-interface.md.
+// GLSL 450 (Vulkan) backend: vertex + fragment per pass (and the edge pass's dilation program),
+// with the interface of docs/shader-interface.md, each stage validated through SPIR-V.
 #pragma once
 
-#include <vector>
-
-#include "emit/emitted_file.h"
-#include "plan/plan.h"
+#include "emit/backend.h"
 
 namespace toonc {
 
-std::vector<EmittedFile> write_glsl(const Plan& plan);
+const Backend& glsl_backend();
 
 }  // namespace toonc

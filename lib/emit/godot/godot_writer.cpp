@@ -3,28 +3,89 @@
 #include "emit/edges_emit.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
-#include "plan/plan_hatch.h"
+#include "plan/plan_edges.h"
+#include "validate/godot_lint.h"
+#include "validate/godot_scene_check.h"
 
 namespace toonc {
 namespace {
 
-std::string render_skeleton(const std::string& name, TemplateContext ctx, const PassPlan& pass, bool baked) {
-  ctx.values["uniforms"] = godot_uniforms(pass, baked);
-  std::string path = "templates/godot/" + name;
-  return render_template(embedded_file(path), ctx, path);
-}
+std::string library_as_is(const std::string& glsl, const std::string&) { return glsl; }
+
+// Godot's engine runs the light loop in light() and applies received shadows (ATTENUATION).
+const TargetTraits kTraits{Target::Godot, "gdshader", library_as_is, true};
 
 std::string godot_color(const std::vector<double>& v) {
   return "Color(" + format_float(v[0]) + ", " + format_float(v[1]) + ", " + format_float(v[2]) + ", 1)";
 }
 
+std::string sampler_hints(const ResourceSpec& r) {
+  const char* filter = "filter_linear";
+  switch (r.filter) {
+    case TextureFilter::Linear: filter = "filter_linear"; break;
+    case TextureFilter::LinearMipmaps: filter = "filter_linear_mipmap"; break;
+    case TextureFilter::Nearest: filter = "filter_nearest"; break;
+  }
+  return std::string(filter) + (r.address == TextureAddress::Repeat ? ", repeat_enable" : ", repeat_disable");
+}
+
+// The engine's own buffers that stand for the edge pass's host textures (Godot names and hints).
+struct EngineTexture {
+  ResourceId id;
+  const char* name;
+  const char* hint;
+  const char* comment;
+};
+constexpr EngineTexture kEngineTextures[] = {
+    {ResourceId::SceneColor, "screen_texture", "hint_screen_texture",
+     "The frame as the scene left it, read texel by texel: nearest, and no wrap at the border."},
+    {ResourceId::SceneNormal, "normal_roughness_texture", "hint_normal_roughness_texture",
+     "View-space normals (Forward+ only)."},
+    {ResourceId::SceneDepth, "depth_texture", "hint_depth_texture",
+     "Raw depth: NDC z (reversed Z) in Forward+ and Mobile; [0, 1] for NDC [-1, 1] in Compatibility."},
+};
+
+// The textures the material supplies (generated or the preset's): sampler2D uniforms with hints.
+// Host textures are the engine's: its shadows (ATTENUATION) and its screen buffers (edge_textures).
+std::string texture_declarations(const PassPlan& pass) {
+  std::string out;
+  for (const auto& r : pass.resources)
+    if (!r.is_block() && r.source != ResourceSource::Host)
+      out += "// " + r.godot_comment + "\n" + "uniform sampler2D " + r.name + " : " + sampler_hints(r) + ";\n\n";
+  return without_last_newline(out);
+}
+
+std::string edge_textures(const PassPlan& pass) {
+  std::string out;
+  for (const auto& t : kEngineTextures)
+    if (const ResourceSpec* r = pass.resource(t.id))
+      out += "// " + std::string(t.comment) + "\nuniform sampler2D " + t.name + " : " + t.hint + ", " +
+             sampler_hints(*r) + ";\n";
+  return without_last_newline(out);
+}
+
+std::string godot_uniforms(const PassPlan& pass, bool baked) {
+  if (baked) return baked_constants(pass, glsl_block_syntax());
+  std::string out;
+  for (const auto& u : pass.uniforms) {
+    out += "// " + u.comment + "\n";
+    if (u.type == UniformType::Color) {
+      out += "uniform vec3 " + u.name + " : source_color = " + format_vec3(u.value) + ";\n";
+    } else {
+      double step = (u.max - u.min) > 10 ? 0.01 : 0.001;
+      out += "uniform float " + u.name + " : hint_range(" + format_float(u.min) + ", " + format_float(u.max) + ", " +
+             format_float(step) + ") = " + format_float(u.value[0]) + ";\n";
+    }
+  }
+  return without_last_newline(out);
+}
+
 std::string shader_parameters(const PassPlan& pass, bool baked) {
   if (baked) return "";  // the values are constants in the shader
   std::string out;
-  for (const auto& u : pass.uniforms) {
+  for (const auto& u : pass.uniforms)
     out += "shader_parameter/" + u.name + " = " +
            (u.type == UniformType::Color ? godot_color(u.value) : format_float(u.value[0])) + "\n";
-  }
   return out;
 }
 
@@ -44,75 +105,182 @@ std::string curve_data(const std::vector<CurvePoint>& pts) {
   return out + "]\npoint_count = " + std::to_string(pts.size()) + "\n";
 }
 
-// The hatch pass's ShaderMaterial: its uniforms, the shared band curve and the pattern texture;
-// it chains on to the outline when there is one (toon -> hatch -> outline).
-std::string hatch_material(const PassPlan& hatch, const Plan& plan, bool outline) {
-  std::string out = "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_hatch\"]\nrender_priority = 0\n";
-  if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
-  out += "shader = ExtResource(\"3_hatch\")\n" + shader_parameters(hatch, plan.baked);
-  if (hatch.band_curve_texture) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
-  if (hatch.hatch_texture) out += "shader_parameter/hatch_pattern = ExtResource(\"4_hatch_pattern\")\n";
-  return out + "\n";
+// The band curve travels as an editable Curve + CurveTexture inside the material, not as a file.
+constexpr const char* kCurveTextureId = "CurveTexture_band";
+
+// One material's external resources: its shaders and the texture files it references, numbered
+// by their slot among all the material could reference, so an id means the same in every preset.
+struct ExtResource {
+  std::string type, path, id;
+};
+
+std::string ext_id(int slot, const std::string& name) { return std::to_string(slot) + "_" + name; }
+
+bool material_file_texture(const ResourceSpec& r) {
+  return !r.is_block() && r.source != ResourceSource::Host && r.id != ResourceId::BandCurve;
 }
 
-std::string material_tres(const StyleModel& style, const Plan& plan) {
-  const PassPlan* toon = plan.pass(PassKind::Toon);
-  const PassPlan* outline = plan.pass(PassKind::Outline);
-  const PassPlan* hatch = plan.pass(PassKind::Hatch);
-  bool curve = toon->band_curve_texture || (hatch && hatch->band_curve_texture);
-  bool pattern = (hatch && hatch->hatch_texture) || toon->hatch_texture;  // toon: hatching folded in
-  int load_steps = 1 + 1 + (outline ? 2 : 0) + (curve ? 2 : 0) + (hatch ? 2 : 0) + (pattern ? 1 : 0);
-  std::string out = "[gd_resource type=\"ShaderMaterial\" load_steps=" + std::to_string(load_steps) + " format=3]\n\n";
-  out += "[ext_resource type=\"Shader\" path=\"toon.gdshader\" id=\"1_toon\"]\n";
-  if (outline) out += "[ext_resource type=\"Shader\" path=\"outline.gdshader\" id=\"2_outline\"]\n";
-  if (hatch) out += "[ext_resource type=\"Shader\" path=\"hatch.gdshader\" id=\"3_hatch\"]\n";
-  // The pattern lives beside the other textures; a path relative to this file (Godot 4 resolves it).
-  if (pattern) out += "[ext_resource type=\"Texture2D\" path=\"../" + std::string(kHatchTexturePath) + "\" id=\"4_hatch_pattern\"]\n";
-  out += "\n";
-  if (curve) {
-    out += "[sub_resource type=\"Curve\" id=\"Curve_band\"]\n" + curve_data(style.diffuse.curve) + "\n";
-    out += "[sub_resource type=\"CurveTexture\" id=\"CurveTexture_band\"]\nwidth = " +
-           std::to_string(style.diffuse.lut_size) + "\ncurve = SubResource(\"Curve_band\")\n\n";
+std::string texture_parameters(const PassPlan& pass, const std::vector<ExtResource>& ext) {
+  std::string out;
+  for (const auto& r : pass.resources) {
+    if (r.id == ResourceId::BandCurve) out += "shader_parameter/" + r.name + " = SubResource(\"" + kCurveTextureId + "\")\n";
+    if (!material_file_texture(r)) continue;
+    for (const auto& e : ext)
+      if (e.path == "../" + r.file) out += "shader_parameter/" + r.name + " = ExtResource(\"" + e.id + "\")\n";
   }
-  if (outline) {
-    out += "[sub_resource type=\"ShaderMaterial\" id=\"ShaderMaterial_outline\"]\nrender_priority = 0\n"
-           "shader = ExtResource(\"2_outline\")\n" + shader_parameters(*outline, plan.baked) + "\n";
-  }
-  if (hatch) out += hatch_material(*hatch, plan, outline != nullptr);
-  out += "[resource]\nrender_priority = 0\n";
-  if (hatch) out += "next_pass = SubResource(\"ShaderMaterial_hatch\")\n";
-  else if (outline) out += "next_pass = SubResource(\"ShaderMaterial_outline\")\n";
-  out += "shader = ExtResource(\"1_toon\")\n" + shader_parameters(*toon, plan.baked);
-  if (toon->band_curve_texture) out += "shader_parameter/band_curve = SubResource(\"CurveTexture_band\")\n";
-  if (toon->hatch_texture) out += "shader_parameter/hatch_pattern = ExtResource(\"4_hatch_pattern\")\n";
   return out;
 }
 
-}  // namespace
+std::string material_id(PassKind kind) { return std::string("ShaderMaterial_") + pass_name(kind); }
 
-std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) {
-  TemplateContext ctx = make_shader_context(plan, Target::Godot);
-  add_shading_library(ctx, Target::Godot);
-
-  std::vector<EmittedFile> files;
-  for (const auto& pass : plan.passes) {
-    EmittedFile f;
-    f.language = Target::Godot;
-    f.pass = pass.kind;
-    f.path = std::string("godot/") + pass_name(pass.kind) + ".gdshader";
-    if (pass.kind == PassKind::Edges) set_edges_values(ctx, plan, Target::Godot, false);
-    f.text = render_skeleton(std::string(pass_name(pass.kind)) + ".gdshader", ctx, pass, plan.baked);
-    f.godot_shader_type = "spatial";
-    files.push_back(std::move(f));
+// toon_material.tres: the toon pass's material with the other geometry passes chained as
+// next_pass (toon -> hatch -> outline, the plan's order).
+std::string material_tres(const StyleModel& style, const Plan& plan) {
+  std::vector<const PassPlan*> chain;
+  for (const auto& p : plan.passes)
+    if (p.kind != PassKind::Edges) chain.push_back(&p);
+  std::vector<ExtResource> ext;
+  for (PassKind kind : {PassKind::Toon, PassKind::Outline, PassKind::Hatch})
+    if (plan.pass(kind))
+      ext.push_back({"Shader", std::string(pass_name(kind)) + ".gdshader", ext_id(static_cast<int>(kind) + 1, pass_name(kind))});
+  int slot = static_cast<int>(PassKind::Hatch) + 2;  // textures after the three geometry shaders
+  for (ResourceId id : {ResourceId::HatchPattern}) {
+    for (const PassPlan* p : chain)
+      if (const ResourceSpec* r = p->resource(id); r && material_file_texture(*r)) {
+        // A path relative to this file (Godot 4 resolves it): textures/ sits beside godot/.
+        ext.push_back({"Texture2D", "../" + r->file, ext_id(slot, r->name)});
+        break;
+      }
+    ++slot;
   }
+  bool curve = false;
+  for (const PassPlan* p : chain) curve = curve || p->uses(ResourceId::BandCurve);
+  auto shader_id = [&](PassKind kind) {
+    for (const auto& e : ext)
+      if (e.path == std::string(pass_name(kind)) + ".gdshader") return e.id;
+    return std::string();
+  };
+  auto body = [&](size_t i) {
+    std::string out = "render_priority = 0\n";
+    if (i + 1 < chain.size()) out += "next_pass = SubResource(\"" + material_id(chain[i + 1]->kind) + "\")\n";
+    out += "shader = ExtResource(\"" + shader_id(chain[i]->kind) + "\")\n" + shader_parameters(*chain[i], plan.baked);
+    return out + texture_parameters(*chain[i], ext);
+  };
+
+  int sub_resources = (curve ? 2 : 0) + static_cast<int>(chain.size()) - 1;
+  std::string out = "[gd_resource type=\"ShaderMaterial\" load_steps=" +
+                    std::to_string(1 + ext.size() + sub_resources) + " format=3]\n\n";
+  for (const auto& e : ext)
+    out += "[ext_resource type=\"" + e.type + "\" path=\"" + e.path + "\" id=\"" + e.id + "\"]\n";
+  out += "\n";
+  if (curve) {
+    out += "[sub_resource type=\"Curve\" id=\"Curve_band\"]\n" + curve_data(style.diffuse.curve) + "\n";
+    out += "[sub_resource type=\"CurveTexture\" id=\"" + std::string(kCurveTextureId) + "\"]\nwidth = " +
+           std::to_string(style.diffuse.lut_size) + "\ncurve = SubResource(\"Curve_band\")\n\n";
+  }
+  for (size_t i = chain.size(); i-- > 1;)  // the last of the chain first: each one names the next
+    out += "[sub_resource type=\"ShaderMaterial\" id=\"" + material_id(chain[i]->kind) + "\"]\n" + body(i) + "\n";
+  return out + "[resource]\n" + body(0);
+}
+
+// godot/edges_material.tres and godot/edges_quad.tscn, for the edge pass.
+std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked) {
   EmittedFile tres;
   tres.language = Target::Godot;
   tres.kind = "material";
-  tres.path = "godot/toon_material.tres";
-  tres.text = material_tres(style, plan);
-  files.push_back(std::move(tres));
-  for (auto& f : godot_edges_resources(plan)) files.push_back(std::move(f));  // edges_material.tres, edges_quad.tscn
-  return files;
+  tres.pass = PassKind::Edges;
+  tres.path = "godot/edges_material.tres";
+  std::string shader = ext_id(1, pass_name(PassKind::Edges));
+  tres.text = "[gd_resource type=\"ShaderMaterial\" load_steps=2 format=3]\n\n"
+              "[ext_resource type=\"Shader\" path=\"edges.gdshader\" id=\"" + shader + "\"]\n\n"
+              "[resource]\nrender_priority = 0\nshader = ExtResource(\"" + shader + "\")\n" +
+              shader_parameters(pass, baked);
+
+  EmittedFile tscn;
+  tscn.language = Target::Godot;
+  tscn.kind = "scene";
+  tscn.pass = PassKind::Edges;
+  tscn.path = "godot/edges_quad.tscn";
+  // The advanced post-processing setup of the Godot docs: a 2 x 2 QuadMesh with flipped faces
+  // whose vertex shader writes clip space directly; the large cull margin keeps the engine from
+  // culling it by its (meaningless) world-space bounds. It casts no shadow.
+  tscn.text = "[gd_scene load_steps=3 format=3]\n\n"
+              "[ext_resource type=\"Material\" path=\"edges_material.tres\" id=\"1_edges_material\"]\n\n"
+              "[sub_resource type=\"QuadMesh\" id=\"QuadMesh_edges\"]\nflip_faces = true\nsize = Vector2(2, 2)\n\n"
+              "[node name=\"EdgeLines\" type=\"MeshInstance3D\"]\ncast_shadow = 0\nextra_cull_margin = 16384.0\n"
+              "mesh = SubResource(\"QuadMesh_edges\")\nsurface_material_override/0 = ExtResource(\"1_edges_material\")\n";
+  return {tres, tscn};
+}
+
+class GodotBackend final : public Backend {
+ public:
+  Target target() const override { return Target::Godot; }
+
+  std::vector<Refusal> refusals(const Plan& plan) const override {
+    if (!edges_reads_normal(plan) || plan.scene.godot_renderer == GodotRenderer::ForwardPlus) return {};
+    return {{plan.has("edges.normal") ? "/edges/sources/normal" : "/edges/grazing_mask",
+             std::string("edges: Godot's normal buffer (hint_normal_roughness_texture) exists only in the "
+                         "Forward+ renderer, but the scene's godot_renderer is \"") +
+                 godot_renderer_name(plan.scene.godot_renderer) + "\"; use the color and depth sources there"}};
+  }
+
+  std::vector<EmittedFile> generate(const StyleModel& style, const Plan& plan) const override {
+    TemplateContext ctx = make_shader_context(plan, kTraits);
+    // light() runs once per light: it cannot accumulate before banding (the plan notes this).
+    ctx.set_flag("lights_accumulate", false);
+    // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
+    ctx.set_flag("edges_one_pass_dilate", plan.has("edges.dilate"));
+    add_shading_library(ctx, kTraits);
+
+    std::vector<EmittedFile> files;
+    for (const auto& pass : plan.passes) {
+      std::string textures = texture_declarations(pass);
+      ctx.set_flag("texture_declarations", !textures.empty());
+      ctx.values["texture_declarations"] = textures;
+      ctx.values["uniforms"] = godot_uniforms(pass, plan.baked);
+      if (pass.kind == PassKind::Edges) {
+        set_edges_values(ctx, plan, kTraits, ctx);
+        ctx.values["edge_textures"] = edge_textures(pass);
+        ctx.values["edge_fetches"] = render_target_piece(kTraits, "edge_fetches", ctx);
+      }
+      EmittedFile f;
+      f.language = Target::Godot;
+      f.pass = pass.kind;
+      std::string name = std::string(pass_name(pass.kind)) + ".gdshader";
+      f.path = "godot/" + name;
+      f.text = render_template(embedded_file("templates/godot/" + name), ctx, "templates/godot/" + name);
+      f.godot_shader_type = "spatial";
+      files.push_back(std::move(f));
+    }
+    EmittedFile tres;
+    tres.language = Target::Godot;
+    tres.kind = "material";
+    tres.path = "godot/toon_material.tres";
+    tres.text = material_tres(style, plan);
+    files.push_back(std::move(tres));
+    if (const PassPlan* edges = plan.pass(PassKind::Edges))
+      for (auto& f : edges_resources(*edges, plan.baked)) files.push_back(std::move(f));
+    return files;
+  }
+
+  std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const override {
+    std::string display = ctx.display_root + file.path;
+    auto messages = file.kind == "material" ? check_godot_material(file, ctx.files, ctx.binaries, display)
+                    : file.kind == "scene"  ? check_godot_scene(file, ctx.files, display)
+                                            : lint_godot_shader(file.text, display);
+    file.valid = messages.empty();
+    return messages;
+  }
+
+  // Godot holds the band curve as a CurveTexture inside toon_material.tres.
+  bool reads_texture_file(const ResourceSpec& texture) const override { return texture.id != ResourceId::BandCurve; }
+};
+
+}  // namespace
+
+const Backend& godot_backend() {
+  static const GodotBackend backend;
+  return backend;
 }
 
 }  // namespace toonc
