@@ -5,14 +5,12 @@
 namespace toonc {
 namespace {
 
-// Bands mode: each band passed adds an equal step of light, 1 in the top band.
+// Bands mode: each band passed adds an equal step of light, 1 in the top band. The bands are the
+// toon pass's (the hatch pass, or the folded toon pass, reads the same thresholds).
 std::string hatch_band_lines(const Plan& plan) {
-  // Folded: the toon pass holds the thresholds (its own).
-  const PassPlan* hatch = plan.pass(plan.has("hatching.folded") ? PassKind::Toon : PassKind::Hatch);
   int bands = 0;
-  if (hatch)
-    for (const auto& u : hatch->uniforms)
-      if (u.name.rfind("band_", 0) == 0 && u.name.find("_threshold") != std::string::npos) ++bands;
+  for (const auto& u : plan.pass(PassKind::Toon)->uniforms)
+    if (u.feature == "diffuse.bands" && u.type == UniformType::Float) ++bands;  // one threshold per band
   std::string out;
   for (int i = 1; i <= bands; ++i)
     out += "\tlit += (1.0 - step(d, band_" + std::to_string(i) + "_threshold)) * " +

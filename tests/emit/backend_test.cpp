@@ -38,7 +38,7 @@ TEST(Backends, ARefusalIsAPresetErrorOnlyForThatTarget) {
 
 TEST(Resources, BindingsAreUniquePerPassAndTheSameInEveryPreset) {
   std::map<std::string, int> binding_of;  // "shadow_map" -> 4, in every pass of every preset
-  for (const auto& preset : bundled_presets()) {
+  for (const auto& preset : test::bundled_presets()) {
     BuildOptions options;
     options.validate = false;
     BuildResult r = compile_preset_file(preset, options);

@@ -105,13 +105,15 @@ std::vector<StripCase> cases() {
   };
 }
 
-TEST(FeatureStripping, SwitchedOffFeatureLeavesNoTrace) {
-  const auto on_result = build(everything_on());
+// Builds `base`, then `base` with each case's feature off, and checks the case's identifiers,
+// files and snippets appear in the first and nowhere in the second.
+void expect_stripped(const json& base, const std::vector<StripCase>& cases) {
+  const auto on_result = build(base);
   std::set<std::string> on_paths;
   const auto on_tokens = tokens_of(on_result, &on_paths);
-  for (const auto& c : cases()) {
+  for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
-    json preset = everything_on();
+    json preset = base;
     c.switch_off(preset);
     BuildResult off_result = build(preset);
     std::set<std::string> off_paths;
@@ -134,6 +136,8 @@ TEST(FeatureStripping, SwitchedOffFeatureLeavesNoTrace) {
       for (const auto& id : c.identifiers) EXPECT_NE(u["name"].get<std::string>(), id);
   }
 }
+
+TEST(FeatureStripping, SwitchedOffFeatureLeavesNoTrace) { expect_stripped(everything_on(), cases()); }
 
 std::vector<StripCase> layer_cases() {
   return {
@@ -165,26 +169,7 @@ std::vector<StripCase> layer_cases() {
 }
 
 // The hatch layer and the edge pass leave no trace either (textures and programs included).
-TEST(FeatureStripping, SwitchedOffLayerLeavesNoTrace) {
-  const auto on_result = build(everything_on_with_layers());
-  std::set<std::string> on_paths;
-  const auto on_tokens = tokens_of(on_result, &on_paths);
-  for (const auto& c : layer_cases()) {
-    SCOPED_TRACE(c.name);
-    json preset = everything_on_with_layers();
-    c.switch_off(preset);
-    std::set<std::string> off_paths;
-    auto off_tokens = tokens_of(build(preset), &off_paths);
-    for (const auto& id : c.identifiers) {
-      EXPECT_TRUE(on_tokens.count(id)) << "`" << id << "` should appear when " << c.name << " is on";
-      EXPECT_FALSE(off_tokens.count(id)) << "`" << id << "` is still emitted with " << c.name << " off";
-    }
-    for (const auto& f : c.files) {
-      EXPECT_TRUE(on_paths.count(f)) << f;
-      EXPECT_FALSE(off_paths.count(f)) << f << " is still emitted with " << c.name << " off";
-    }
-  }
-}
+TEST(FeatureStripping, SwitchedOffLayerLeavesNoTrace) { expect_stripped(everything_on_with_layers(), layer_cases()); }
 
 TEST(FeatureStripping, CurveTextureOnlyInCurveMode) {
   json curve = everything_on();
