@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "pipeline/targets.h"
 
 namespace toonc::cli {
 
@@ -91,9 +92,10 @@ std::string error_report(int exit_code, const std::string& error, const Diagnost
 }
 
 std::set<Target> parse_targets(const std::vector<std::string>& names) {
-  if (names.empty()) return {Target::Godot, Target::Glsl, Target::Hlsl};
+  if (names.empty()) return all_targets();
   std::set<Target> out;
-  for (const auto& n : names) out.insert(n == "godot" ? Target::Godot : n == "glsl" ? Target::Glsl : Target::Hlsl);
+  for (const auto& n : names)
+    if (auto target = target_from_name(n)) out.insert(*target);  // cmd_build checks the names
   return out;
 }
 
