@@ -102,8 +102,11 @@ toonc_layer(godot_engine DIRS godot_engine USES diag emit image io pipeline plan
 toonc_layer(render DIRS render USES image pipeline shader_interface texture validate LIBS Vulkan::Vulkan)
 toonc_layer(reference DIRS reference USES image plan render style texture)
 toonc_layer(compare DIRS compare USES image pipeline reference render)
+# Real-Godot renders of the emitted materials (issue 18): a resource pack, the mirrored scene,
+# the engine run in headless Chromium, compared with the lavapipe render.
+toonc_layer(godot_render DIRS godot_render USES compare diag godot_engine image pipeline render texture)
 
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(toonc_lib INTERFACE)
-target_link_libraries(toonc_lib INTERFACE toonc_compare toonc_godot_engine toonc_render toonc_reference
+target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_compare toonc_godot_engine toonc_render toonc_reference
                       toonc_pipeline toonc_validate toonc_scene)
