@@ -15,7 +15,7 @@ std::string hatch_band_lines(const Plan& plan) {
       if (u.name.rfind("band_", 0) == 0 && u.name.find("_threshold") != std::string::npos) ++bands;
   std::string out;
   for (int i = 1; i <= bands; ++i)
-    out += "\tlit += (1.0 - step(d, band_" + std::to_string(i) + "_threshold)) * " +
+    out += "\tlit += toon_hard_step(band_" + std::to_string(i) + "_threshold, d) * " +
            (bands == 1 ? std::string("1.0") : "(1.0 / " + std::to_string(bands) + ".0)") + ";\n";
   if (!out.empty()) out.pop_back();  // the template line supplies the last newline
   return out;

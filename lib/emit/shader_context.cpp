@@ -69,7 +69,8 @@ TemplateContext make_shader_context(const Plan& plan, Target target) {
   bool feather = plan.has("diffuse.feather") || plan.has("specular.feather") || plan.has("rim.feather");
   bool hard = (plan.has("diffuse.step") && !plan.has("diffuse.feather")) ||
               (plan.has("diffuse.bands") && !plan.has("diffuse.feather")) ||
-              (plan.has("specular") && !plan.has("specular.feather")) || (plan.has("rim") && !plan.has("rim.feather"));
+              (plan.has("specular") && !plan.has("specular.feather")) || (plan.has("rim") && !plan.has("rim.feather")) ||
+              (plan.has("hatching.banded") && !plan.has("diffuse.curve"));  // the hatch mask's band edges
   ctx.set_flag("any_feather", feather);
   ctx.set_flag("any_hard_step", hard);
   ctx.set_flag("shadow", plan.has("shadows.fold") || plan.has("shadows.after"));

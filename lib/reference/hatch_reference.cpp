@@ -21,7 +21,7 @@ double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
 double banded_light(const DiffuseStyle& d, const std::vector<double>& lut, double x, double eps, bool* ambiguous) {
   auto above = [&](double t) {
     if (std::abs(x - t) < eps) *ambiguous = true;
-    return x > t ? 1.0 : 0.0;
+    return feathered_step(t, 0, x);  // the hard step with the tie rule ("Ties")
   };
   switch (d.mode) {
     case BandMode::Step: return above(d.threshold);

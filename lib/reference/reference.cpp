@@ -131,7 +131,7 @@ Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
   return r;
 }
 
-// Feather widths per stepped quantity, from fwidth = |dFdx| + |dFdy|.
+// Screen gradients per stepped quantity, |grad| = sqrt(dFdx^2 + dFdy^2) ("Feathers").
 struct Widths {
   std::vector<double> d, s, rim;
   double d_sum = 0, rim_sum = 0;
@@ -176,18 +176,18 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
   const double fd = s.diffuse.feather_px, fs = s.specular.feather_px, fr = s.rim.feather_px;
   Vec3 diffuse_sum, specular_sum;
   for (size_t i = 0; i < r.d.size(); ++i) {
-    double sf = spec_factor(c, r.s[i], fs * w.s[i]);
+    double sf = spec_factor(c, r.s[i], feather_width(fs, w.s[i]));
     Vec3 specular = mul(r.radiance[i], c.spec_color * (sf * s.specular.strength));
     if (s.clamp_light) specular = clamp01(specular);
     specular_sum = specular_sum + specular;
     if (s.multi_light == MultiLightPolicy::PerLight) {
-      Vec3 diffuse = mul(r.radiance[i], band_tone(c, r.d[i], fd * w.d[i]) + rim_term(c, r.rim[i], fr * w.rim[i]));
+      Vec3 diffuse = mul(r.radiance[i], band_tone(c, r.d[i], feather_width(fd, w.d[i])) + rim_term(c, r.rim[i], feather_width(fr, w.rim[i])));
       if (s.clamp_light) diffuse = clamp01(diffuse);
       diffuse_sum = diffuse_sum + diffuse;
     }
     if (i == 0 && info) {
       info->spec = sf;
-      info->rim = s.rim.enabled ? feathered_step(1 - s.rim.threshold, fr * w.rim[0], r.rim[0]) : 0;
+      info->rim = s.rim.enabled ? feathered_step(1 - s.rim.threshold, feather_width(fr, w.rim[0]), r.rim[0]) : 0;
       info->d = r.d[0];
     }
   }
@@ -199,7 +199,7 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
       hue_den += luminance(r.radiance[i]) * r.d[i];
     }
     Vec3 hue = clamp01(hue_num * (1.0 / std::max(hue_den, 1e-4)));
-    Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, fd * w.d_sum) + rim_term(c, r.rim_sum, fr * w.rim_sum));
+    Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, feather_width(fd, w.d_sum)) + rim_term(c, r.rim_sum, feather_width(fr, w.rim_sum)));
     if (s.clamp_light) diffuse = clamp01(diffuse);
     diffuse_sum = diffuse;
     if (info) info->d = r.d_sum;
@@ -208,7 +208,7 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
 }
 
 
-// fwidth by the 2x2-quad rule: the difference to the other pixel of the same quad column/row,
+// dFdx / dFdy by the 2x2-quad rule: the difference to the other pixel of the same quad column/row,
 // or to the neighbour on the other side when that pixel misses the sphere.
 double quad_difference(const std::vector<Raw>& grid, int w, int h, int x, int y, bool along_x,
                        double (*get)(const Raw&, size_t), size_t light) {
@@ -235,7 +235,7 @@ double get_rim_sum(const Raw& r, size_t) { return r.rim_sum; }
 
 Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
   auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
-    return quad_difference(grid, w, h, x, y, true, get, i) + quad_difference(grid, w, h, x, y, false, get, i);
+    return std::hypot(quad_difference(grid, w, h, x, y, true, get, i), quad_difference(grid, w, h, x, y, false, get, i));
   };
   Widths out;
   for (size_t i = 0; i < lights; ++i) {
@@ -327,10 +327,9 @@ int band_index(const StyleModel& s, double d) {
 
 }  // namespace
 
-double feathered_step(double edge, double w, double x) {
-  if (w > 0) return smoothstep(edge, edge + w, x);
-  return x > edge ? 1 : 0;
-}
+double feathered_step(double edge, double w, double x) { return smoothstep(edge, edge + std::max(w, kTieWidth), x); }
+
+double feather_width(double px, double gradient) { return std::min(px * gradient, kMaxFeather); }
 
 std::vector<double> bake_curve(const std::vector<CurvePoint>& pts, int size) {
   std::vector<double> lut(std::max(size, 2));

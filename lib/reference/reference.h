@@ -5,7 +5,7 @@
 //
 // What it approximates, and so what a comparison must tolerate (docs/rendering.md):
 // - The sphere is exact; the GPU's is a tessellated mesh with interpolated normals.
-// - fwidth(x) for feathered edges is a finite difference between the two pixels of the same
+// - |grad x| for feathered edges is from finite differences between the two pixels of the same
 //   2x2 quad column/row (as GPU fine derivatives are); where the partner pixel misses the
 //   sphere the difference toward the other neighbour is used instead of the GPU's extrapolation.
 // - MSAA is modelled as the GPU does it: coverage per sample, shading once per pixel at its
@@ -51,12 +51,21 @@ struct ReferenceImage {
 };
 
 // The scene must hold exactly one object, a sphere mesh (uvsphere or icosphere); its radius is
-// the object's scale and its center its translation. False with *error set otherwise.
+// the object's scale and its center its translation. The sphere (with a `model` outline hull)
+// must lie between the camera's near and far planes: the GPU clips there and the reference does
+// not. False with *error set otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error);
 
+// "Ties": every step ramps over at least this width in its own units (2^-10), so a value sitting
+// on a threshold within float noise gives one answer. "Feathers": a feather is at most this wide.
+constexpr double kTieWidth = 1.0 / 1024;
+constexpr double kMaxFeather = 0.125;
+
 // The model's pieces, public so the tests can pin them against the documented formulas.
+// feathered_step(edge, 0, x) is the hard step (the tie width's ramp).
 double feathered_step(double edge, double w, double x);
+double feather_width(double feather_px, double gradient);  // min(px * |grad|, kMaxFeather)
 double sample_band_lut(const std::vector<double>& lut, double x);  // linear filter, texel-center clamp
 std::vector<double> bake_curve(const std::vector<CurvePoint>& points, int size);
 

@@ -20,7 +20,7 @@ float hatch_key_n_dot_l(vec3 p, vec3 n) {
 // 0 in the unlit one{{#diffuse_bands}}, a step between them per band{{/diffuse_bands}}. Hard edges, so the mask follows the cel edge.
 float hatch_banded_light(float d) {
 {{#diffuse_step}}
-	return 1.0 - step(d, band_threshold);
+	return toon_hard_step(band_threshold, d);
 {{/diffuse_step}}
 {{#diffuse_bands}}
 	float lit = 0.0;

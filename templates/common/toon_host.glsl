@@ -49,7 +49,7 @@ vec3 toon_shade(vec3 p, vec3 n) {
 {{/lights_accumulate}}
 {{/lights_single}}
 {{^lights_single}}
-	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
 		vec3 L;

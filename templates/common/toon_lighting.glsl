@@ -7,7 +7,7 @@
 vec3 toon_band_tone(float d) {
 {{#diffuse_step}}
 {{#diffuse_feather}}
-	float lit = toon_feathered_step(band_threshold, band_feather_px * fwidth(d), d);
+	float lit = toon_feathered_step(band_threshold, toon_feather_width(band_feather_px, d), d);
 {{/diffuse_feather}}
 {{^diffuse_feather}}
 	float lit = toon_hard_step(band_threshold, d);
@@ -33,7 +33,7 @@ vec3 toon_band_tone(float d) {
 {{/diffuse_bands}}
 {{#diffuse_bands}}
 {{#diffuse_feather}}
-	float w = band_feather_px * fwidth(d);
+	float w = toon_feather_width(band_feather_px, d);
 {{/diffuse_feather}}
 	vec3 tone = shade_color;
 {{band_mix_lines}}
@@ -49,7 +49,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 	// The exponent never reaches 0, so pow never sees 0^0 when gloss is 0.
 	float blinn_phong = pow(n_dot_h, max(specular_gloss * specular_gloss, 0.001)) * (1.0 - step(d, 0.0));
 {{#specular_feather}}
-	float highlight = toon_feathered_step(specular_threshold, specular_feather_px * fwidth(blinn_phong), blinn_phong);
+	float highlight = toon_feathered_step(specular_threshold, toon_feather_width(specular_feather_px, blinn_phong), blinn_phong);
 {{/specular_feather}}
 {{^specular_feather}}
 	float highlight = toon_hard_step(specular_threshold, blinn_phong);
@@ -65,7 +65,7 @@ vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
 	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 {{#rim_feather}}
-	float lit = toon_feathered_step(1.0 - rim_threshold, rim_feather_px * fwidth(rim), rim);
+	float lit = toon_feathered_step(1.0 - rim_threshold, toon_feather_width(rim_feather_px, rim), rim);
 {{/rim_feather}}
 {{^rim_feather}}
 	float lit = toon_hard_step(1.0 - rim_threshold, rim);

@@ -88,7 +88,7 @@ std::vector<StripCase> cases() {
          p["specular"]["feather_px"] = 0;
          p["rim"]["feather_px"] = 0;
        },
-       {"fwidth", "toon_feathered_step", "band_feather_px", "specular_feather_px", "rim_feather_px"}, {}},
+       {"dFdx", "dFdy", "ddx", "ddy", "toon_feather_width", "toon_feathered_step", "band_feather_px", "specular_feather_px", "rim_feather_px"}, {}},
       {"light_clamp", [](json& p) { p["lights"]["clamp"] = false; }, {}, {},
        {"light_diffuse = clamp(light_diffuse, 0.0, 1.0)", "light_specular = clamp(light_specular, 0.0, 1.0)"}},
   };

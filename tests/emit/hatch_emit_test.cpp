@@ -161,7 +161,7 @@ TEST(HatchEmit, BandsAndCurveMasksFollowTheToonBands) {
                                                                 {"threshold": 0.6, "color": "#ffffff"}]})");
   BuildResult b = build(bands);
   const std::string& frag = text_of(b, "glsl/hatch.frag");
-  EXPECT_NE(frag.find("lit += (1.0 - step(d, band_2_threshold)) * (1.0 / 2.0);"), std::string::npos);
+  EXPECT_NE(frag.find("lit += toon_hard_step(band_2_threshold, d) * (1.0 / 2.0);"), std::string::npos);
   json curve = hatched(json::object());
   curve["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0.5], [1, 1]]}})");
   BuildResult c = build(curve);
