@@ -211,22 +211,26 @@ std::vector<float> bake_band_curve(const std::vector<CurvePoint>& points, int si
   return lut;
 }
 
-// A curve that only jumps from 0 to 1 once, within one LUT texel, is a step: its rise's middle
-// becomes the threshold. Returns a negative value for any other curve.
+// A band curve whose *sampled* LUT is a hard step: the step that gives the same image, or a
+// negative value. The LUT is read with linear filtering, so a baked 0 texel next to a 1 texel is
+// a linear ramp one texel interval (1 / (lut_size - 1)) wide, never a step. A hard step is itself
+// a ramp of the tie width 2^-10 (docs/shading-model.md, "Ties"), so the two are the same image
+// exactly when every texel is 0 or 1, there is one 0-to-1 transition and no fall, and that ramp
+// is no wider than the tie width: lut_size >= 1025. The step then starts where the ramp does,
+// at the last 0 texel. (Comparing the curve's points instead would take any rise narrower than a
+// texel: with lut_size 2 the identity curve would become a step at 0.5.)
 double curve_as_step(const DiffuseStyle& d) {
-  double rise_start = -1, rise_end = -1;
-  for (size_t i = 0; i + 1 < d.curve.size(); ++i) {
-    const CurvePoint& a = d.curve[i];
-    const CurvePoint& b = d.curve[i + 1];
-    bool ends_binary = (a.y == 0 || a.y == 1) && (b.y == 0 || b.y == 1);
-    if (!ends_binary || (a.y == 1 && b.y == 0)) return -1;
-    if (a.y == 0 && b.y == 1) {
-      if (rise_start >= 0) return -1;
-      rise_start = a.x, rise_end = b.x;
-    }
+  constexpr double kTieWidth = 1.0 / 1024;  // the hard step's ramp (templates/common/toon_helpers.glsl)
+  if (d.lut_size < 2 || 1.0 / (d.lut_size - 1) > kTieWidth) return -1;
+  std::vector<float> lut = bake_band_curve(d.curve, d.lut_size);
+  int last_zero = -1;
+  for (size_t i = 0; i < lut.size(); ++i) {
+    if (lut[i] != 0.0f && lut[i] != 1.0f) return -1;
+    if (i > 0 && lut[i - 1] == 1.0f && lut[i] == 0.0f) return -1;  // a fall
+    if (lut[i] == 0.0f) last_zero = static_cast<int>(i);
   }
-  if (rise_start < 0 || rise_end - rise_start > 1.0 / (d.lut_size - 1)) return -1;
-  return (rise_start + rise_end) / 2;
+  if (last_zero < 0 || last_zero + 1 >= static_cast<int>(lut.size())) return -1;  // all 1 or all 0: no edge
+  return static_cast<double>(last_zero) / (d.lut_size - 1);
 }
 
 StyleModel specialize(const StyleModel& style, const SceneModel& scene, std::vector<std::string>& notes) {

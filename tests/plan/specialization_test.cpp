@@ -138,8 +138,9 @@ TEST(Specialization, NoOpParametersLeaveNoCode) {
 }
 
 TEST(Specialization, SingleStepCurveBecomesAStepWithoutTexture) {
+  // 2048 texels: the sampled LUT's ramp (1/2047) is narrower than a hard step's tie width (2^-10).
   std::string curve = with(kPreset, [](json& p) {
-    p["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.502, 1], [1, 1]], "lut_size": 256}})");
+    p["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.5002, 1], [1, 1]], "lut_size": 2048}})");
   });
   BuildResult r = build(curve);
   EXPECT_TRUE(r.plan.has("diffuse.step"));
@@ -152,6 +153,27 @@ TEST(Specialization, SingleStepCurveBecomesAStepWithoutTexture) {
     p["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.3, 0], [0.301, 1], [0.6, 1], [0.601, 0], [1, 0]]}})");
   });
   EXPECT_TRUE(build(two).plan.has("diffuse.curve"));
+}
+
+// Issue 16, class 3: a curve becomes a step only when the image is provably the same. The LUT is
+// sampled with linear filtering, so a rise between two texels is a ramp one texel interval wide.
+TEST(Specialization, CurveStaysACurveUnlessItsSampledLutIsAStep) {
+  auto curve_of = [](const char* diffuse) {
+    return with(kPreset, [&](json& p) { p["diffuse"] = json::parse(diffuse); });
+  };
+  // The identity curve in a 2-texel LUT is a linear ramp, not a step at 0.5.
+  EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [1, 1]], "lut_size": 2}})"))
+                  .plan.has("diffuse.curve"));
+  // A sharp rise in a 256-texel LUT is a ramp 1/255 wide: four times the tie width.
+  EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.502, 1], [1, 1]], "lut_size": 256}})"))
+                  .plan.has("diffuse.curve"));
+  // A rise ending between texel centres leaves a partial texel (0.5 at x = 2/4): not binary.
+  EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.25, 0], [0.75, 1], [1, 1]], "lut_size": 2049}})"))
+                  .plan.has("diffuse.curve"));
+  BuildResult step = build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.5002, 1], [1, 1]], "lut_size": 2048}})"));
+  ASSERT_TRUE(step.plan.has("diffuse.step"));
+  // The step starts where the sampled ramp does: at the last 0 texel, 1023 / 2047.
+  EXPECT_TRUE(has_note(step, std::to_string(1023.0 / 2047.0)));
 }
 
 TEST(Bake, ValuesBecomeConstantsAndNoMaterialBlockRemains) {
