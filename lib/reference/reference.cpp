@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 
@@ -325,6 +326,33 @@ int band_index(const StyleModel& s, double d) {
   return 0;
 }
 
+// The GPU clips at the camera's near and far planes: a sphere crossing the near plane shows its
+// outline hull's inside, one beyond the far plane vanishes. The reference traces unclipped rays,
+// so it refuses a scene whose sphere, or its `model` outline hull (a sphere of radius
+// scale * (1 + width); a `pixels` hull moves vertices in screen space only, not in depth),
+// reaches either plane, rather than draw a picture the GPU cannot.
+bool within_depth_range(const StyleModel& style, const render::Scene& scene, const Context& c, std::string* error) {
+  bool model_hull = style.outline.enabled && c.outline && style.outline.unit == OutlineUnit::Model;
+  double extent = c.radius * (model_hull ? 1 + style.outline.width : 1);
+  double depth = -c.center.z;  // view depth of the center (the camera looks down -Z)
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  if (depth - extent < scene.camera.near_z) {
+    *error = "the sphere" + std::string(model_hull ? " (with its outline hull)" : "") + " reaches nearer than the camera's near plane (" +
+             text(scene.camera.near_z) + "), where the GPU clips it; the CPU reference does not clip: move the eye back or lower `near`";
+    return false;
+  }
+  if (depth + extent > scene.camera.far_z) {
+    *error = "the sphere" + std::string(model_hull ? " (with its outline hull)" : "") + " reaches beyond the camera's far plane (" +
+             text(scene.camera.far_z) + "), where the GPU clips it; the CPU reference does not clip: raise `far`";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 double feathered_step(double edge, double w, double x) { return smoothstep(edge, edge + std::max(w, kTieWidth), x); }
@@ -383,6 +411,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
     *error = "the camera is inside the sphere";
     return false;
   }
+  if (!within_depth_range(style, scene, c, error)) return false;
   for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
     const render::Light& l = scene.lights[i];
     LightView lv;
