@@ -51,10 +51,10 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   int code = kOk;
   render::Scene scene;
   std::string error;
-  if (!make_scene(a.scene, &scene, &error)) {
-    std::cerr << "toonc: error: " << error << "\n";
-    bool built_in = a.scene.scene == "sphere" || a.scene.scene == "objects" || a.scene.scene == "edges";
-    return built_in ? kUsageError : kBadPreset;
+  bool bad_file = false;
+  if (!make_scene(a.scene, &scene, &error, &bad_file)) {
+    std::cerr << (bad_file ? "" : "toonc: error: ") << error << "\n";
+    return bad_file ? kBadPreset : kUsageError;
   }
   BuildResult build;
   if (!compile_for_render(a.preset, &build, &code)) return code;

@@ -14,10 +14,13 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
       ->check(CLI::IsMember({"uvsphere", "icosphere", "torus", "cube", "plane"}))
       ->capture_default_str()
       ->each(given);
-  cmd->add_option("--tess", a.tess, "Tessellation (uvsphere/torus: segments; icosphere: subdivisions)")
-      ->check(CLI::Range(1, 4096))
+  auto tess_given = [&a](const auto&) { a.tess_given = true; };
+  cmd->add_option("--tess", a.tess,
+                  "Tessellation (uvsphere/torus: segments 3..4096; icosphere: subdivisions 0..7; cube: 1..256; plane: "
+                  "1..1024)")
       ->capture_default_str()
-      ->each(given);
+      ->each(given)
+      ->each(tess_given);
   cmd->add_option("--size", a.size, "Image width and height in pixels")->check(CLI::Range(1, 8192))->capture_default_str();
   cmd->add_option("--eye", a.eye, "Camera position x y z (looks at the scene's target)")->expected(3);
   cmd->add_option("--fov", a.fov, "Vertical field of view in degrees")->check(CLI::Range(1.0, 170.0));
@@ -26,7 +29,24 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--point-light", a.point_lights, "Extra point light x,y,z,r,g,b,range (repeatable)");
 }
 
-bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
+namespace {
+
+// The flag that set the value at a scene pointer (validate_scene's problems), for usage errors.
+std::string flag_for(const std::string& pointer) {
+  if (pointer.rfind("/lights/0/direction", 0) == 0) return "--light-dir";
+  if (pointer.rfind("/lights/0/color", 0) == 0) return "--light-color";
+  if (pointer.rfind("/lights/", 0) == 0) return "--point-light";
+  if (pointer == "/camera/fov_y") return "--fov";
+  if (pointer.rfind("/camera/", 0) == 0) return "--eye";
+  if (pointer.rfind("/objects/0/tess", 0) == 0) return "--tess";
+  if (pointer == "/size") return "--size";
+  return "--scene";
+}
+
+}  // namespace
+
+bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error, bool* bad_file) {
+  *bad_file = false;
   if (a.mesh_or_tess_given && a.scene != "sphere") {
     *error = "--mesh and --tess shape the built-in sphere scene; set `mesh` and `tess` per object in a scene file";
     return false;
@@ -40,14 +60,18 @@ bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
   } else if (a.scene == "edges") {
     s = render::make_edges_scene(a.size);
   } else {
-    if (!render::load_scene_json(a.scene, render::make_sphere_scene(a.size), &s, error)) return false;
+    if (!render::load_scene_json(a.scene, render::make_sphere_scene(a.size), &s, error)) {
+      *bad_file = true;  // *error holds the file's positioned diagnostics
+      return false;
+    }
     from_file = true;
   }
   if (a.scene == "sphere") {
     render::MeshKind kind;
     render::parse_mesh_kind(a.mesh, &kind);
     s.objects[0].mesh = kind;
-    s.objects[0].tess = a.tess;
+    // Without --tess an icosphere gets level 5 (20480 triangles, about the default uvsphere's).
+    s.objects[0].tess = kind == render::MeshKind::IcoSphere && !a.tess_given ? 5 : a.tess;
   }
   if (!from_file) s.width = s.height = a.size;
   if (a.eye.size() == 3) s.camera.eye = {a.eye[0], a.eye[1], a.eye[2]};
@@ -78,8 +102,10 @@ bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error) {
     l.range = v[6];
     s.lights.push_back(l);
   }
-  if (s.lights.size() > 4) {
-    *error = "at most 4 lights (the Frame block has 4 slots)";
+  // The scene file's values were checked where they stand; what is wrong now came from a flag.
+  std::vector<render::SceneProblem> problems = render::validate_scene(s);
+  if (!problems.empty()) {
+    *error = flag_for(problems[0].pointer) + ": " + problems[0].message;
     return false;
   }
   *scene = s;

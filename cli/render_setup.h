@@ -19,6 +19,7 @@ struct SceneArgs {
   std::string mesh = "uvsphere";
   int tess = 128;
   bool mesh_or_tess_given = false;  // --mesh/--tess shape the built-in sphere scene only
+  bool tess_given = false;          // without it an icosphere gets level 5 (128 is a uvsphere's)
   int size = 128;
   std::vector<double> eye;          // x y z
   double fov = 0;                   // 0: the scene's
@@ -29,8 +30,10 @@ struct SceneArgs {
 
 void add_scene_options(CLI::App* cmd, SceneArgs& args);
 
-// Builds the scene; on a bad flag or scene file prints the reason and returns false.
-bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error);
+// Builds the scene and checks its values (render::validate_scene). False with *error set: a
+// bad scene file (*bad_file; *error holds its positioned diagnostics) or a bad flag (*error names
+// the flag: a usage error).
+bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error, bool* bad_file);
 
 // Opens the Vulkan device. On failure prints `toonc: error: ...` and sets *exit_code
 // (kEnvironmentMissing when there is no device).

@@ -45,13 +45,24 @@ const char* mesh_kind_name(MeshKind kind) {
   return "?";
 }
 
-Mesh make_mesh(MeshKind kind, int tess) {
-  if (kind == MeshKind::IcoSphere) return make_icosphere(1.0, std::clamp(tess, 0, 7));
-  tess = std::max(tess, 1);
+TessRange tess_range(MeshKind kind) {
   switch (kind) {
-    case MeshKind::UvSphere: return make_uv_sphere(1.0, std::max(tess, 3), std::max(tess / 2, 2));
-    case MeshKind::IcoSphere: break;
-    case MeshKind::Torus: return make_torus(0.7, std::max(tess, 3), 0.3, std::max(tess / 2, 3));
+    case MeshKind::UvSphere: return {3, 4096};  // rings = tess / 2, at least 2
+    case MeshKind::IcoSphere: return {0, 7};    // 20 * 4^7 = 327680 triangles
+    case MeshKind::Torus: return {3, 4096};     // tube sides = tess / 2, at least 3
+    case MeshKind::Cube: return {1, 256};       // 6 * 256^2 quads
+    case MeshKind::Plane: return {1, 1024};
+  }
+  return {};
+}
+
+Mesh make_mesh(MeshKind kind, int tess) {
+  TessRange range = tess_range(kind);
+  tess = std::clamp(tess, range.min, range.max);
+  switch (kind) {
+    case MeshKind::UvSphere: return make_uv_sphere(1.0, tess, std::max(tess / 2, 2));
+    case MeshKind::IcoSphere: return make_icosphere(1.0, tess);
+    case MeshKind::Torus: return make_torus(0.7, tess, 0.3, std::max(tess / 2, 3));
     case MeshKind::Cube: return make_cube(0.7, tess);
     case MeshKind::Plane: return make_plane(1.0, tess);
   }

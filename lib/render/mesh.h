@@ -32,9 +32,16 @@ bool parse_mesh_kind(const std::string& text, MeshKind* kind);
 const char* mesh_kind_name(MeshKind kind);
 
 // `tess` means, by kind: uvsphere: segments around (rings = tess / 2); icosphere: subdivision
-// level (clamped to 0..7); torus: segments around the ring (tube sides = tess / 2);
-// cube: quads per edge; plane: quads per edge. Sizes: unit radius sphere, torus R = 0.7,
-// r = 0.3, cube of half-size 0.7, plane of half-size 1 in the XZ plane facing +Y.
+// level; torus: segments around the ring (tube sides = tess / 2); cube: quads per edge; plane:
+// quads per edge. Sizes: unit radius sphere, torus R = 0.7, r = 0.3, cube of half-size 0.7,
+// plane of half-size 1 in the XZ plane facing +Y.
+struct TessRange {
+  int min = 1, max = 1;
+};
+// The `tess` values each kind accepts (uvsphere and torus 3..4096, icosphere 0..7, cube 1..256,
+// plane 1..1024). Scene files and `--tess` refuse a value outside it (render/scene.h).
+TessRange tess_range(MeshKind kind);
+// Expects tess within tess_range(kind) (scenes are validated); clamps to it otherwise.
 Mesh make_mesh(MeshKind kind, int tess);
 
 Mesh make_uv_sphere(double radius, int segments, int rings);

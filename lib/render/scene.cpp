@@ -1,8 +1,13 @@
 #include "render/scene.h"
 
-#include <fstream>
+#include <cmath>
+#include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <type_traits>
+
+#include "diag/diagnostics.h"
+#include "io/file_io.h"
+#include "preset/json_document.h"
 
 namespace toonc::render {
 
@@ -68,125 +73,245 @@ namespace {
 
 using nlohmann::json;
 
-bool read_vec3(const json& j, const char* key, Vec3* v, std::string* error) {
-  if (!j.contains(key)) return true;
-  const json& a = j[key];
-  if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number()) {
-    *error = std::string("`") + key + "` must be an array of 3 numbers";
-    return false;
+// A problem found while reading a scene file, at a JSON pointer into it.
+struct Reader {
+  std::vector<SceneProblem> problems;
+
+  void fail(const std::string& pointer, const std::string& message) { problems.push_back({pointer, message}); }
+
+  void vec3(const json& j, const std::string& at, const char* key, Vec3* v) {
+    if (!j.contains(key)) return;
+    const json& a = j[key];
+    if (!a.is_array() || a.size() != 3 || !a[0].is_number() || !a[1].is_number() || !a[2].is_number()) {
+      fail(at + "/" + key, std::string("`") + key + "` must be an array of 3 numbers");
+      return;
+    }
+    *v = {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
   }
-  *v = {a[0].get<double>(), a[1].get<double>(), a[2].get<double>()};
-  return true;
+
+  template <typename T>
+  void number(const json& j, const std::string& at, const char* key, T* v) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_number() || (std::is_integral_v<T> && !j[key].is_number_integer())) {
+      fail(at + "/" + key, std::string("`") + key + (std::is_integral_v<T> ? "` must be an integer" : "` must be a number"));
+      return;
+    }
+    *v = j[key].get<T>();
+  }
+
+  void boolean(const json& j, const std::string& at, const char* key, bool* v) {
+    if (!j.contains(key)) return;
+    if (!j[key].is_boolean()) {
+      fail(at + "/" + key, std::string("`") + key + "` must be true or false");
+      return;
+    }
+    *v = j[key].get<bool>();
+  }
+};
+
+std::string show(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
-template <typename T>
-bool read_number(const json& j, const char* key, T* v, std::string* error) {
-  if (!j.contains(key)) return true;
-  if (!j[key].is_number()) {
-    *error = std::string("`") + key + "` must be a number";
-    return false;
-  }
-  *v = j[key].get<T>();
-  return true;
-}
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 }  // namespace
 
-bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, std::string* error) {
-  json j = json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
-    *error = "scene file is not a JSON object";
+// The largest light or background component accepted: half-float's largest value. Four such
+// lights summed and weighted stay far below FLT_MAX (a color above FLT_MAX became inf, and in
+// accumulate mode inf / inf = NaN: a black sphere).
+constexpr double kMaxColor = 65504;
+
+std::string check_color(const Vec3& c) {
+  if (!finite(c) || c.x < 0 || c.y < 0 || c.z < 0 || c.x > kMaxColor || c.y > kMaxColor || c.z > kMaxColor)
+    return "color components must be between 0 and 65504 (linear, HDR allowed), got [" + show(c.x) + ", " +
+           show(c.y) + ", " + show(c.z) + "]";
+  return "";
+}
+
+std::string check_direction(const Vec3& d) {
+  if (!finite(d) || dot(d, d) < 1e-12) return "a light direction must be a finite, non-zero vector";
+  return "";
+}
+
+std::string check_position(const Vec3& p) { return finite(p) ? "" : "a position must be finite"; }
+
+std::string check_range(double range) {
+  if (!std::isfinite(range) || range <= 0)
+    return "a point light's `range` must be greater than 0 (its attenuation reaches 0 there), got " + show(range);
+  return "";
+}
+
+std::string check_fov(double fov) {
+  if (!std::isfinite(fov) || fov < 1 || fov > 170) return "`fov_y` must be between 1 and 170 degrees, got " + show(fov);
+  return "";
+}
+
+std::string check_scale(double scale) {
+  if (!std::isfinite(scale) || scale <= 0) return "`scale` must be greater than 0, got " + show(scale);
+  return "";
+}
+
+std::string check_tess(MeshKind kind, int tess) {
+  TessRange r = tess_range(kind);
+  if (tess < r.min || tess > r.max)
+    return std::string("`tess` of mesh `") + mesh_kind_name(kind) + "` must be between " + std::to_string(r.min) +
+           " and " + std::to_string(r.max) + ", got " + std::to_string(tess);
+  return "";
+}
+
+std::vector<SceneProblem> validate_scene(const Scene& s) {
+  std::vector<SceneProblem> out;
+  auto add = [&](const std::string& pointer, const std::string& message) {
+    if (!message.empty()) out.push_back({pointer, message});
+  };
+  if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192)
+    add("/size", "image size must be between 1 and 8192 pixels");
+  add("/background", check_color(s.background));
+  const Camera& c = s.camera;
+  add("/camera/eye", check_position(c.eye));
+  add("/camera/target", check_position(c.target));
+  if (!finite(c.up) || dot(c.up, c.up) < 1e-12) add("/camera/up", "`up` must be a finite, non-zero vector");
+  if (finite(c.eye) && finite(c.target) && finite(c.up)) {
+    Vec3 forward = c.target - c.eye;
+    if (dot(forward, forward) < 1e-12)
+      add("/camera/eye", "the camera's `eye` must differ from its `target`");
+    else if (length(cross(forward, c.up)) < 1e-6 * length(forward) * length(c.up))
+      add("/camera/up", "the camera's `up` must not point along its view direction");
+  }
+  add("/camera/fov_y", check_fov(c.fov_y_degrees));
+  if (!std::isfinite(c.near_z) || c.near_z <= 0) add("/camera/near", "`near` must be greater than 0, got " + show(c.near_z));
+  if (!std::isfinite(c.far_z) || !(c.far_z > c.near_z))
+    add("/camera/far", "`far` must be finite and greater than `near` (" + show(c.near_z) + "), got " + show(c.far_z));
+  if (s.lights.size() > 4) add("/lights", "at most 4 lights (the Frame block has 4 slots)");
+  for (size_t i = 0; i < s.lights.size(); ++i) {
+    const Light& l = s.lights[i];
+    std::string at = "/lights/" + std::to_string(i);
+    add(at + "/color", check_color(l.color));
+    if (l.directional) {
+      add(at + "/direction", check_direction(l.direction));
+    } else {
+      add(at + "/position", check_position(l.position));
+      add(at + "/range", check_range(l.range));
+    }
+  }
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    const SceneObject& o = s.objects[i];
+    std::string at = "/objects/" + std::to_string(i);
+    add(at + "/tess", check_tess(o.mesh, o.tess));
+    add(at + "/translate", check_position(o.translate));
+    add(at + "/scale", check_scale(o.scale));
+    if (!std::isfinite(o.rotate_y_degrees)) add(at + "/rotate_y", "`rotate_y` must be finite");
+  }
+  return out;
+}
+
+bool parse_scene_json(const std::string& text, const std::string& display_path, const Scene& base, Scene* scene,
+                      std::string* error) {
+  Diagnostics diags;
+  JsonDocument doc;
+  if (!doc.parse(text, display_path, diags)) {
+    *error = diags.format();
     return false;
   }
+  const json& j = doc.root();
+  if (!j.is_object()) {
+    diags.error(display_path, doc.value_pos(""), "a scene file must be a JSON object");
+    *error = diags.format();
+    return false;
+  }
+  Reader r;
   Scene s = base;
   if (j.contains("name") && j["name"].is_string()) s.name = j["name"].get<std::string>();
-  if (!read_number(j, "width", &s.width, error) || !read_number(j, "height", &s.height, error))
-    return false;
+  r.number(j, "", "width", &s.width);
+  r.number(j, "", "height", &s.height);
   if (j.contains("size")) {
-    if (!read_number(j, "size", &s.width, error)) return false;
+    r.number(j, "", "size", &s.width);
     s.height = s.width;
   }
-  if (!read_vec3(j, "background", &s.background, error)) return false;
+  r.vec3(j, "", "background", &s.background);
   if (j.contains("camera")) {
     const json& c = j["camera"];
-    if (!read_vec3(c, "eye", &s.camera.eye, error) || !read_vec3(c, "target", &s.camera.target, error) ||
-        !read_vec3(c, "up", &s.camera.up, error) || !read_number(c, "fov_y", &s.camera.fov_y_degrees, error) ||
-        !read_number(c, "near", &s.camera.near_z, error) || !read_number(c, "far", &s.camera.far_z, error))
-      return false;
-    if (c.contains("reversed_z")) {
-      if (!c["reversed_z"].is_boolean()) {
-        *error = "`reversed_z` must be true or false";
-        return false;
-      }
-      s.camera.reversed_z = c["reversed_z"].get<bool>();
-    }
+    r.vec3(c, "/camera", "eye", &s.camera.eye);
+    r.vec3(c, "/camera", "target", &s.camera.target);
+    r.vec3(c, "/camera", "up", &s.camera.up);
+    r.number(c, "/camera", "fov_y", &s.camera.fov_y_degrees);
+    r.number(c, "/camera", "near", &s.camera.near_z);
+    r.number(c, "/camera", "far", &s.camera.far_z);
+    r.boolean(c, "/camera", "reversed_z", &s.camera.reversed_z);
   }
   if (j.contains("lights")) {
-    if (!j["lights"].is_array()) {
-      *error = "`lights` must be an array";
-      return false;
-    }
-    s.lights.clear();
-    for (const json& l : j["lights"]) {
+    if (!j["lights"].is_array()) r.fail("/lights", "`lights` must be an array");
+    if (j["lights"].is_array()) s.lights.clear();
+    for (size_t i = 0; j["lights"].is_array() && i < j["lights"].size(); ++i) {
+      const json& l = j["lights"][i];
+      std::string at = "/lights/" + std::to_string(i);
       Light light;
-      std::string type = l.value("type", "directional");
-      if (type != "directional" && type != "point") {
-        *error = "light `type` must be \"directional\" or \"point\"";
-        return false;
+      std::string type = l.is_object() && l.contains("type") && l["type"].is_string() ? l["type"].get<std::string>()
+                                                                                      : "directional";
+      if (type != "directional" && type != "point") r.fail(at + "/type", "light `type` must be \"directional\" or \"point\"");
+      light.directional = type != "point";
+      if (l.is_object()) {
+        r.vec3(l, at, "direction", &light.direction);
+        r.vec3(l, at, "position", &light.position);
+        r.vec3(l, at, "color", &light.color);
+        r.number(l, at, "range", &light.range);
       }
-      light.directional = type == "directional";
-      if (!read_vec3(l, "direction", &light.direction, error) || !read_vec3(l, "position", &light.position, error) ||
-          !read_vec3(l, "color", &light.color, error) || !read_number(l, "range", &light.range, error))
-        return false;
       s.lights.push_back(light);
     }
   }
   if (j.contains("objects")) {
-    if (!j["objects"].is_array()) {
-      *error = "`objects` must be an array";
-      return false;
-    }
-    s.objects.clear();
-    for (const json& o : j["objects"]) {
+    if (!j["objects"].is_array()) r.fail("/objects", "`objects` must be an array");
+    if (j["objects"].is_array()) s.objects.clear();
+    for (size_t i = 0; j["objects"].is_array() && i < j["objects"].size(); ++i) {
+      const json& o = j["objects"][i];
+      std::string at = "/objects/" + std::to_string(i);
       SceneObject obj;
-      std::string mesh = o.value("mesh", "uvsphere");
-      if (!parse_mesh_kind(mesh, &obj.mesh)) {
-        *error = "unknown mesh `" + mesh + "`";
-        return false;
+      std::string mesh = o.is_object() && o.contains("mesh") && o["mesh"].is_string() ? o["mesh"].get<std::string>()
+                                                                                      : "uvsphere";
+      if (!parse_mesh_kind(mesh, &obj.mesh)) r.fail(at + "/mesh", "unknown mesh `" + mesh + "`");
+      if (o.is_object()) {
+        r.number(o, at, "tess", &obj.tess);
+        r.vec3(o, at, "translate", &obj.translate);
+        r.number(o, at, "scale", &obj.scale);
+        r.number(o, at, "rotate_y", &obj.rotate_y_degrees);
+        obj.outline = obj.mesh != MeshKind::Plane;
+        r.boolean(o, at, "outline", &obj.outline);
+        r.boolean(o, at, "smooth_hull", &obj.smooth_hull);
       }
-      if (!read_number(o, "tess", &obj.tess, error) || !read_vec3(o, "translate", &obj.translate, error) ||
-          !read_number(o, "scale", &obj.scale, error) || !read_number(o, "rotate_y", &obj.rotate_y_degrees, error))
-        return false;
-      obj.outline = o.value("outline", obj.mesh != MeshKind::Plane);
-      obj.smooth_hull = o.value("smooth_hull", false);
       s.objects.push_back(obj);
     }
   }
-  if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192) {
-    *error = "image size must be between 1 and 8192 pixels";
-    return false;
+  // The value rules apply once the file's own types are right (a wrong type keeps the default).
+  std::vector<SceneProblem> problems = r.problems;
+  if (problems.empty()) problems = validate_scene(s);
+  for (const SceneProblem& p : problems) {
+    // A value the file did not give (a default) is reported at the closest parent the file has.
+    std::string pointer = p.pointer == "/size" && !j.contains("size") ? (j.contains("width") ? "/width" : "") : p.pointer;
+    diags.error(display_path, doc.value_pos(pointer), p.message);
   }
-  if (s.lights.size() > 4) {
-    *error = "at most 4 lights (the Frame block has 4 slots)";
+  if (diags.has_errors()) {
+    *error = diags.format();
+    while (!error->empty() && error->back() == '\n') error->pop_back();
     return false;
   }
   *scene = s;
   return true;
 }
 
+bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, std::string* error) {
+  return parse_scene_json(text, "scene.json", base, scene, error);
+}
+
 bool load_scene_json(const std::string& path, const Scene& base, Scene* scene, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = "cannot read scene file " + path;
+  std::string text;
+  if (!read_file_text(path, &text)) {
+    *error = path + ": error: cannot read the scene file";
     return false;
   }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (!parse_scene_json(ss.str(), base, scene, error)) {
-    *error = path + ": " + *error;
-    return false;
-  }
-  return true;
+  return parse_scene_json(text, path, base, scene, error);
 }
 
 }  // namespace toonc::render

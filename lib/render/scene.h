@@ -63,9 +63,30 @@ Scene make_objects_scene(int size);
 // "boots touching" pair, two small spheres 0.02 apart (the study's week 3).
 Scene make_edges_scene(int size);
 
+// The value rules every scene obeys (docs/rendering.md, "Scene values"), however it was made:
+// a scene file reports each at the value's position, the CLI as a usage error naming the flag.
+struct SceneProblem {
+  std::string pointer;  // JSON pointer of the value in a scene file, e.g. "/lights/1/range"
+  std::string message;
+};
+std::vector<SceneProblem> validate_scene(const Scene& scene);
+
+// The rules for one value each (an empty string when it is fine), shared by validate_scene and
+// the CLI's flags.
+std::string check_color(const Vec3& color);        // each component in [0, 65504], finite
+std::string check_direction(const Vec3& direction); // finite, non-zero
+std::string check_position(const Vec3& position);   // finite
+std::string check_range(double range);              // point lights: finite, > 0
+std::string check_fov(double fov_y_degrees);        // [1, 170], as --fov
+std::string check_scale(double scale);              // finite, > 0
+std::string check_tess(MeshKind kind, int tess);    // within tess_range(kind)
+
 // Reads a scene JSON (see docs/rendering.md for the fields); missing fields keep the defaults of
-// `base`. Returns false with *error set (one sentence) on a bad file.
+// `base`. Returns false on a bad file with *error set to its diagnostics, one
+// `file:line:col: error: message` per line (positions in `display_path`).
 bool load_scene_json(const std::string& path, const Scene& base, Scene* scene, std::string* error);
-bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, std::string* error);
+bool parse_scene_json(const std::string& text, const std::string& display_path, const Scene& base, Scene* scene,
+                      std::string* error);
+bool parse_scene_json(const std::string& text, const Scene& base, Scene* scene, std::string* error);  // "scene.json"
 
 }  // namespace toonc::render
