@@ -102,12 +102,19 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
+  // The reference of the picture written: with an edge pass, the reference lines over the toon
+  // reference (the sphere scene) or over the G-buffer's color (any other scene).
+  const ImageRGBA8 reference_picture =
+      !a.compare ? ImageRGBA8{}
+      : has_edges ? edges.reference_image(build.style.edges, toon_not_compared.empty() ? check.reference.linear
+                                                                                       : std::vector<double>{})
+                  : check.reference.srgb;
   if (a.compare && !a.diff.empty() &&
-      !write_png(a.diff, compare::diff_image(check.gpu.image, check.reference.srgb, {}), &error)) {
+      !write_png(a.diff, compare::diff_image(check.gpu.image, reference_picture, {}), &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
-  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, check.reference.srgb, &error)) {
+  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, reference_picture, &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }

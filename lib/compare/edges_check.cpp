@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "render/preset_input.h"
+#include "render/renderer.h"
 
 namespace toonc::compare {
 
@@ -16,6 +17,24 @@ MaskAgreement compare_mask(const std::vector<float>& rgba, const std::vector<dou
     (ambiguous[i] ? a.near_threshold : a.unexplained)++;
   }
   return a;
+}
+
+ImageRGBA8 EdgesCheck::reference_image(const EdgeStyle& style, const std::vector<double>& toon_reference) const {
+  const int w = reference.width, h = reference.height;
+  const size_t n = size_t(w) * h;
+  const bool over_toon = toon_reference.size() == n * 3;
+  Color line = to_linear(style.line_color);
+  const double line_rgb[3] = {line.r, line.g, line.b};
+  ImageRGBA8 img(w, h);
+  for (size_t i = 0; i < n; ++i) {
+    double a = reference.dilated[i] * style.opacity;
+    for (int c = 0; c < 3; ++c) {
+      double v = over_toon ? toon_reference[i * 3 + c] * (1 - a) + line_rgb[c] * a : reference.composite[i * 3 + c];
+      img.pixels[i * 4 + c] = render::linear_to_srgb8(float(v));
+    }
+    img.pixels[i * 4 + 3] = 255;
+  }
+  return img;
 }
 
 bool check_edges_on(render::Renderer& renderer, const BuildResult& build, Target target, const render::Scene& scene,

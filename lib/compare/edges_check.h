@@ -34,6 +34,12 @@ struct EdgesCheck {
   MaskAgreement detection;  // the one-pixel mask of the first pass
   MaskAgreement final;      // after the dilation pass (= detection for 1 px lines)
   bool pass() const { return detection.pass() && final.pass(); }
+
+  // The CPU reference of the edge picture, sRGB-encoded like `gpu.image`: the reference lines
+  // (`reference.dilated`) over `toon_reference` (the CPU toon reference, linear RGB, where the
+  // scene has one) or else over the G-buffer's own color (`reference.composite`). What
+  // `toonc render --compare --reference-out/--diff` write and diff for an edge preset.
+  ImageRGBA8 reference_image(const EdgeStyle& style, const std::vector<double>& toon_reference) const;
 };
 
 // Renders the G-buffer and the edge passes of `target`, then the reference. False with *error
