@@ -59,10 +59,20 @@ float3 toon_safe_normalize(float3 v) {
 	return v * rsqrt(max(dot(v, v), 0.000000000001));
 }
 
-// 1 strictly above `edge`, 0 at or below it. A feather w > 0 ramps over [edge, edge + w], so
-// a threshold of exactly 0 keeps the unlit side unlit and exactly 1 lights nothing.
+// Width in x of a feather `px` pixels wide: the round screen gradient of x (|grad x|, not
+// fwidth's |dx| + |dy|, which turns wide feathers into diamonds) times px, bounded to 1/8 in x.
+// The bound: on a silhouette the helper pixels extrapolate the normal past edge-on triangles,
+// so the gradient there is unbounded and an unbounded feather would draw lit silhouette pixels
+// in the ramp (docs/shading-model.md, "Feathers").
+float toon_feather_width(float px, float x) {
+	return min(px * length(float2(ddx(x), ddy(x))), 0.125);
+}
+
+// 1 above the ramp [edge, edge + w], 0 at or below `edge`. The ramp is never narrower than the
+// tie width 2^-10 (docs/shading-model.md, "Ties"), so a threshold of exactly 0 keeps the
+// unlit side unlit and exactly 1 lights nothing.
 float toon_feathered_step(float edge, float w, float x) {
-	return w > 0.0 ? smoothstep(edge, edge + w, x) : 1.0 - step(x, edge);
+	return smoothstep(edge, edge + max(w, 0.0009765625), x);
 }
 
 // Perceived brightness of a linear color (ITU-R BT.709 weights).
@@ -87,7 +97,7 @@ float toon_received_shadow(float3 p) {
 // Light multiplier for diffuse intensity d = clamp(N.L, 0, 1): shade_color in the unlit band,
 // white (or the band's color) in the lit ones.
 float3 toon_band_tone(float d) {
-	float lit = toon_feathered_step(band_threshold, band_feather_px * fwidth(d), d);
+	float lit = toon_feathered_step(band_threshold, toon_feather_width(band_feather_px, d), d);
 	// Graded shape: the lit band keeps the Lambert gradient.
 	lit *= d;
 	return lerp(shade_color, float3(1.0, 1.0, 1.0), lit);
@@ -99,7 +109,7 @@ float3 toon_specular(float3 N, float3 V, float3 L, float d) {
 	float n_dot_h = clamp(dot(N, H), 0.0, 1.0);
 	// The exponent never reaches 0, so pow never sees 0^0 when gloss is 0.
 	float blinn_phong = pow(n_dot_h, max(specular_gloss * specular_gloss, 0.001)) * (1.0 - step(d, 0.0));
-	float highlight = toon_feathered_step(specular_threshold, specular_feather_px * fwidth(blinn_phong), blinn_phong);
+	float highlight = toon_feathered_step(specular_threshold, toon_feather_width(specular_feather_px, blinn_phong), blinn_phong);
 	return highlight * specular_strength * specular_color;
 }
 
@@ -108,7 +118,7 @@ float3 toon_specular(float3 N, float3 V, float3 L, float d) {
 float3 toon_rim(float3 N, float3 V, float n_dot_l) {
 	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
-	float lit = toon_feathered_step(1.0 - rim_threshold, rim_feather_px * fwidth(rim), rim);
+	float lit = toon_feathered_step(1.0 - rim_threshold, toon_feather_width(rim_feather_px, rim), rim);
 	lit *= rim;
 	return lit * rim_strength * rim_color;
 }
@@ -162,7 +172,7 @@ float3 toon_shade(float3 p, float3 n) {
 	float4 sum = float4(0.0, 0.0, 0.0, 0.0);
 	// Only light 0, the key light, receives shadows.
 	float key_shadow = toon_received_shadow(p);
-	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
 		float3 L;

@@ -33,9 +33,12 @@ vec3 toon_safe_normalize(vec3 v) {
 	return v * inversesqrt(max(dot(v, v), 0.000000000001));
 }
 
-// 1 strictly above `edge`, 0 at or below it (a hard cel edge).
+// A hard cel edge: 0 at or below `edge`, 1 from edge + 2^-10 up. The 2^-10 ramp is the tie
+// rule (docs/shading-model.md, "Ties"): a surface whose value sits on the threshold (a floor
+// under a 30 degree sun at threshold 0.5) jitters by a few ulp, and smoothstep is flat at its
+// start, so that jitter moves the result by ~1e-5, not from 0 to 1; GLSL and HLSL agree.
 float toon_hard_step(float edge, float x) {
-	return 1.0 - step(x, edge);
+	return smoothstep(edge, edge + 0.0009765625, x);
 }
 
 // ---- toonc shading library: one light (templates/common/toon_lighting.glsl) ----
@@ -82,7 +85,7 @@ vec3 toon_shade(vec3 p, vec3 n) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
-	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
 		vec3 L;

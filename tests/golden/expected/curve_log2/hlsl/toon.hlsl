@@ -125,7 +125,7 @@ float3 toon_shade(float3 p, float3 n) {
 	float3 diffuse = float3(0.0, 0.0, 0.0);
 	// Only light 0, the key light, receives shadows.
 	float key_shadow = toon_received_shadow(p);
-	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
 		float3 L;

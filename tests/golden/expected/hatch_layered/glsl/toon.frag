@@ -37,10 +37,28 @@ vec3 toon_safe_normalize(vec3 v) {
 	return v * inversesqrt(max(dot(v, v), 0.000000000001));
 }
 
-// 1 strictly above `edge`, 0 at or below it. A feather w > 0 ramps over [edge, edge + w], so
-// a threshold of exactly 0 keeps the unlit side unlit and exactly 1 lights nothing.
+// Width in x of a feather `px` pixels wide: the round screen gradient of x (|grad x|, not
+// fwidth's |dx| + |dy|, which turns wide feathers into diamonds) times px, bounded to 1/8 in x.
+// The bound: on a silhouette the helper pixels extrapolate the normal past edge-on triangles,
+// so the gradient there is unbounded and an unbounded feather would draw lit silhouette pixels
+// in the ramp (docs/shading-model.md, "Feathers").
+float toon_feather_width(float px, float x) {
+	return min(px * length(vec2(dFdx(x), dFdy(x))), 0.125);
+}
+
+// 1 above the ramp [edge, edge + w], 0 at or below `edge`. The ramp is never narrower than the
+// tie width 2^-10 (docs/shading-model.md, "Ties"), so a threshold of exactly 0 keeps the
+// unlit side unlit and exactly 1 lights nothing.
 float toon_feathered_step(float edge, float w, float x) {
-	return w > 0.0 ? smoothstep(edge, edge + w, x) : 1.0 - step(x, edge);
+	return smoothstep(edge, edge + max(w, 0.0009765625), x);
+}
+
+// A hard cel edge: 0 at or below `edge`, 1 from edge + 2^-10 up. The 2^-10 ramp is the tie
+// rule (docs/shading-model.md, "Ties"): a surface whose value sits on the threshold (a floor
+// under a 30 degree sun at threshold 0.5) jitters by a few ulp, and smoothstep is flat at its
+// start, so that jitter moves the result by ~1e-5, not from 0 to 1; GLSL and HLSL agree.
+float toon_hard_step(float edge, float x) {
+	return smoothstep(edge, edge + 0.0009765625, x);
 }
 
 // ---- toonc shading library: one light (templates/common/toon_lighting.glsl) ----
@@ -50,7 +68,7 @@ float toon_feathered_step(float edge, float w, float x) {
 // Light multiplier for diffuse intensity d = clamp(N.L, 0, 1): shade_color in the unlit band,
 // white (or the band's color) in the lit ones.
 vec3 toon_band_tone(float d) {
-	float w = band_feather_px * fwidth(d);
+	float w = toon_feather_width(band_feather_px, d);
 	vec3 tone = shade_color;
 	tone = mix(tone, band_1_color, toon_feathered_step(band_1_threshold, w, d));
 	tone = mix(tone, band_2_color, toon_feathered_step(band_2_threshold, w, d));
@@ -90,7 +108,7 @@ vec3 toon_shade(vec3 p, vec3 n) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
-	// A uniform loop bound keeps the derivatives (fwidth) in uniform control flow.
+	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
 		vec3 L;

@@ -35,10 +35,28 @@ vec3 toon_safe_normalize(vec3 v) {
 	return v * inversesqrt(max(dot(v, v), 0.000000000001));
 }
 
-// 1 strictly above `edge`, 0 at or below it. A feather w > 0 ramps over [edge, edge + w], so
-// a threshold of exactly 0 keeps the unlit side unlit and exactly 1 lights nothing.
+// Width in x of a feather `px` pixels wide: the round screen gradient of x (|grad x|, not
+// fwidth's |dx| + |dy|, which turns wide feathers into diamonds) times px, bounded to 1/8 in x.
+// The bound: on a silhouette the helper pixels extrapolate the normal past edge-on triangles,
+// so the gradient there is unbounded and an unbounded feather would draw lit silhouette pixels
+// in the ramp (docs/shading-model.md, "Feathers").
+float toon_feather_width(float px, float x) {
+	return min(px * length(vec2(dFdx(x), dFdy(x))), 0.125);
+}
+
+// 1 above the ramp [edge, edge + w], 0 at or below `edge`. The ramp is never narrower than the
+// tie width 2^-10 (docs/shading-model.md, "Ties"), so a threshold of exactly 0 keeps the
+// unlit side unlit and exactly 1 lights nothing.
 float toon_feathered_step(float edge, float w, float x) {
-	return w > 0.0 ? smoothstep(edge, edge + w, x) : 1.0 - step(x, edge);
+	return smoothstep(edge, edge + max(w, 0.0009765625), x);
+}
+
+// A hard cel edge: 0 at or below `edge`, 1 from edge + 2^-10 up. The 2^-10 ramp is the tie
+// rule (docs/shading-model.md, "Ties"): a surface whose value sits on the threshold (a floor
+// under a 30 degree sun at threshold 0.5) jitters by a few ulp, and smoothstep is flat at its
+// start, so that jitter moves the result by ~1e-5, not from 0 to 1; GLSL and HLSL agree.
+float toon_hard_step(float edge, float x) {
+	return smoothstep(edge, edge + 0.0009765625, x);
 }
 
 // Texels per tile side (the pattern is square).
