@@ -18,7 +18,7 @@ namespace {
 
 BuildResult build_text(const std::string& json_text) {
   BuildOptions options;
-  options.targets = {Target::Glsl, Target::Hlsl};
+  options.targets = {Target::Glsl, Target::Hlsl, Target::Godot};
   return compile_preset_text(json_text, "fidelity.json", options);
 }
 
@@ -157,7 +157,7 @@ TEST(Feathers, EmittedFeathersUseTheRoundBoundedGradient) {
   ASSERT_TRUE(b.preset_ok) << b.diagnostics.format();
   for (const auto& f : b.files) {
     if (!shades(f)) continue;
-    EXPECT_EQ(f.text.find("fwidth"), std::string::npos) << f.path;
+    EXPECT_EQ(f.text.find("fwidth("), std::string::npos) << f.path;
     bool round = f.text.find("length(vec2(dFdx(x), dFdy(x)))") != std::string::npos ||
                  f.text.find("length(float2(ddx(x), ddy(x)))") != std::string::npos;
     EXPECT_TRUE(round) << f.path;

@@ -122,8 +122,8 @@ float hatch_key_n_dot_l(float3 p, float3 n) {
 // 0 in the unlit one, a step between them per band. Hard edges, so the mask follows the cel edge.
 float hatch_banded_light(float d) {
 	float lit = 0.0;
-	lit += (1.0 - step(d, band_1_threshold)) * (1.0 / 2.0);
-	lit += (1.0 - step(d, band_2_threshold)) * (1.0 / 2.0);
+	lit += toon_hard_step(band_1_threshold, d) * (1.0 / 2.0);
+	lit += toon_hard_step(band_2_threshold, d) * (1.0 / 2.0);
 	return lit;
 }
 
