@@ -167,7 +167,7 @@ TEST(Specialization, CurveStaysACurveUnlessItsSampledLutIsAStep) {
   // A sharp rise in a 256-texel LUT is a ramp 1/255 wide: four times the tie width.
   EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.502, 1], [1, 1]], "lut_size": 256}})"))
                   .plan.has("diffuse.curve"));
-  // A rise ending between texel centres leaves a partial texel (0.5 at x = 2/4): not binary.
+  // A gradual rise bakes partial texels: not binary.
   EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.25, 0], [0.75, 1], [1, 1]], "lut_size": 2049}})"))
                   .plan.has("diffuse.curve"));
   BuildResult step = build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.5002, 1], [1, 1]], "lut_size": 2048}})"));

@@ -166,7 +166,7 @@ TEST(EdgesStability, SceneFilesTurnOnReversedZ) {
   EXPECT_NEAR(depth_at(-0.5), 1.0, 1e-12);
   EXPECT_NEAR(depth_at(-50), 0.0, 1e-12);
   EXPECT_FALSE(render::parse_scene_json(R"({"camera": {"reversed_z": 1}})", base, &scene, &error));
-  EXPECT_EQ(error, "`reversed_z` must be true or false");
+  EXPECT_EQ(error, "scene.json:1:27: error: `reversed_z` must be true or false");  // at the value
 }
 
 }  // namespace

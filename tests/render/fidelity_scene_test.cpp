@@ -168,13 +168,15 @@ TEST(TessRange, CliRefusesOutOfRangeAndReachesLevelZero) {
 
 // ---- class 6: --diff and --reference-out with an edge preset ----
 
-TEST(EdgeReferenceOut, OffTheSphereSceneWritesTheEdgeReference) {
-  std::string png = out_path("edge-ref-gpu.png"), ref = out_path("edge-ref.png"), diff = out_path("edge-diff.png");
+// Renders study_edges with --compare and --reference-out (and --diff), checks the exit code and
+// reads the picture and its reference back.
+void render_edges_with_reference(const std::string& scene_args, const std::string& name, bool with_diff) {
+  std::string png = out_path(name + "-gpu.png"), ref = out_path(name + "-ref.png"), diff = out_path(name + "-diff.png");
   std::filesystem::remove(ref);
   std::filesystem::remove(diff);
   std::string out, err;
-  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study_edges.json") + " -o " + png +
-                              " --scene edges --size 48 --compare --diff " + diff + " --reference-out " + ref,
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study_edges.json") + " -o " + png + " " +
+                              scene_args + " --compare --reference-out " + ref + (with_diff ? " --diff " + diff : ""),
                           &out, &err),
             0)
       << out << err;
@@ -182,26 +184,21 @@ TEST(EdgeReferenceOut, OffTheSphereSceneWritesTheEdgeReference) {
   std::string error;
   ASSERT_TRUE(read_png(png, &gpu, &error)) << error;
   ASSERT_TRUE(read_png(ref, &reference, &error)) << error;
-  EXPECT_TRUE(std::filesystem::exists(diff));
-  // The reference is the edge picture's (lines over the G-buffer color): it matches the GPU's.
-  EXPECT_TRUE(compare::compare_images(gpu, reference, {}).pass) << compare::compare_images(gpu, reference, {}).summary();
+  if (with_diff) EXPECT_TRUE(std::filesystem::exists(diff));
+  // The reference is the edge picture's (its lines are in both; the toon-only reference had
+  // none): the picture matches it.
+  compare::CompareReport r = compare::compare_images(gpu, reference, {});
+  EXPECT_TRUE(r.pass) << r.summary();
 }
 
+// Off the sphere scene: the reference lines over the G-buffer color (this exited 1 before).
+TEST(EdgeReferenceOut, OffTheSphereSceneWritesTheEdgeReference) {
+  render_edges_with_reference("--scene edges --size 48", "edge-ref", true);
+}
+
+// On the sphere: the reference lines over the CPU toon reference.
 TEST(EdgeReferenceOut, OnTheSphereTheReferenceHasTheLines) {
-  std::string png = out_path("edge-sphere-gpu.png"), ref = out_path("edge-sphere-ref.png");
-  std::string out, err;
-  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study_edges.json") + " -o " + png +
-                              " --size 64 --compare --reference-out " + ref,
-                          &out, &err),
-            0)
-      << out << err;
-  ImageRGBA8 gpu, reference;
-  std::string error;
-  ASSERT_TRUE(read_png(png, &gpu, &error)) << error;
-  ASSERT_TRUE(read_png(ref, &reference, &error)) << error;
-  // The lines are in both (the toon-only reference had none): the edge picture against its
-  // reference passes the comparison.
-  EXPECT_TRUE(compare::compare_images(gpu, reference, {}).pass) << compare::compare_images(gpu, reference, {}).summary();
+  render_edges_with_reference("--size 64", "edge-sphere", false);
 }
 
 }  // namespace

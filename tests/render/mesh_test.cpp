@@ -80,7 +80,7 @@ TEST(Scene, JsonOverridesDefaults) {
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_EQ(s.objects[0].mesh, MeshKind::Torus);
   EXPECT_FALSE(parse_scene_json(R"({"objects": [{"mesh": "teapot"}]})", make_sphere_scene(8), &s, &error));
-  EXPECT_EQ(error, "unknown mesh `teapot`");
+  EXPECT_EQ(error, "scene.json:1:23: error: unknown mesh `teapot`");  // at the value
   EXPECT_FALSE(parse_scene_json("[1]", make_sphere_scene(8), &s, &error));
 }
 

@@ -11,7 +11,10 @@ namespace {
 TEST(Reference, FeatheredStepIsLitStrictlyAboveTheEdge) {
   EXPECT_EQ(feathered_step(0.0, 0.0, 0.0), 0.0);  // threshold 0 leaves x = 0 unlit
   EXPECT_EQ(feathered_step(1.0, 0.0, 1.0), 0.0);  // threshold 1 lights nothing
-  EXPECT_EQ(feathered_step(0.5, 0.0, 0.5000001), 1.0);
+  // The tie rule (docs/shading-model.md, "Ties"): a hard step ramps over 2^-10 above the edge,
+  // so float noise at the threshold stays unlit and the edge is lit from 2^-10 up.
+  EXPECT_LT(feathered_step(0.5, 0.0, 0.5000001), 1e-6);
+  EXPECT_EQ(feathered_step(0.5, 0.0, 0.5 + kTieWidth), 1.0);
   EXPECT_EQ(feathered_step(0.5, 0.1, 0.5), 0.0);   // the ramp lies above the edge
   EXPECT_EQ(feathered_step(0.5, 0.1, 0.6), 1.0);
   EXPECT_NEAR(feathered_step(0.5, 0.1, 0.55), 0.5, 1e-12);
