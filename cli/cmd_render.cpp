@@ -150,10 +150,10 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   int code = kOk;
   render::Scene scene;
   std::string error;
-  if (!make_scene(a.scene, &scene, &error)) {
-    std::cerr << "toonc: error: " << error << "\n";
-    bool built_in = a.scene.scene == "sphere" || a.scene.scene == "objects" || a.scene.scene == "edges";
-    return built_in ? kUsageError : kBadPreset;
+  bool bad_file = false;
+  if (!make_scene(a.scene, &scene, &error, &bad_file)) {
+    std::cerr << (bad_file ? "" : "toonc: error: ") << error << "\n";
+    return bad_file ? kBadPreset : kUsageError;
   }
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
@@ -202,12 +202,19 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
+  // The reference of the picture written: with an edge pass, the reference lines over the toon
+  // reference (the sphere scene) or over the G-buffer's color (any other scene).
+  const ImageRGBA8 reference_picture =
+      !a.compare ? ImageRGBA8{}
+      : has_edges ? edges.reference_image(build.style.edges, toon_not_compared.empty() ? check.reference.linear
+                                                                                       : std::vector<double>{})
+                  : check.reference.srgb;
   if (a.compare && !a.diff.empty() &&
-      !write_png(a.diff, compare::diff_image(check.gpu.image, check.reference.srgb, {}), &error)) {
+      !write_png(a.diff, compare::diff_image(check.gpu.image, reference_picture, {}), &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
-  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, check.reference.srgb, &error)) {
+  if (a.compare && !a.reference_out.empty() && !write_png(a.reference_out, reference_picture, &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
