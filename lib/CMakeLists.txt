@@ -99,7 +99,7 @@ toonc_layer(emit_hlsl DIRS emit/hlsl USES emit validate)
 toonc_layer(pipeline DIRS pipeline USES diag emit emit_godot emit_glsl emit_hlsl image io plan preset style texture
             validate LIBS nlohmann_json::nlohmann_json)
 toonc_layer(godot_engine DIRS godot_engine USES diag emit image io pipeline plan)
-toonc_layer(render DIRS render USES image pipeline shader_interface texture validate LIBS Vulkan::Vulkan)
+toonc_layer(render DIRS render USES image pipeline preset shader_interface texture validate LIBS Vulkan::Vulkan)
 toonc_layer(reference DIRS reference USES image plan render style texture)
 toonc_layer(compare DIRS compare USES image pipeline reference render)
 # Real-Godot renders of the emitted materials (issue 18): a resource pack, the mirrored scene,
