@@ -5,7 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(toonc_bench emit_validate_bench.cpp)
 target_compile_options(toonc_bench PRIVATE -Wall -Wextra)
 target_link_libraries(toonc_bench PRIVATE toonc_lib benchmark::benchmark)
-target_compile_definitions(toonc_bench PRIVATE TOONC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(toonc_bench PRIVATE TOONC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_custom_target(run_bench COMMAND toonc_bench DEPENDS toonc_bench USES_TERMINAL
                   COMMENT "Running the toonc benchmarks (about 30 s on 2 cores)")
 

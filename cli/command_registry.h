@@ -5,12 +5,19 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace toonc::cli {
 
 struct GlobalOptions {
   bool json = false;  // machine-readable report on stdout
+  std::string diagnostics_format = "text";  // --diagnostics-format: text, json (= --json) or sarif
+  bool progress = false;                    // --progress: `[i/N] preset` on stderr even when not a terminal
+
+  bool sarif() const { return diagnostics_format == "sarif"; }
+  bool machine() const { return json || sarif(); }  // stdout is a report; nothing human on stderr
+  bool show_progress() const;                       // --progress, or stderr is a terminal and not machine()
 };
 
 using CommandRun = std::function<int()>;

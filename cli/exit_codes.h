@@ -11,6 +11,7 @@ enum ExitCode : int {
   kValidationFailed = 4,     // an emitted shader failed glslang / spirv-val / reflection / lint
   kEnvironmentMissing = 5,   // a needed outside part is absent (no Vulkan device, no Chromium)
   kCompareFailed = 6,        // a render did not match its reference within tolerance
+  kOutputsDiffer = 7,        // `check --against DIR`: committed outputs are stale, hand-edited, missing or extra
 };
 
 }  // namespace toonc::cli

@@ -1,9 +1,15 @@
 // toonc: the command line. Parses arguments and runs one command; all work is in lib/.
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "command_registry.h"
+#include "diagnostics_format.h"
 #include "exit_codes.h"
+#include "usage_check.h"
 
 namespace toonc::cli {
 
@@ -12,6 +18,38 @@ std::vector<RegisteredCommand>& command_registry() {
   return commands;
 }
 
+bool GlobalOptions::show_progress() const { return progress || (!machine() && ::isatty(2)); }
+
+namespace {
+
+// Which report a bad command line gets: argv is not parsed yet, so look for the flags directly.
+std::string requested_format(int argc, char** argv) {
+  std::string format = "text";
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--") break;
+    if (a == "--json") format = "json";
+    if (a == "--diagnostics-format" && i + 1 < argc) format = argv[i + 1];
+    if (a.rfind("--diagnostics-format=", 0) == 0) format = a.substr(std::strlen("--diagnostics-format="));
+  }
+  return format;
+}
+
+// A usage error as the report the caller asked for: CI parsing --json or SARIF gets one too.
+int usage_error(const std::string& message, int argc, char** argv) {
+  std::string format = requested_format(argc, argv);
+  if (format == "json") {
+    nlohmann::ordered_json j = {{"ok", false}, {"exit_code", int(kUsageError)}, {"error", message}, {"usage_error", true}};
+    std::cout << j.dump(2) << "\n";
+  } else if (format == "sarif") {
+    std::cout << sarif_log({}, kUsageError, message) << "\n";
+  } else {
+    std::cerr << "toonc: error: " << message << "\n";
+  }
+  return kUsageError;
+}
+
+}  // namespace
 }  // namespace toonc::cli
 
 int main(int argc, char** argv) {
@@ -22,6 +60,10 @@ int main(int argc, char** argv) {
   app.fallthrough();
   GlobalOptions global;
   app.add_flag("--json", global.json, "Print a machine-readable JSON report on stdout");
+  app.add_option("--diagnostics-format", global.diagnostics_format,
+                 "text (stderr), json (the --json report) or sarif (a SARIF 2.1.0 log on stdout)")
+      ->check(CLI::IsMember({"text", "json", "sarif"}));
+  app.add_flag("--progress", global.progress, "Print `[i/N] preset` on stderr before each preset (default: when stderr is a terminal)");
 
   auto& commands = command_registry();
   std::sort(commands.begin(), commands.end(),
@@ -34,6 +76,8 @@ int main(int argc, char** argv) {
     if (subs.size() > before) runs.emplace_back(subs.back(), std::move(run));
   }
 
+  std::string unknown = find_unknown_option(app, argc, argv);
+  if (!unknown.empty()) return usage_error(unknown, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,9 +85,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kUsageError;
+    if (requested_format(argc, argv) == "text") {
+      app.exit(e);
+      return kUsageError;
+    }
+    return usage_error(e.what(), argc, argv);
   }
+  if (global.diagnostics_format == "json") global.json = true;
   for (auto& [sub, run] : runs) {
     if (sub->parsed()) {
       try {

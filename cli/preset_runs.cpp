@@ -4,26 +4,35 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "build_options.h"
+#include "diagnostics_format.h"
 #include "exit_codes.h"
 
 namespace toonc::cli {
 
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
-                                       const std::string& out_dir) {
+                                       const std::string& out_dir, const RunOptions& run_options) {
   std::vector<PresetRun> runs;
-  std::map<std::string, std::string> seen;  // preset name -> first path
-  for (const auto& path : paths) {
+  std::map<std::string, std::string> seen;  // output folder -> first path
+  for (size_t i = 0; i < paths.size(); ++i) {
+    const std::string& path = paths[i];
+    if (run_options.progress) std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
     BuildOptions o = options;
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
-    PresetRun run{path, compile_preset_file(path, o)};
+    std::string folder_problem;
+    o.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
+    PresetRun run{path, folder_problem.empty() ? compile_preset_file(path, o) : BuildResult{}};
+    if (!folder_problem.empty()) run.result.diagnostics.error(path, {}, folder_problem);
     if (run.result.preset_ok) {
-      auto [it, fresh] = seen.emplace(run.result.style.name, path);
+      auto [it, fresh] = seen.emplace(run.result.folder, path);
       if (!fresh) {
         run.result.preset_ok = false;
-        run.result.diagnostics.error(path, {}, "preset name `" + run.result.style.name + "` is also used by " +
+        std::string what = o.folder_name.empty() ? "preset name `" : "output folder `";
+        run.result.diagnostics.error(path, {}, what + run.result.folder + "` is also used by " +
                                                    it->second + "; each preset needs its own output folder");
       }
     }
+    run.result.diagnostics.set_missing_rules("preset");
     runs.push_back(std::move(run));
   }
   return runs;
@@ -45,14 +54,27 @@ void print_diagnostics(const std::vector<PresetRun>& runs) {
 nlohmann::ordered_json diagnostics_json(const Diagnostics& diags) {
   auto out = nlohmann::ordered_json::array();
   for (const auto& d : diags.all()) {
-    out.push_back({{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
-                   {"severity", severity_name(d.severity)}, {"message", d.message}});
+    nlohmann::ordered_json j = {{"file", d.file}, {"line", d.pos.line}, {"col", d.pos.col},
+                                {"severity", severity_name(d.severity)}, {"message", d.message}};
+    SourcePos end = diagnostic_end(d);
+    if (end.line > 0) {
+      j["end_line"] = end.line;
+      j["end_col"] = end.col;
+    }
+    if (!d.rule.empty()) j["rule"] = d.rule;
+    out.push_back(j);
   }
   return out;
 }
 
+std::vector<Diagnostic> collect_diagnostics(const std::vector<PresetRun>& runs) {
+  std::vector<Diagnostic> all;
+  for (const auto& r : runs) all.insert(all.end(), r.result.diagnostics.all().begin(), r.result.diagnostics.all().end());
+  return all;
+}
+
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
-                        const std::string& extra_error) {
+                        const std::string& extra_error, const Diagnostics& differences) {
   nlohmann::ordered_json report;
   report["ok"] = exit_code == kOk;
   report["exit_code"] = exit_code;
@@ -64,7 +86,7 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
     p["name"] = r.result.style.name;
     p["preset_ok"] = r.result.preset_ok;
     p["shaders_ok"] = r.result.shaders_ok;
-    if (!out_dir.empty() && exit_code == 0) p["output"] = out_dir + "/" + r.result.style.name;
+    if (!out_dir.empty() && exit_code == 0) p["output"] = out_dir + "/" + r.result.folder;
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});
     p["files"] = files;
@@ -72,6 +94,7 @@ std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const
     presets.push_back(p);
   }
   report["presets"] = presets;
+  if (!differences.all().empty()) report["differences"] = diagnostics_json(differences);
   return report.dump(2);
 }
 

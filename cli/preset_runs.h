@@ -15,15 +15,23 @@ struct PresetRun {
   BuildResult result;
 };
 
+struct RunOptions {
+  std::string folder_name_mode = "name";  // --folder-name: "name" or "file"
+  bool progress = false;                  // `[i/N] preset` on stderr before each preset
+};
+
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
-                                       const std::string& out_dir);
+                                       const std::string& out_dir, const RunOptions& run_options = {});
 
 // kOk, kBadPreset or kValidationFailed, from the worst preset.
 int exit_code_for(const std::vector<PresetRun>& runs);
 
 void print_diagnostics(const std::vector<PresetRun>& runs);
+// Every run's diagnostics, in run order (for SARIF).
+std::vector<Diagnostic> collect_diagnostics(const std::vector<PresetRun>& runs);
+// `differences`: what `check --against` found, as the report's top-level "differences".
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
-                        const std::string& extra_error);
+                        const std::string& extra_error, const Diagnostics& differences = {});
 
 // Diagnostics as a JSON array of {file, line, col, severity, message}, for --json reports.
 nlohmann::ordered_json diagnostics_json(const Diagnostics& diags);

@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvulkan-dev mesa-vulkan-drivers vulkan-tools   # Vulkan loader + lavapipe (CPU device)
+  libvulkan-volk-dev                 # volk: the render path opens libvulkan.so.1 at run time
   libpng-dev
   python3-jsonschema                 # tests: bundled presets against the published schema
 )

@@ -8,18 +8,18 @@ add_executable(toonc_tests ${TOONC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/tes
 target_include_directories(toonc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(toonc_tests PRIVATE toonc_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(toonc_tests PRIVATE
-  TOONC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  TOONC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TOONC_CLI_PATH="$<TARGET_FILE:toonc>")
 add_dependencies(toonc_tests toonc)
-gtest_discover_tests(toonc_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+gtest_discover_tests(toonc_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300)
 
 # The bundled presets and the JSON Schema agree (checked by a real JSON Schema validator).
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME schema.bundled_presets_validate
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_presets.py
-                 ${CMAKE_SOURCE_DIR}/style_presets
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR}/style_presets
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # The Godot harness's own unit tests (no browser), in the copy scripts/install-godot-check.sh
 # installs; the engine itself is exercised by tests/godot/godot_engine_test.cpp.
@@ -27,4 +27,21 @@ add_test(NAME schema.bundled_presets_validate
 # CMake has configured.
 add_test(NAME godot_check.harness_unit_tests
          COMMAND sh -c "exec node --test test/unit.test.js"
-         WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/godot-check)
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/godot-check)
+
+# Issue 15, build systems and CI. The installed CMake package, end to end: install the toonc
+# built here (nothing rebuilt), find_package it from a consumer, build with Ninja, check what an
+# edit, a touched hatch PNG and a no-op rebuild run; and add_subdirectory(toonc).
+add_test(NAME cmake_package.consumer
+         COMMAND ${CMAKE_COMMAND} -DTOONC_BUILD_DIR=${PROJECT_BINARY_DIR} -DTOONC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_package_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package/consumer_test.cmake)
+set_tests_properties(cmake_package.consumer PROPERTIES TIMEOUT 300)
+# `toonc watch` with a preset saved half-written (bounded: 60 s per step).
+add_test(NAME cli.watch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/watch_test.py $<TARGET_FILE:toonc>)
+set_tests_properties(cli.watch PROPERTIES TIMEOUT 240)
+# --diagnostics-format sarif against the official schema (scripts/install-sarif-schema.sh).
+add_test(NAME cli.sarif_schema
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sarif_schema_test.py $<TARGET_FILE:toonc>
+                 ${PROJECT_BINARY_DIR}/sarif-schema/sarif-2.1.0-rtm.5.json)
+set_tests_properties(cli.sarif_schema PROPERTIES TIMEOUT 240)

@@ -1,6 +1,7 @@
 #include "diag/diagnostics.h"
 
 #include <algorithm>
+#include <regex>
 
 namespace toonc {
 
@@ -25,6 +26,18 @@ std::string format_diagnostic(const Diagnostic& d) {
   return out;
 }
 
+Diagnostic parse_diagnostic(const std::string& message) {
+  static const std::regex re(R"(^(.*?):(\d+):(\d+): (error|warning|note): (.*)$)");
+  static const std::regex file_only(R"(^(.*?): (error|warning|note): (.*)$)");
+  std::smatch m;
+  auto severity = [&](const std::string& s) {
+    return s == "error" ? Severity::Error : s == "warning" ? Severity::Warning : Severity::Note;
+  };
+  if (std::regex_match(message, m, re)) return {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5]};
+  if (std::regex_match(message, m, file_only)) return {severity(m[2]), m[1], {}, m[3]};
+  return {Severity::Error, "", {}, message};
+}
+
 void Diagnostics::error(std::string file, SourcePos pos, std::string message) {
   items_.push_back({Severity::Error, std::move(file), pos, std::move(message)});
 }
@@ -37,6 +50,11 @@ void Diagnostics::note(std::string file, SourcePos pos, std::string message) {
 void Diagnostics::add(Diagnostic d) { items_.push_back(std::move(d)); }
 void Diagnostics::append(const Diagnostics& other) {
   items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+}
+
+void Diagnostics::set_missing_rules(const std::string& rule) {
+  for (auto& d : items_)
+    if (d.rule.empty()) d.rule = rule;
 }
 
 bool Diagnostics::has_errors() const { return error_count() > 0; }

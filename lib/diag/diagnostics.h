@@ -20,6 +20,9 @@ struct Diagnostic {
   std::string file;
   SourcePos pos;
   std::string message;
+  // A stable id for the check that produced it ("preset", "shader", "godot-lint", ...), for
+  // SARIF's ruleId and --json; empty where no stage set one.
+  std::string rule;
 };
 
 class Diagnostics {
@@ -29,6 +32,8 @@ class Diagnostics {
   void note(std::string file, SourcePos pos, std::string message);
   void add(Diagnostic d);  // keeps its severity
   void append(const Diagnostics& other);
+  // Gives `rule` to every diagnostic that has none yet (a stage tags what it added).
+  void set_missing_rules(const std::string& rule);
 
   bool has_errors() const;
   int error_count() const;
@@ -42,6 +47,9 @@ class Diagnostics {
 };
 
 std::string format_diagnostic(const Diagnostic& d);
+// The inverse: a validator's `path:line:col: severity: text` (or `path: severity: text`) back
+// into a diagnostic; anything else is an error with no file.
+Diagnostic parse_diagnostic(const std::string& message);
 const char* severity_name(Severity s);
 
 }  // namespace toonc

@@ -13,4 +13,7 @@ namespace toonc {
 // Returns an empty string on success, else a message saying what failed.
 std::string write_outputs(const std::vector<const BuildResult*>& results, const std::string& out_dir);
 
+// Every file write_outputs() writes for `r`, relative to `DIR/<r.folder>/`, in writing order.
+std::vector<std::string> output_files(const BuildResult& r);
+
 }  // namespace toonc

@@ -24,21 +24,9 @@ namespace toonc {
 namespace {
 
 // Turns a positioned message ("path:line:col: error: text") back into a diagnostic.
-void add_message(Diagnostics& diags, const std::string& message) {
-  static const std::regex re(R"(^(.*?):(\d+):(\d+): (error|warning|note): (.*)$)");
-  static const std::regex file_only(R"(^(.*?): (error|warning|note): (.*)$)");
-  std::smatch m;
-  auto severity = [&](const std::string& s) {
-    return s == "error" ? Severity::Error : s == "warning" ? Severity::Warning : Severity::Note;
-  };
-  Diagnostic d;
-  if (std::regex_match(message, m, re)) {
-    d = {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5]};
-  } else if (std::regex_match(message, m, file_only)) {
-    d = {severity(m[2]), m[1], {}, m[3]};
-  } else {
-    d = {Severity::Error, "", {}, message};
-  }
+void add_message(Diagnostics& diags, const std::string& message, const char* rule) {
+  Diagnostic d = parse_diagnostic(message);
+  d.rule = rule;
   diags.add(d);
 }
 
@@ -105,7 +93,8 @@ void validate_files(BuildResult& r, const std::string& display_root, bool measur
       auto msgs = f.kind == "material" ? check_tres(f, r.files, r.binaries, display)
                   : f.kind == "scene"  ? check_godot_scene(f, r.files, display)  // validate/godot_scene_check.cpp
                                        : lint_godot_shader(f.text, display);
-      for (const auto& m : msgs) add_message(r.diagnostics, m);
+      const char* rule = f.kind == "material" ? "godot-resource" : f.kind == "scene" ? "godot-scene" : "godot-lint";
+      for (const auto& m : msgs) add_message(r.diagnostics, m, rule);
       f.valid = msgs.empty();
       continue;
     }
@@ -117,7 +106,7 @@ void validate_files(BuildResult& r, const std::string& display_root, bool measur
         s.cost = measure_cost(s.spirv);
         s.cost_measured = true;
       }
-      for (const auto& m : s.messages) add_message(r.diagnostics, m);
+      for (const auto& m : s.messages) add_message(r.diagnostics, m, "shader");
       f.valid = f.valid && s.valid;
     }
   }
@@ -185,6 +174,7 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
   if (!style) {
     BuildResult r;
     r.diagnostics = diags;
+    r.diagnostics.set_missing_rules("preset");
     return r;
   }
   return compile_style(*style, display_path, options);
@@ -196,8 +186,10 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
   for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene, options.targets))
     r.diagnostics.error(display_path, {}, problem);
+  r.diagnostics.set_missing_rules("preset");
   if (r.diagnostics.has_errors()) return r;
   r.preset_ok = true;
+  r.folder = options.folder_name.empty() ? r.style.name : options.folder_name;
   r.plan = make_plan(r.style, options.plan);
   r.files = emit_all(r.style, r.plan, options.targets);
   bool gpu_targets = options.targets.count(Target::Glsl) || options.targets.count(Target::Hlsl);
@@ -209,10 +201,12 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
     if (hatch_texture_png(r.style.hatching, &png.bytes, &why)) r.binaries.push_back(std::move(png));
     else r.diagnostics.error(display_path, {}, why);
   }
-  std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";
+  r.diagnostics.set_missing_rules("preset");  // the hatch texture the preset names
+  std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.folder + "/";
   if (options.validate) {
     validate_files(r, display_root, options.measure_cost);
     cross_check_reflection(r, display_root);
+    r.diagnostics.set_missing_rules("shader");
   }
   r.shaders_ok = !r.diagnostics.has_errors();
   r.manifest_json = make_manifest(r, std::filesystem::path(display_path).filename().string());
@@ -224,6 +218,7 @@ BuildResult compile_preset_file(const std::string& path, const BuildOptions& opt
   if (!read_file_text(path, &text)) {
     BuildResult r;
     r.diagnostics.error(path, {}, "cannot open the preset file");
+    r.diagnostics.set_missing_rules("preset");
     return r;
   }
   return compile_preset_text(text, path, options);

@@ -26,12 +26,16 @@ struct BuildOptions {
   // (just `<preset name>/<file>` when empty).
   std::string output_dir;
   PresetReadOptions preset;     // e.g. allow hatch texture paths outside the preset's folder
+  // The output folder's name under output_dir; empty: the preset's `name` (`--folder-name file`
+  // sets the preset file's stem, so a build system knows it without reading the preset).
+  std::string folder_name;
 };
 
 struct BuildResult {
   bool preset_ok = false;            // the preset read and checked cleanly
   bool shaders_ok = false;           // every emitted file validated
   StyleModel style;
+  std::string folder;                // the output folder's name: BuildOptions::folder_name or style.name
   Plan plan;
   std::vector<EmittedFile> files;
   std::vector<BinaryFile> binaries;

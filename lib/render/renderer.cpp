@@ -11,7 +11,7 @@
 // idiom; -Wextra would flag every one of them.
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 
-#include <vulkan/vulkan.h>
+#include <volk.h>
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +25,8 @@ namespace toonc::render {
 
 const char* const kNoVulkanDeviceMessage =
     "environment missing: no Vulkan device (install mesa-vulkan-drivers for lavapipe)";
+const char* const kNoVulkanLoaderMessage =
+    "environment missing: no Vulkan loader (libvulkan.so.1; install libvulkan1 and mesa-vulkan-drivers)";
 
 namespace {
 
@@ -276,6 +278,11 @@ VkSampleCountFlagBits sample_bits(int n) {
 // --- device selection ---------------------------------------------------------------------------
 
 std::unique_ptr<Renderer> Renderer::create(const std::string& device_filter, RenderError* error) {
+  // The loader is opened here, on the first render, not at start-up (see vulkan_util.h).
+  if (volkInitialize() != VK_SUCCESS) {
+    *error = {RenderErrorKind::EnvironmentMissing, kNoVulkanLoaderMessage};
+    return nullptr;
+  }
   auto vk = std::make_unique<Impl>();
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "toonc";
@@ -289,6 +296,7 @@ std::unique_ptr<Renderer> Renderer::create(const std::string& device_filter, Ren
     *error = {RenderErrorKind::EnvironmentMissing, kNoVulkanDeviceMessage};
     return nullptr;
   }
+  volkLoadInstance(vk->instance);
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(vk->instance, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);

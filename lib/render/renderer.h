@@ -33,6 +33,7 @@ struct RenderError {
 
 // The exact message for a machine without a Vulkan device (the CLI maps it to exit code 5).
 extern const char* const kNoVulkanDeviceMessage;
+extern const char* const kNoVulkanLoaderMessage;  // libvulkan.so.1 cannot be opened
 
 // One compiled shader stage. The entry point is read from the SPIR-V itself.
 struct ShaderModuleInput {

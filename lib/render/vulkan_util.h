@@ -3,7 +3,10 @@
 // memory, layout barriers, shader modules, and filling uniform blocks by reflected member name.
 #pragma once
 
-#include <vulkan/vulkan.h>
+// volk (Debian's libvulkan-volk-dev) declares every Vulkan entry point as a pointer that
+// volkInitialize() fills from libvulkan.so.1 at run time, so toonc does not link the loader:
+// build, check, cost, schema and validate run where there is none (cmake/vulkan_loader.cmake).
+#include <volk.h>
 
 #include <array>
 #include <functional>

@@ -1,0 +1,16 @@
+# A game project that vendors toonc's sources and uses add_subdirectory (configure only).
+cmake_minimum_required(VERSION 3.25)
+project(toonc_vendoring NONE)
+add_subdirectory(${TOONC_SOURCE} toonc)
+toonc_add_looks(looks PRESETS ${CMAKE_CURRENT_SOURCE_DIR}/hero.json OUTPUT_DIR shaders)
+# toonc's settings stay toonc's: nothing of its configuration reaches this project.
+foreach(var CMAKE_CXX_STANDARD CMAKE_CXX_EXTENSIONS CMAKE_BUILD_TYPE)
+  if(DEFINED ${var})
+    message(FATAL_ERROR "add_subdirectory(toonc) leaked ${var}=${${var}}")
+  endif()
+endforeach()
+if(TOONC_BUILD_TESTS OR TOONC_BUILD_BENCHMARKS OR TOONC_INSTALL)
+  message(FATAL_ERROR "toonc's tests, benchmarks or install rules are on in a parent project")
+endif()
+get_property(looks_dir TARGET looks PROPERTY TOONC_OUTPUT_DIR)
+message(STATUS "looks -> ${looks_dir}")
