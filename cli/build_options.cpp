@@ -10,7 +10,11 @@ namespace toonc::cli {
 
 void add_build_options(CLI::App* cmd, BuildArgs& args, bool with_presets) {
   if (with_presets) cmd->add_option("presets", args.presets, "Preset files (JSON)")->required()->check(CLI::ExistingFile);
+  // One value per --target, so `--target glsl PRESET` leaves PRESET to the positional arguments.
   cmd->add_option("--target", args.targets, "Only these targets (repeatable)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
       ->check(CLI::IsMember({"godot", "glsl", "hlsl"}));
   cmd->add_option("--scene", args.scene, "Scene description (JSON) to specialize for; see docs/scene.md")
       ->check(CLI::ExistingFile);

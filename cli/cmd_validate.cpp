@@ -24,8 +24,6 @@ struct ValidateArgs {
   std::vector<std::string> files;
   std::vector<std::string> entries;  // NAME:STAGE, for HLSL files
   bool godot = false;
-  std::string engine_dir;
-  int timeout_s = 0;
 };
 
 struct FileReport {
@@ -36,10 +34,9 @@ struct FileReport {
 
 // The real engine on every .gdshader of the run, in one boot; its diagnostics go to *diags.
 // Returns kOk, or kEnvironmentMissing with *error saying what is missing.
-int run_real_godot(const ValidateArgs& args, const std::vector<std::string>& godot_files, Diagnostics* diags,
-                   std::string* error) {
+int run_real_godot(const std::vector<std::string>& godot_files, Diagnostics* diags, std::string* error) {
   ge::EngineLocation engine;
-  if (!ge::locate_engine(ge::harness_search_dirs(args.engine_dir), &engine, error)) return kEnvironmentMissing;
+  if (!ge::locate_engine(ge::harness_search_dirs(""), &engine, error)) return kEnvironmentMissing;
   std::vector<ge::CheckJob> jobs;
   std::vector<std::string> sources;
   for (const auto& f : godot_files) {
@@ -50,7 +47,7 @@ int run_real_godot(const ValidateArgs& args, const std::vector<std::string>& god
   }
   fs::path work = fs::temp_directory_path() / ("toonc-validate-" + std::to_string(::getpid()));
   fs::create_directories(work);
-  int timeout = args.timeout_s > 0 ? args.timeout_s : 90 + 30 * static_cast<int>(jobs.size());
+  int timeout = 90 + 30 * static_cast<int>(jobs.size());  // as godot-check's default
   ge::EngineRun run = ge::run_engine(engine, jobs, sources, work.string(), timeout);
   std::error_code ignored;
   fs::remove_all(work, ignored);
@@ -100,7 +97,7 @@ int run_validate(const ValidateArgs& args, const GlobalOptions& global) {
   std::string engine_error;
   if (args.godot && !godot_files.empty()) {
     size_t before = diags.all().size();
-    int engine_code = run_real_godot(args, godot_files, &diags, &engine_error);
+    int engine_code = run_real_godot(godot_files, &diags, &engine_error);
     if (engine_code != kOk) code = engine_code;
     else if (diags.has_errors()) code = kValidationFailed;
     for (size_t i = before; i < diags.all().size(); ++i)
@@ -131,11 +128,11 @@ CommandRegistrar validate_command(22, [](CLI::App& app, const GlobalOptions& glo
   auto* cmd = app.add_subcommand("validate", "Validate shader files on disk (.gdshader, .vert, .frag, .hlsl), e.g. edited outputs");
   cmd->add_option("files", args->files, "Shader files")->required()->check(CLI::ExistingFile);
   cmd->add_option("--entry", args->entries,
-                  "HLSL entry point NAME:vertex or NAME:pixel (repeatable; default: found from the function names)");
+                  "HLSL entry point NAME:vertex or NAME:pixel (repeatable; default: found from the function names)")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--godot", args->godot, "Also compile each .gdshader with the real Godot 4.6 engine (scripts/install-godot-check.sh)");
-  cmd->add_option("--engine-dir", args->engine_dir, "The installed Godot check (as for godot-check)");
-  cmd->add_option("--timeout", args->timeout_s, "Seconds for the whole engine run (default: 90 + 30 per file)")
-      ->check(CLI::PositiveNumber);
   return [args, &global] { return run_validate(*args, global); };
 });
 

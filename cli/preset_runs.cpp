@@ -7,6 +7,7 @@
 #include "build_options.h"
 #include "diagnostics_format.h"
 #include "exit_codes.h"
+#include "validate/shader_file_check.h"
 
 namespace toonc::cli {
 
@@ -21,6 +22,8 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
     std::string folder_problem;
     o.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
+    if (shader_file_kind(path) != ShaderFileKind::Unknown)  // `toonc check toon.frag`
+      folder_problem = "this is a shader file, not a preset; check it with `toonc validate " + path + "`";
     PresetRun run{path, folder_problem.empty() ? compile_preset_file(path, o) : BuildResult{}};
     if (!folder_problem.empty()) run.result.diagnostics.error(path, {}, folder_problem);
     if (run.result.preset_ok) {

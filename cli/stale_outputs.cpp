@@ -61,8 +61,8 @@ void compare_file(const BuildResult& r, const std::string& relative, const fs::p
   std::string shown = path.generic_string();
   std::string committed;
   if (!fs::is_regular_file(path) || !read_file_text(path.string(), &committed)) {
-    Diagnostic d{Severity::Error, shown, {}, "missing: toonc builds this file; run `toonc build` and commit it"};
-    d.rule = "missing-output";
+    Diagnostic d{Severity::Error, shown, {}, "missing: toonc builds this file; run `toonc build` and commit it",
+                 "missing-output"};
     diags->add(d);
     return;
   }
@@ -70,8 +70,7 @@ void compare_file(const BuildResult& r, const std::string& relative, const fs::p
   if (committed == built) return;
   std::string what = same_inputs ? "hand-edited: differs from what toonc builds although its manifest.json matches"
                                  : "stale: differs from what toonc builds now (its inputs or toonc changed)";
-  Diagnostic d{Severity::Error, shown, {}, what};
-  d.rule = same_inputs ? "hand-edited-output" : "stale-output";
+  Diagnostic d{Severity::Error, shown, {}, what, same_inputs ? "hand-edited-output" : "stale-output"};
   if (is_text(committed) && is_text(built)) {
     FirstDifference first = first_difference(committed, built);
     d.pos = {first.line, first.col};
@@ -86,8 +85,7 @@ void compare_file(const BuildResult& r, const std::string& relative, const fs::p
 }
 
 void report_extra(const fs::path& path, const std::string& why, Diagnostics* diags) {
-  Diagnostic d{Severity::Error, path.generic_string(), {}, "extra: " + why};
-  d.rule = "extra-output";
+  Diagnostic d{Severity::Error, path.generic_string(), {}, "extra: " + why, "extra-output"};
   diags->add(d);
 }
 

@@ -3,25 +3,10 @@
 #include <algorithm>
 #include <cctype>
 
+#include "preset/field_reader.h"
+
 namespace toonc::cli {
 namespace {
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      // A swap of two neighbours (`tagret`) counts as one edit, not two.
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) row[j] = std::min(row[j], diagonal);
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
 
 // Every spelling of `app`'s options ("--target", "-o").
 std::vector<std::string> option_names(const CLI::App& app) {
@@ -43,7 +28,7 @@ std::string closest_name(const std::string& word, const std::vector<std::string>
   std::string best;
   size_t best_distance = std::max<size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
-    size_t d = edit_distance(word, c);
+    size_t d = field_reader_detail::edit_distance(word, c);  // the preset reader's "did you mean"
     if (d < best_distance) {
       best_distance = d;
       best = c;

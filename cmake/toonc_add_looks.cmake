@@ -76,7 +76,7 @@ function(toonc_add_looks target)
   set(all_outputs "")
   foreach(preset IN LISTS arg_PRESETS)
     cmake_path(ABSOLUTE_PATH preset BASE_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE OUTPUT_VARIABLE preset_abs)
-    cmake_path(GET preset_abs STEM folder)
+    cmake_path(GET preset_abs STEM LAST_ONLY folder)  # as toonc: looks/a.b.json -> a.b
     set(list_file "${state_dir}/${folder}.outputs")
     set(depfile "${state_dir}/${folder}.d")
     if(toonc_now)

@@ -33,9 +33,9 @@ Diagnostic parse_diagnostic(const std::string& message) {
   auto severity = [&](const std::string& s) {
     return s == "error" ? Severity::Error : s == "warning" ? Severity::Warning : Severity::Note;
   };
-  if (std::regex_match(message, m, re)) return {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5]};
-  if (std::regex_match(message, m, file_only)) return {severity(m[2]), m[1], {}, m[3]};
-  return {Severity::Error, "", {}, message};
+  if (std::regex_match(message, m, re)) return {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5], {}};
+  if (std::regex_match(message, m, file_only)) return {severity(m[2]), m[1], {}, m[3], {}};
+  return {Severity::Error, "", {}, message, {}};
 }
 
 void Diagnostics::error(std::string file, SourcePos pos, std::string message) {

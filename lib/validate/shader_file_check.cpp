@@ -109,10 +109,10 @@ int validate_shader_file(const std::string& text, const std::string& display_pat
     case ShaderFileKind::Hlsl:
       if (entries.empty()) entries = find_hlsl_entry_points(text);
       if (entries.empty()) {
-        Diagnostic d{Severity::Error, display_path, {}, "no entry point found (a function named like `toon_vs` or "
-                                                        "`PSMain`); name them with --entry NAME:vertex|pixel"};
-        d.rule = "shader";
-        diags->add(d);
+        diags->add({Severity::Error, display_path, {},
+                    "no entry point found (a function named like `toon_vs` or `PSMain`); name them with --entry "
+                    "NAME:vertex|pixel",
+                    "shader"});
         return 0;
       }
       for (const auto& e : entries) validate_stage(text, SourceLanguage::Hlsl, e, display_path, diags);

@@ -3,6 +3,7 @@
 // --progress, and running without the Vulkan loader.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -168,6 +169,27 @@ TEST_F(CiCommands, ValidateChecksEditedFilesThroughTheSameValidators) {
   EXPECT_EQ(run_cli("validate " + hlsl + " --entry shade:sideways", &out, &err), 2);
   std::string txt = write("notes.txt", "x");
   EXPECT_EQ(run_cli("validate " + txt, &out, &err), 2);
+  // A shader given to `check` is pointed at `validate`, not read as JSON.
+  EXPECT_EQ(run_cli("check " + root + "/glsl/toon.vert", &out, &err), 3);
+  EXPECT_NE(err.find("this is a shader file, not a preset; check it with `toonc validate"), std::string::npos) << err;
+}
+
+// The real Godot 4.6 engine (scripts/install-godot-check.sh, which scripts/test.sh runs).
+TEST_F(CiCommands, ValidateGodotRunsTheRealEngine) {
+  std::string out, err;
+  ASSERT_EQ(run_cli("build " + test::source_path("style_presets/flat_minimal.json") + " --target godot -o " + d("o")), 0);
+  std::string good = d("o/flat_minimal/godot/toon.gdshader");
+  fs::copy_file(good, d("edited.gdshader"));
+  // Fine for toonc's lint (outside the stage functions' checks), wrong for Godot: a float set from a vec3.
+  std::string text = test::read_text(good);
+  size_t at = text.find("\tALBEDO = ");
+  ASSERT_NE(at, std::string::npos) << text;
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  text.insert(at + 1, "float not_a_vec = vec3(1.0); ");
+  std::ofstream(d("edited.gdshader"), std::ios::binary) << text;
+  EXPECT_EQ(run_cli("validate --godot " + good + " " + d("edited.gdshader"), &out, &err), 4) << err;
+  EXPECT_NE(out.find("ok " + good + " (and Godot 4.6)"), std::string::npos) << out << err;
+  EXPECT_NE(err.find(d("edited.gdshader") + ":" + std::to_string(line) + ":"), std::string::npos) << err;
 }
 
 TEST_F(CiCommands, SarifReportsEachDiagnosticWithRuleAndRegion) {
@@ -191,7 +213,7 @@ TEST_F(CiCommands, SarifReportsEachDiagnosticWithRuleAndRegion) {
 
 TEST_F(CiCommands, JsonDiagnosticsCarryEndPositionAndRule) {
   std::string bad = write("bad.json", "{\n  \"name\": \"bad\",\n  \"rim\": {\"spread\": 7}\n}\n"), out;
-  EXPECT_EQ(run_cli("--json check " + bad, &out), 3);
+  EXPECT_EQ(run_cli("--diagnostics-format json check " + bad, &out), 3);  // the same as --json
   auto report = nlohmann::json::parse(out);
   const auto& diag = report["presets"][0]["diagnostics"][0];
   EXPECT_EQ(diag["rule"], "preset");
