@@ -54,7 +54,7 @@ TEST_F(CiCommands, DepfileNamesEveryOutputAndEveryInputInMakeSyntax) {
   std::string scene = test::source_path("examples/scenes/sunlit_outdoor.json");
   ASSERT_EQ(run_cli("build " + preset + " --scene " + scene + " -o " + d("out") + " --depfile " + d("look.d")), 0);
   std::string dep = test::read_text(d("look.d"));
-  size_t colon = dep.find(":\n");
+  size_t colon = dep.find(": \\\n");  // the last target, then the inputs
   ASSERT_NE(colon, std::string::npos) << dep;
   std::string targets = dep.substr(0, colon), inputs = dep.substr(colon);
   for (const auto& f : files_under(dir_ / "out/inked")) EXPECT_NE(targets.find(f), std::string::npos) << f << "\n" << dep;
@@ -120,7 +120,7 @@ TEST_F(CiCommands, CheckAgainstNamesStaleHandEditedMissingAndExtraFiles) {
   fs::remove(committed + "/look/hlsl/toon.hlsl");
   write("committed/look/notes.txt", "mine");
   EXPECT_EQ(run_cli("check " + preset + " --against " + committed, &out, &err), 7);
-  EXPECT_NE(err.find(frag + ":3:1: error: hand-edited"), std::string::npos) << err;
+  EXPECT_NE(err.find(frag + ":3:4: error: hand-edited"), std::string::npos) << err;  // after the shared `// `
   EXPECT_NE(err.find("committed `// tweaked by hand`"), std::string::npos) << err;
   EXPECT_NE(err.find(committed + "/look/hlsl/toon.hlsl: error: missing"), std::string::npos) << err;
   EXPECT_NE(err.find(committed + "/look/notes.txt: error: extra"), std::string::npos) << err;
