@@ -1,4 +1,5 @@
 // `toonc build PRESET... -o DIR [--depfile F]` and `toonc check PRESET... [--against DIR]`.
+#include <algorithm>
 #include <iostream>
 
 #include "build_options.h"
@@ -26,7 +27,8 @@ std::string write_depfile(const std::vector<PresetRun>& runs, const std::string&
   std::vector<std::string> outputs, inputs;
   for (const auto& r : runs) {
     for (const auto& f : output_files(r.result)) outputs.push_back(out_dir + "/" + r.result.folder + "/" + f);
-    for (const auto& in : build_inputs(r.result, r.preset_path)) inputs.push_back(in);
+    for (const auto& in : build_inputs(r.result, r.preset_path))  // once each: the scene is shared
+      if (std::find(inputs.begin(), inputs.end(), in) == inputs.end()) inputs.push_back(in);
   }
   if (!write_file_text(path, make_depfile(outputs, inputs))) return "cannot write the depfile " + path;
   return "";

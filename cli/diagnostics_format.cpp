@@ -87,15 +87,6 @@ std::string path_to_uri(const std::string& path) {
   return out;
 }
 
-const char* sarif_level(Severity s) {
-  switch (s) {
-    case Severity::Error: return "error";
-    case Severity::Warning: return "warning";
-    case Severity::Note: return "note";
-  }
-  return "error";
-}
-
 }  // namespace
 
 SourcePos diagnostic_end(const Diagnostic& d) {
@@ -125,7 +116,8 @@ std::string sarif_log(const std::vector<Diagnostic>& diagnostics, int exit_code,
   ordered_json results = ordered_json::array();
   for (const auto& d : diagnostics) {
     std::string rule = d.rule.empty() ? "toonc" : d.rule;
-    ordered_json result = {{"ruleId", rule}, {"ruleIndex", index_of(rule)}, {"level", sarif_level(d.severity)},
+    // SARIF's levels have toonc's severity names: error, warning, note.
+    ordered_json result = {{"ruleId", rule}, {"ruleIndex", index_of(rule)}, {"level", severity_name(d.severity)},
                            {"message", {{"text", d.message}}}};
     if (!d.file.empty()) {
       ordered_json physical = {{"artifactLocation", {{"uri", path_to_uri(d.file)}}}};
