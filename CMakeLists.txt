@@ -4,12 +4,12 @@ project(toonc VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-option(TOONC_BUILD_TESTS "Build the test suite" ON)
-option(TOONC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(TOONC_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(TOONC_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
 include(cmake/sanitizers.cmake)   # TOONC_SANITIZE, TOONC_FUZZ: flags for every target below
 
 # --- dependencies: Debian 12 packages only (scripts/install-deps.sh) ---------------------------
@@ -25,6 +25,7 @@ find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(PNG REQUIRED)
+include(cmake/vulkan_loader.cmake)      # toonc_vulkan: volk, no link to libvulkan
 
 # --- the library: one static library per layer (lib/CMakeLists.txt) -----------------------------
 add_subdirectory(lib)
@@ -36,6 +37,7 @@ target_include_directories(toonc PRIVATE ${PROJECT_SOURCE_DIR}/cli)
 target_compile_options(toonc PRIVATE -Wall -Wextra)
 target_link_libraries(toonc PRIVATE toonc_lib CLI11::CLI11)
 
+include(cmake/toonc_package.cmake)       # install rules, toonc-config.cmake, toonc_add_looks()
 if(TOONC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -27,7 +27,7 @@ add_test(NAME schema.bundled_presets_validate
 # CMake has configured.
 add_test(NAME godot_check.harness_unit_tests
          COMMAND sh -c "exec node --test test/unit.test.js"
-         WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/godot-check)
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/godot-check)
 
 # The layering is enforced by the build (lib/CMakeLists.txt): an upward include does not compile.
 # The probe is an emit-layer object that includes a pipeline header; building it must fail on
@@ -38,3 +38,21 @@ add_test(NAME layering.upward_include_fails
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target toonc_layering_probe)
 set_tests_properties(layering.upward_include_fails PROPERTIES
                      PASS_REGULAR_EXPRESSION "pipeline/pipeline.h: No such file or directory")
+
+
+# Issue 15, build systems and CI. The installed CMake package, end to end: install the toonc
+# built here (nothing rebuilt), find_package it from a consumer, build with Ninja, check what an
+# edit, a touched hatch PNG and a no-op rebuild run; and add_subdirectory(toonc).
+add_test(NAME cmake_package.consumer
+         COMMAND ${CMAKE_COMMAND} -DTOONC_BUILD_DIR=${PROJECT_BINARY_DIR} -DTOONC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_package_work
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package/consumer_test.cmake)
+set_tests_properties(cmake_package.consumer PROPERTIES TIMEOUT 300)
+# `toonc watch` with a preset saved half-written (bounded: 60 s per step).
+add_test(NAME cli.watch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/watch_test.py $<TARGET_FILE:toonc>)
+set_tests_properties(cli.watch PROPERTIES TIMEOUT 240)
+# --diagnostics-format sarif against the official schema (scripts/install-sarif-schema.sh).
+add_test(NAME cli.sarif_schema
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/sarif_schema_test.py $<TARGET_FILE:toonc>
+                 ${PROJECT_BINARY_DIR}/sarif-schema/sarif-2.1.0-rtm.5.json)
+set_tests_properties(cli.sarif_schema PROPERTIES TIMEOUT 240)

@@ -17,28 +17,19 @@ namespace toonc {
 namespace {
 
 // Turns a positioned message ("path:line:col: error: text") back into a diagnostic.
-void add_message(Diagnostics& diags, const std::string& message) {
-  static const std::regex re(R"(^(.*?):(\d+):(\d+): (error|warning|note): (.*)$)");
-  static const std::regex file_only(R"(^(.*?): (error|warning|note): (.*)$)");
-  std::smatch m;
-  auto severity = [&](const std::string& s) {
-    return s == "error" ? Severity::Error : s == "warning" ? Severity::Warning : Severity::Note;
-  };
-  Diagnostic d;
-  if (std::regex_match(message, m, re)) {
-    d = {severity(m[4]), m[1], {std::stoi(m[2]), std::stoi(m[3])}, m[5]};
-  } else if (std::regex_match(message, m, file_only)) {
-    d = {severity(m[2]), m[1], {}, m[3]};
-  } else {
-    d = {Severity::Error, "", {}, message};
-  }
+void add_message(Diagnostics& diags, const std::string& message, const char* rule) {
+  Diagnostic d = parse_diagnostic(message);
+  d.rule = rule;
   diags.add(d);
 }
 
 void validate_files(BuildResult& r, const std::string& display_root, bool measure) {
   ValidationContext ctx{r.plan, r.files, r.binaries, display_root, measure};
-  for (auto& f : r.files)
-    for (const auto& m : backend_for(f.language).validate(f, ctx)) add_message(r.diagnostics, m);
+  for (auto& f : r.files) {
+    // The rule id a report (SARIF, --json) names: what kind of file the message is about.
+    const char* rule = f.kind == "material" ? "godot-resource" : f.kind == "scene" ? "godot-scene" : "shader";
+    for (const auto& m : backend_for(f.language).validate(f, ctx)) add_message(r.diagnostics, m, rule);
+  }
 }
 
 // Every pair of targets that compile to SPIR-V must declare the same interface for each stage of
@@ -134,6 +125,7 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
   if (!style) {
     BuildResult r;
     r.diagnostics = diags;
+    r.diagnostics.set_missing_rules("preset");
     return r;
   }
   return compile_style(*style, display_path, options);
@@ -145,7 +137,9 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
   for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene))
     r.diagnostics.error(display_path, {}, problem);
+  r.diagnostics.set_missing_rules("preset");
   if (r.diagnostics.has_errors()) return r;
+  r.folder = options.folder_name.empty() ? r.style.name : options.folder_name;
   r.plan = make_plan(r.style, options.plan);
   // What a requested target cannot generate is a preset error too (e.g. Godot's normal buffer).
   for (Target t : options.targets)
@@ -154,10 +148,12 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   r.preset_ok = true;
   r.files = emit_all(r.style, r.plan, options.targets);
   add_texture_files(r, options.targets, display_path);
-  std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";
+  r.diagnostics.set_missing_rules("preset");  // the hatch texture the preset names
+  std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.folder + "/";
   if (options.validate) {
     validate_files(r, display_root, options.measure_cost);
     cross_check_reflection(r, display_root);
+    r.diagnostics.set_missing_rules("shader");
   }
   r.shaders_ok = !r.diagnostics.has_errors();
   // A file name need not be UTF-8; the manifest (JSON) names it escaped.
@@ -170,6 +166,7 @@ BuildResult compile_preset_file(const std::string& path, const BuildOptions& opt
   if (!file.ok) {
     BuildResult r;
     r.diagnostics.error(path, {}, file.error);
+    r.diagnostics.set_missing_rules("preset");
     return r;
   }
   return compile_preset_text(file.bytes, path, options);
