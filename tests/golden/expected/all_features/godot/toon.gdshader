@@ -36,6 +36,25 @@ uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
 // softness of the rim's edge, in pixels
 uniform float rim_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
+// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+	}
+	return linear;
+}
+
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 
 // v scaled to unit length, or the zero vector when v has no length (V + L = 0): never NaN.
@@ -59,7 +78,7 @@ vec3 toon_band_tone(float d) {
 	float lit = toon_feathered_step(band_threshold, band_feather_px * fwidth(d), d);
 	// Graded shape: the lit band keeps the Lambert gradient.
 	lit *= d;
-	return mix(shade_color, vec3(1.0, 1.0, 1.0), lit);
+	return mix(toon_linear_color(shade_color), vec3(1.0, 1.0, 1.0), lit);
 }
 
 // Toon Blinn-Phong highlight color (before the light's radiance), on the lit side only.
@@ -69,7 +88,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 	// The exponent never reaches 0, so pow never sees 0^0 when gloss is 0.
 	float blinn_phong = pow(n_dot_h, max(specular_gloss * specular_gloss, 0.001)) * (1.0 - step(d, 0.0));
 	float highlight = toon_feathered_step(specular_threshold, specular_feather_px * fwidth(blinn_phong), blinn_phong);
-	return highlight * specular_strength * specular_color;
+	return highlight * specular_strength * toon_linear_color(specular_color);
 }
 
 // Rim light color (before the light's radiance): bright where the surface turns away from the
@@ -79,7 +98,7 @@ vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_feathered_step(1.0 - rim_threshold, rim_feather_px * fwidth(rim), rim);
 	lit *= rim;
-	return lit * rim_strength * rim_color;
+	return lit * rim_strength * toon_linear_color(rim_color);
 }
 
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
@@ -102,7 +121,7 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance, float shadow, inout vec3 
 
 void fragment() {
 	ALBEDO = base_color;
-	EMISSION = base_color * ambient_color;
+	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
 }
 
 void light() {

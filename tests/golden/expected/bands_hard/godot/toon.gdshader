@@ -40,6 +40,25 @@ uniform float rim_spread : hint_range(0.0, 1.0, 0.001) = 0.5;
 // brightness of the rim light
 uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
+// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+	}
+	return linear;
+}
+
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 
 // v scaled to unit length, or the zero vector when v has no length (V + L = 0): never NaN.
@@ -59,10 +78,10 @@ float toon_hard_step(float edge, float x) {
 // Light multiplier for diffuse intensity d = clamp(N.L, 0, 1): shade_color in the unlit band,
 // white (or the band's color) in the lit ones.
 vec3 toon_band_tone(float d) {
-	vec3 tone = shade_color;
-	tone = mix(tone, band_1_color, toon_hard_step(band_1_threshold, d));
-	tone = mix(tone, band_2_color, toon_hard_step(band_2_threshold, d));
-	tone = mix(tone, band_3_color, toon_hard_step(band_3_threshold, d));
+	vec3 tone = toon_linear_color(shade_color);
+	tone = mix(tone, toon_linear_color(band_1_color), toon_hard_step(band_1_threshold, d));
+	tone = mix(tone, toon_linear_color(band_2_color), toon_hard_step(band_2_threshold, d));
+	tone = mix(tone, toon_linear_color(band_3_color), toon_hard_step(band_3_threshold, d));
 	return tone;
 }
 
@@ -73,7 +92,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 	// The exponent never reaches 0, so pow never sees 0^0 when gloss is 0.
 	float blinn_phong = pow(n_dot_h, max(specular_gloss * specular_gloss, 0.001)) * (1.0 - step(d, 0.0));
 	float highlight = toon_hard_step(specular_threshold, blinn_phong);
-	return highlight * specular_strength * specular_color;
+	return highlight * specular_strength * toon_linear_color(specular_color);
 }
 
 // Rim light color (before the light's radiance): bright where the surface turns away from the
@@ -82,7 +101,7 @@ vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
 	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_hard_step(1.0 - rim_threshold, rim);
-	return lit * rim_strength * rim_color;
+	return lit * rim_strength * toon_linear_color(rim_color);
 }
 
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
@@ -102,7 +121,7 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance, float shadow, inout vec3 
 
 void fragment() {
 	ALBEDO = base_color;
-	EMISSION = base_color * ambient_color;
+	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
 }
 
 void light() {

@@ -48,6 +48,25 @@ uniform float hatch_rotation_degrees : hint_range(-180.0, 180.0, 0.01) = 30.0;
 // width of a stroke's soft edge (0 = hard, aliased strokes)
 uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
+// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+	}
+	return linear;
+}
+
 // The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
 uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;
 
@@ -72,9 +91,9 @@ float toon_feathered_step(float edge, float w, float x) {
 // white (or the band's color) in the lit ones.
 vec3 toon_band_tone(float d) {
 	float w = band_feather_px * fwidth(d);
-	vec3 tone = shade_color;
-	tone = mix(tone, band_1_color, toon_feathered_step(band_1_threshold, w, d));
-	tone = mix(tone, band_2_color, toon_feathered_step(band_2_threshold, w, d));
+	vec3 tone = toon_linear_color(shade_color);
+	tone = mix(tone, toon_linear_color(band_1_color), toon_feathered_step(band_1_threshold, w, d));
+	tone = mix(tone, toon_linear_color(band_2_color), toon_feathered_step(band_2_threshold, w, d));
 	return tone;
 }
 
@@ -85,7 +104,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 	// The exponent never reaches 0, so pow never sees 0^0 when gloss is 0.
 	float blinn_phong = pow(n_dot_h, max(specular_gloss * specular_gloss, 0.001)) * (1.0 - step(d, 0.0));
 	float highlight = toon_feathered_step(specular_threshold, specular_feather_px * fwidth(blinn_phong), blinn_phong);
-	return highlight * specular_strength * specular_color;
+	return highlight * specular_strength * toon_linear_color(specular_color);
 }
 
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
@@ -195,7 +214,7 @@ float hatch_alpha(float coverage, float depth) {
 
 void fragment() {
 	ALBEDO = base_color;
-	EMISSION = base_color * ambient_color;
+	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
 }
 
 void light() {
@@ -221,5 +240,5 @@ void light() {
 	}
 	// The engine multiplies DIFFUSE_LIGHT by ALBEDO afterwards: do not multiply here.
 	DIFFUSE_LIGHT += diffuse * (1.0 - ink);
-	SPECULAR_LIGHT += specular * (1.0 - ink) + ink * (hatch_color - base_color * ambient_color);
+	SPECULAR_LIGHT += specular * (1.0 - ink) + ink * (toon_linear_color(hatch_color) - toon_linear_color(base_color) * toon_linear_color(ambient_color));
 }
