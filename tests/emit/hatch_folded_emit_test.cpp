@@ -152,13 +152,15 @@ TEST(HatchFoldedEmit, GodotScalesTheKeyLightAndTakesBackTheAmbientUnderTheInk) {
   BuildResult r = build(folded(json::object()));
   const std::string& g = text_of(r, "godot/toon.gdshader");
   EXPECT_NE(g.find("DIFFUSE_LIGHT += diffuse * (1.0 - ink);"), std::string::npos) << g;
-  EXPECT_NE(g.find("SPECULAR_LIGHT += specular * (1.0 - ink) + ink * (hatch_color - base_color * ambient_color);"),
+  // Colors read through toon_linear_color(): linear in every renderer (docs/godot.md, Godot parity).
+  EXPECT_NE(g.find("SPECULAR_LIGHT += specular * (1.0 - ink) + ink * (toon_linear_color(hatch_color) - "
+                   "toon_linear_color(base_color) * toon_linear_color(ambient_color));"),
             std::string::npos);
   json p = folded(json::object());
   p["ambient_color"] = "#000000";  // black ambient: no term, nothing to take back
   p.erase("specular");
   BuildResult plain = build(p);
-  EXPECT_NE(text_of(plain, "godot/toon.gdshader").find("SPECULAR_LIGHT += ink * (hatch_color);"), std::string::npos);
+  EXPECT_NE(text_of(plain, "godot/toon.gdshader").find("SPECULAR_LIGHT += ink * (toon_linear_color(hatch_color));"), std::string::npos);
 }
 
 TEST(HatchFoldedEmit, TriplanarFoldedAddsTheObjectVaryingsToTheToonPassOnly) {
