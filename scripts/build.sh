@@ -6,4 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 build_dir="${TOONC_BUILD_DIR:-build}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${TOONC_BUILD_TYPE:-RelWithDebInfo}"
-cmake --build "$build_dir" -j"$(nproc)"
+# TOONC_BUILD_TARGETS (e.g. "toonc") limits the build to those targets: the Quick start's first
+# command builds the compiler only, not the test suite.
+cmake --build "$build_dir" -j"$(nproc)" ${TOONC_BUILD_TARGETS:+--target $TOONC_BUILD_TARGETS}

@@ -3,7 +3,7 @@
 # Godot 4, GLSL and HLSL, validated, and written to out/<preset name>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+TOONC_BUILD_TARGETS=toonc bash scripts/build.sh   # the compiler only, not the test suite
 presets=()
 for p in style_presets/*.json; do
   case "$p" in *.schema.json) ;; *) presets+=("$p") ;; esac
