@@ -4,18 +4,33 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "concurrency/parallel_for.h"
 #include "exit_codes.h"
 
 namespace toonc::cli {
 
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
-                                       const std::string& out_dir) {
-  std::vector<PresetRun> runs;
+                                       const std::string& out_dir, const std::function<bool(const BuildResult&)>& up_to_date) {
+  std::vector<PresetRun> runs(paths.size());
+  BuildOptions o = options;
+  o.output_dir = out_dir;  // messages name the emitted files where they would be written
+  // Presets compile on worker threads (-j), each into its own slot: the report's order is the
+  // command line's at any -j.
+  parallel_for(paths.size(), [&](size_t i) {
+    runs[i].preset_path = paths[i];
+    if (up_to_date) {
+      BuildResult probe = read_preset_only(paths[i], o);
+      if (probe.preset_ok && up_to_date(probe)) {
+        runs[i].result = std::move(probe);
+        runs[i].up_to_date = true;
+        return;
+      }
+    }
+    runs[i].result = compile_preset_file(paths[i], o);
+  });
   std::map<std::string, std::string> seen;  // preset name -> first path
-  for (const auto& path : paths) {
-    BuildOptions o = options;
-    o.output_dir = out_dir;  // messages name the emitted files where they would be written
-    PresetRun run{path, compile_preset_file(path, o)};
+  for (auto& run : runs) {
+    const std::string& path = run.preset_path;
     if (run.result.preset_ok) {
       auto [it, fresh] = seen.emplace(run.result.style.name, path);
       if (!fresh) {
@@ -24,7 +39,6 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
                                                    it->second + "; each preset needs its own output folder");
       }
     }
-    runs.push_back(std::move(run));
   }
   return runs;
 }
@@ -33,7 +47,7 @@ int exit_code_for(const std::vector<PresetRun>& runs) {
   int code = kOk;
   for (const auto& r : runs) {
     if (!r.result.preset_ok) return kBadPreset;
-    if (!r.result.shaders_ok) code = kValidationFailed;
+    if (!r.result.shaders_ok && !r.up_to_date) code = kValidationFailed;
   }
   return code;
 }
@@ -52,18 +66,20 @@ nlohmann::ordered_json diagnostics_json(const Diagnostics& diags) {
 }
 
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
-                        const std::string& extra_error) {
+                        const std::string& extra_error, const std::vector<std::string>& warnings) {
   nlohmann::ordered_json report;
   report["ok"] = exit_code == kOk;
   report["exit_code"] = exit_code;
   if (!extra_error.empty()) report["error"] = extra_error;
+  if (!warnings.empty()) report["warnings"] = warnings;
   nlohmann::ordered_json presets = nlohmann::ordered_json::array();
   for (const auto& r : runs) {
     nlohmann::ordered_json p;
     p["preset"] = r.preset_path;
     p["name"] = r.result.style.name;
     p["preset_ok"] = r.result.preset_ok;
-    p["shaders_ok"] = r.result.shaders_ok;
+    p["shaders_ok"] = r.result.shaders_ok || r.up_to_date;
+    if (r.up_to_date) p["up_to_date"] = true;
     if (!out_dir.empty() && exit_code == 0) p["output"] = out_dir + "/" + r.result.style.name;
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});

@@ -5,10 +5,13 @@
 #include <regex>
 #include <sstream>
 
+#include "concurrency/parallel_for.h"
 #include "emit/glsl/glsl_writer.h"
+#include "emit/godot/godot_uid.h"
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"
 #include "io/file_io.h"
+#include "pipeline/build_inputs.h"
 #include "pipeline/lut_texture.h"
 #include "pipeline/manifest.h"
 #include "plan/plan_edges.h"
@@ -98,28 +101,44 @@ std::vector<std::string> check_tres(const EmittedFile& tres, const std::vector<E
   return out;
 }
 
+// Every file and stage validates on its own (glslang, spirv-val, reflection, the Godot lint), so
+// they run on worker threads (-j); their messages are then added in file order, so the report
+// is the same at any -j.
 void validate_files(BuildResult& r, const std::string& display_root, bool measure) {
+  struct Task {
+    EmittedFile* file;
+    StageResult* stage;  // null: a Godot file
+    std::vector<std::string> godot_messages;
+  };
+  std::vector<Task> tasks;
   for (auto& f : r.files) {
+    if (f.language == Target::Godot) tasks.push_back({&f, nullptr, {}});
+    for (auto& s : f.stages) tasks.push_back({&f, &s, {}});
+  }
+  parallel_for(tasks.size(), [&](size_t i) {
+    Task& t = tasks[i];
+    EmittedFile& f = *t.file;
     std::string display = display_root + f.path;
-    if (f.language == Target::Godot) {
-      auto msgs = f.kind == "material" ? check_tres(f, r.files, r.binaries, display)
-                  : f.kind == "scene"  ? check_godot_scene(f, r.files, display)  // validate/godot_scene_check.cpp
-                                       : lint_godot_shader(f.text, display);
-      for (const auto& m : msgs) add_message(r.diagnostics, m);
-      f.valid = msgs.empty();
-      continue;
+    if (!t.stage) {
+      t.godot_messages = f.kind == "material" ? check_tres(f, r.files, r.binaries, display)
+                         : f.kind == "scene"  ? check_godot_scene(f, r.files, display)  // validate/godot_scene_check.cpp
+                         : f.kind == "uid"    ? check_godot_uid_file(f, display)        // emit/godot/godot_uid.h
+                                              : lint_godot_shader(f.text, display);
+      return;
     }
-    f.valid = true;
-    for (auto& s : f.stages) {
-      validate_stage(f, s, display);
-      if (s.valid) check_block_against_plan(r.plan, f, s, display);
-      if (s.valid && measure) {
-        s.cost = measure_cost(s.spirv);
-        s.cost_measured = true;
-      }
-      for (const auto& m : s.messages) add_message(r.diagnostics, m);
-      f.valid = f.valid && s.valid;
+    StageResult& s = *t.stage;
+    validate_stage(f, s, display);
+    if (s.valid) check_block_against_plan(r.plan, f, s, display);
+    if (s.valid && measure) {
+      s.cost = measure_cost(s.spirv);
+      s.cost_measured = true;
     }
+  });
+  for (auto& f : r.files) f.valid = true;
+  for (const Task& t : tasks) {
+    const auto& msgs = t.stage ? t.stage->messages : t.godot_messages;
+    for (const auto& m : msgs) add_message(r.diagnostics, m);
+    t.file->valid = t.file->valid && (t.stage ? t.stage->valid : msgs.empty());
   }
 }
 
@@ -170,6 +189,14 @@ const EmittedFile* BuildResult::find_file(Target language, PassKind pass) const 
   return nullptr;
 }
 
+std::vector<std::pair<std::string, std::string_view>> BuildResult::outputs() const {
+  std::vector<std::pair<std::string, std::string_view>> out;
+  for (const auto& f : files) out.emplace_back(f.path, f.text);
+  for (const auto& b : binaries)
+    if (!b.deferred) out.emplace_back(b.path, std::string_view(reinterpret_cast<const char*>(b.bytes.data()), b.bytes.size()));
+  return out;
+}
+
 const StageResult* BuildResult::find_stage(Target language, PassKind pass, const std::string& stage) const {
   for (const auto& f : files)
     if (f.language == language && f.pass == pass)
@@ -187,12 +214,30 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
     r.diagnostics = diags;
     return r;
   }
-  return compile_style(*style, display_path, options);
+  BuildOptions with_inputs = options;
+  with_inputs.inputs_fingerprint = inputs_fingerprint(json_text, *style, options);
+  return compile_style(*style, display_path, with_inputs);
+}
+
+BuildResult read_preset_only(const std::string& path, const BuildOptions& options) {
+  BuildResult r;
+  std::string text;
+  if (!read_file_text(path, &text)) {
+    r.diagnostics.error(path, {}, "cannot open the preset file");
+    return r;
+  }
+  auto style = read_preset_text(text, path, r.diagnostics, options.preset);
+  if (!style) return r;
+  r.style = *style;
+  r.preset_ok = true;
+  r.inputs_fingerprint = inputs_fingerprint(text, r.style, options);
+  return r;
 }
 
 BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
   BuildResult r;
   r.style = style;
+  r.inputs_fingerprint = options.inputs_fingerprint;
   // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
   for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene, options.targets))
     r.diagnostics.error(display_path, {}, problem);
@@ -206,7 +251,9 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   if (hatch_uses_texture(r.plan)) {  // every target samples it (Godot through the .tres)
     BinaryFile png{kHatchTexturePath, {}};
     std::string why;
-    if (hatch_texture_png(r.style.hatching, &png.bytes, &why)) r.binaries.push_back(std::move(png));
+    // A generated pattern is deterministic and needs no checking: `check` lists it unmade.
+    if (!options.textures && r.style.hatching.source.generated) png.deferred = true, r.binaries.push_back(std::move(png));
+    else if (hatch_texture_png(r.style.hatching, &png.bytes, &why)) r.binaries.push_back(std::move(png));
     else r.diagnostics.error(display_path, {}, why);
   }
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.style.name + "/";

@@ -1,6 +1,7 @@
 #include "emit/godot/godot_writer.h"
 
 #include "emit/edges_emit.h"
+#include "emit/godot/godot_uid.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 #include "plan/plan_hatch.h"
@@ -112,6 +113,7 @@ std::vector<EmittedFile> write_godot(const StyleModel& style, const Plan& plan) 
   tres.text = material_tres(style, plan);
   files.push_back(std::move(tres));
   for (auto& f : godot_edges_resources(plan)) files.push_back(std::move(f));  // edges_material.tres, edges_quad.tscn
+  add_godot_uids(style.name, files);  // godot_uid.h: uid= headers and ext_resources, .gdshader.uid sidecars
   return files;
 }
 
