@@ -18,6 +18,7 @@ import argparse
 import concurrent.futures
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -26,6 +27,14 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+CPU = {}  # label -> list of the children's CPU ms (user + system), beside the wall times
+
+
+def children_cpu_ms():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (r.ru_utime + r.ru_stime) * 1000
 
 
 def timed(cmd, cwd=None):
@@ -37,8 +46,16 @@ def timed(cmd, cwd=None):
     return elapsed
 
 
-def median_ms(runs, fn):
-    return statistics.median(fn() for _ in range(runs))
+def median_ms(runs, fn, label=None):
+    """Median wall ms of `runs` calls of fn; the median CPU ms of the children goes to CPU[label]."""
+    walls, cpus = [], []
+    for _ in range(runs):
+        c0 = children_cpu_ms()
+        walls.append(fn())
+        cpus.append(children_cpu_ms() - c0)
+    if label:
+        CPU[label] = statistics.median(cpus)
+    return statistics.median(walls)
 
 
 def bundled_presets():
@@ -128,7 +145,7 @@ def main():
         sets = [("1 preset (comic_ink)", [os.path.join(ROOT, "style_presets", "comic_ink.json")]),
                 ("8 bundled presets", bundled_presets()),
                 ("30 presets, every section", every_section_presets(work, 30))]
-        floor = median_ms(args.runs, lambda: timed([args.floor]))
+        floor = median_ms(args.runs, lambda: timed([args.floor]), "floor")
         rows, numbers = [], {"glslang_floor_ms": floor, "sets": []}
         counter = [0]
 
@@ -139,14 +156,17 @@ def main():
         for label, presets in sets:
             entry = {"set": label, "presets": len(presets)}
             for j in (1, 2):
-                entry["check_j%d" % j] = median_ms(args.runs, lambda: timed([args.toonc, "check", "-j%d" % j] + presets))
-                entry["build_j%d" % j] = median_ms(args.runs, lambda: timed([args.toonc, "build", "-j%d" % j] + presets + ["-o", fresh_dir()]))
+                entry["check_j%d" % j] = median_ms(args.runs, lambda: timed([args.toonc, "check", "-j%d" % j] + presets),
+                                                   label + " check j%d" % j)
+                entry["build_j%d" % j] = median_ms(args.runs, lambda: timed([args.toonc, "build", "-j%d" % j] + presets + ["-o", fresh_dir()]),
+                                                   label + " build j%d" % j)
             out = fresh_dir()
             timed([args.toonc, "build"] + presets + ["-o", out])
-            entry["noop_rebuild"] = median_ms(args.runs, lambda: timed([args.toonc, "build"] + presets + ["-o", out]))
+            entry["noop_rebuild"] = median_ms(args.runs, lambda: timed([args.toonc, "build"] + presets + ["-o", out]),
+                                              label + " noop")
             jobs = shell_commands(out, work)
             entry["stages"] = len(jobs)
-            entry["shell_1"] = median_ms(args.runs, lambda: run_shell(jobs, 1))
+            entry["shell_1"] = median_ms(args.runs, lambda: run_shell(jobs, 1), label + " shell")
             entry["shell_2"] = median_ms(args.runs, lambda: run_shell(jobs, 2))
             numbers["sets"].append(entry)
 
@@ -162,6 +182,14 @@ def main():
                 e["set"], e["stages"], e["build_j1"], e["build_j2"], e["build_j1"] / e["build_j2"]))
         for e in numbers["sets"]:
             print("| no-op rebuild, %s | | %.0f ms | | | | |" % (e["set"], e["noop_rebuild"]))
+        print("\nCPU time (user + system of the processes, medians; less disturbed by other load than wall time):\n")
+        print("| job | CPU ms |")
+        print("|---|---|")
+        for label, ms in CPU.items():
+            print("| %s | %.0f |" % (label, ms))
+        numbers["cpu_ms"] = CPU
+        load = os.getloadavg()
+        print("\nload average during the run: %.1f %.1f %.1f on %d cores" % (load[0], load[1], load[2], os.cpu_count()))
         one = numbers["sets"][0]
         print("\n1 preset cold `build` / floor: -j1 %.2fx, -j2 %.2fx; `check` -j2 %.2fx" % (
             one["build_j1"] / floor, one["build_j2"] / floor, one["check_j2"] / floor))

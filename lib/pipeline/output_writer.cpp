@@ -257,27 +257,33 @@ std::vector<ListedOutput> listed_outputs(const fs::path& folder, std::string* fi
   std::string text;
   std::vector<ListedOutput> out;
   if (!read_file_text((folder / kManifest).string(), &text)) return out;
-  auto m = nlohmann::json::parse(text, nullptr, false);
+  const auto m = nlohmann::json::parse(text, nullptr, false);
   if (!m.is_object()) return out;
-  auto add = [&](const nlohmann::json& path, const nlohmann::json* entry) {
-    if (!path.is_string() || !safe_relative(path.get<std::string>())) return;
+  // A manifest is input here (a user may have edited it): every member is looked up, never assumed.
+  auto member = [](const nlohmann::json& j, const char* key) -> const nlohmann::json* {
+    auto it = j.is_object() ? j.find(key) : j.end();
+    return it == j.end() ? nullptr : &*it;
+  };
+  auto add = [&](const nlohmann::json* path, const nlohmann::json* entry) {
+    if (!path || !path->is_string() || !safe_relative(path->get<std::string>())) return;
     ListedOutput o;
-    o.path = path.get<std::string>();
-    if (entry && (*entry)["size"].is_number_unsigned()) o.size = (*entry)["size"].get<uint64_t>();
-    if (entry && (*entry)["hash"].is_string()) o.hash = (*entry)["hash"].get<std::string>();
+    o.path = path->get<std::string>();
+    if (auto* size = entry ? member(*entry, "size") : nullptr; size && size->is_number_unsigned()) o.size = size->get<uint64_t>();
+    if (auto* hash = entry ? member(*entry, "hash") : nullptr; hash && hash->is_string()) o.hash = hash->get<std::string>();
     out.push_back(o);
   };
-  const auto& build = m["build"];
-  if (build.is_object() && build["outputs"].is_array()) {
-    if (fingerprint && build["inputs"].is_string()) *fingerprint = build["inputs"].get<std::string>();
-    for (const auto& e : build["outputs"])
-      if (e.is_object()) add(e["path"], &e);
+  const nlohmann::json* build = member(m, "build");
+  const nlohmann::json* outputs = build ? member(*build, "outputs") : nullptr;
+  if (outputs && outputs->is_array()) {
+    const nlohmann::json* inputs = member(*build, "inputs");
+    if (fingerprint && inputs && inputs->is_string()) *fingerprint = inputs->get<std::string>();
+    for (const auto& e : *outputs) add(member(e, "path"), &e);
     return out;
   }
-  if (m["files"].is_array())
-    for (const auto& e : m["files"]) add(e.is_object() ? e["path"] : nlohmann::json(), nullptr);
-  if (m["textures"].is_array())
-    for (const auto& e : m["textures"]) add(e.is_object() ? e["file"] : nlohmann::json(), nullptr);
+  if (auto* files = member(m, "files"); files && files->is_array())
+    for (const auto& e : *files) add(member(e, "path"), nullptr);
+  if (auto* textures = member(m, "textures"); textures && textures->is_array())
+    for (const auto& e : *textures) add(member(e, "file"), nullptr);
   return out;
 }
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -105,22 +104,27 @@ class SampledSet {
     const double ft = set_.first_tone;
     if (set_.family == StrokeFamily::Dots) {
       double dy = wrap_centered(y * c_ - set_.offset), dy2 = dy * dy;
-      for (int x = 0; x < samples_; ++x)
-        row[x] = std::min(row[x], ft + kGrowthSpan * std::sqrt(dot_dx2_[x] + dy2) / 0.62);
+      for (int x = 0; x < samples_; ++x) {
+        double radius = std::sqrt(dot_dx2_[x] + dy2) / 0.62;  // 1 where neighbouring dots meet
+        row[x] = std::min(row[x], ft + kGrowthSpan * radius);
+      }
       return;
     }
     const double slope = set_.family == StrokeFamily::Horizontal ? 0.0 : c_;  // d across / dx
     const double base = (set_.family == StrokeFamily::AntiDiagonal ? -y : y) * c_ - set_.offset;
     for (int x = 0; x < samples_; ++x) {
       double across = base + slope * coord(x);
-      int k = static_cast<int>(std::lround(across)) - first_stroke_;
+      int k = nearest(across) - first_stroke_;
       double a = across + wobble_[size_t(k) * samples_ + x];
-      row[x] = std::min(row[x], ft + growth_[k] * std::abs(a - std::round(a)));
+      row[x] = std::min(row[x], ft + growth_[k] * std::abs(a - nearest(a)));
     }
   }
 
  private:
   double coord(int x) const { return (x + 0.5) / samples_; }
+  // Round to nearest for the small values `across` takes (|a| < 64): a truncating conversion of
+  // a positive number, which compiles to one instruction where std::lround is a library call.
+  static int nearest(double a) { return static_cast<int>(a + 64.5) - 64; }
 
   StrokeSet set_;
   int samples_;
@@ -159,15 +163,13 @@ std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size)
 
 // Tone calibration: each value replaced by its rank (ties share their mean rank), so that ink at
 // density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
-// The values are in [0, 1], whose IEEE bit patterns sort like the values: a two-pass radix
-// sort of the float keys (linear time; a comparison sort was most of a 1024² texture's cost).
+// The values are in [0, 1]: ranked by a 32-bit fixed-point key (steps of 2^-32, far finer than
+// any difference the field's tie structure depends on) with a two-pass radix sort, linear time
+// (a comparison sort was most of a 1024² texture's cost).
 std::vector<double> equalized(const std::vector<double>& field) {
   const size_t n = field.size();
   std::vector<uint32_t> key(n);
-  for (size_t i = 0; i < n; ++i) {
-    float f = static_cast<float>(field[i]);
-    std::memcpy(&key[i], &f, sizeof f);
-  }
+  for (size_t i = 0; i < n; ++i) key[i] = static_cast<uint32_t>(std::clamp(field[i], 0.0, 1.0) * 4294967295.0);
   std::vector<uint32_t> order(n), scratch(n);
   for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
   for (int shift : {0, 16}) {  // stable counting sort by 16 bits, low half first
@@ -256,7 +258,7 @@ const GeneratedTexture& generated_texture(const HatchSource& source) {
   auto made = std::make_unique<GeneratedTexture>();
   made->image = source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(source.pattern, source.texture_size)
                                                            : generate_threshold_texture(source.pattern, source.texture_size);
-  if (!encode_png(made->image, &made->png, &made->png_error) && made->png_error.empty())
+  if (!encode_png_fast(made->image, &made->png, &made->png_error) && made->png_error.empty())
     made->png_error = "cannot encode the hatch texture";
   std::lock_guard<std::mutex> lock(mutex);
   return *cache.emplace(key, std::move(made)).first->second;

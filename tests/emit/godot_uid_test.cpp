@@ -54,7 +54,9 @@ TEST(GodotUid, EveryReferenceCarriesTheUidItsTargetDeclares) {
       }
     }
     for (const auto& f : r.files)
-      if (f.kind == "shader" && f.language == Target::Godot) EXPECT_TRUE(declared.count(f.path)) << f.path << " has no .uid";
+      if (f.kind == "shader" && f.language == Target::Godot) {
+        EXPECT_TRUE(declared.count(f.path)) << f.path << " has no .uid";
+      }
     static const std::regex ext(R"re(\[ext_resource type="(\w+)"(?: uid="([^"]+)")? path="([^"]+)")re");
     int references = 0;
     for (const auto& f : r.files) {

@@ -287,7 +287,9 @@ TEST_F(OutputWriter, ConcurrentBuildsIntoOneFolderEachLeaveAWholeBuild) {
   }
   for (pid_t p : writers) {
     int status = 0;
-    if (::waitpid(p, &status, 0) == p) EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    if (::waitpid(p, &status, 0) == p) {
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    }
   }
   expect_foreign_intact();
   EXPECT_GT(checks, 1);
