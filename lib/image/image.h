@@ -36,9 +36,6 @@ bool read_png(const std::string& path, ImageGray16* image, std::string* error); 
 // In-memory variants (the build writes textures/band_curve.png from bytes).
 bool encode_png(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error);
 bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::string* error);
-// The same PNG format, written with zlib level 1 and one fixed row filter: 5-10x faster than
-// encode_png for the same pixels, the file about 1.5x larger (the generated hatch textures).
-bool encode_png_fast(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error);
 bool decode_png(const std::vector<uint8_t>& bytes, ImageRGBA8* image, std::string* error);
 bool decode_png(const std::vector<uint8_t>& bytes, ImageGray16* image, std::string* error);
 

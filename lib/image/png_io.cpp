@@ -1,6 +1,8 @@
 // PNG encode/decode with libpng's classic API and in-memory I/O. The classic API (rather than
 // the simplified png_image one) because the simplified API treats 16-bit data as linear light
 // and converts gamma on read; the band-curve LUT must come back bit-exact.
+#include "image/png_fast.h"
+
 #include <png.h>
 
 #include <csetjmp>

@@ -10,6 +10,7 @@
 
 #include "concurrency/parallel_for.h"
 
+#include "image/png_fast.h"
 #include "io/file_io.h"
 
 namespace toonc {

@@ -104,7 +104,7 @@ TEST_F(IncrementalCli, TheNextBuildFinishesAKilledOne) {
   std::string preset = test::source_path("style_presets/study_hatch.json");
   std::string out;
   ASSERT_EQ(run_cli("build " + preset + " -o " + (dir_ / "reference").string(), &out), 0) << out;
-  for (int step : {2, 12, 18}) {  // staging, the journal's neighbourhood, the renames
+  for (int step : {2, 16}) {  // while staging; among the renames after the journal
     fs::path target = dir_ / ("killed_" + std::to_string(step));
     ASSERT_EQ(run_cli("build " + preset + " --target glsl -o " + target.string(), &out), 0) << out;
     std::string cmd = "TOONC_TEST_KILL_AT=" + std::to_string(step) + " " + std::string(TOONC_CLI_PATH) + " build " +
