@@ -61,7 +61,7 @@ class Watcher {
       return kBadPreset;
     }
     options_ = *options;
-    options_.measure_cost = true;  // the same manifest as `toonc build`
+    // The same manifest as `toonc build` without --cost: no per-stage `cost` (options_ leaves it off).
     for (const auto& s : args_.sources) {
       if (fs::is_directory(s)) {
         watch_folder(absolute_path(s));
