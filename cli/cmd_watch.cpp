@@ -105,7 +105,7 @@ class Watcher {
       const std::string& key = keys[i];
       if (global_.show_progress() && keys.size() > 1)
         std::cerr << "[" << i + 1 << "/" << keys.size() << "] " << display_[key] << "\n";
-      auto runs = compile_presets({display_[key]}, options_, args_.build.out_dir, {args_.build.folder_name, false});
+      auto runs = compile_presets({display_[key]}, options_, args_.build.out_dir, {args_.build.folder_name, false, {}});
       print_diagnostics(runs);
       const BuildResult& r = runs[0].result;
       if (r.preset_ok) {
