@@ -28,7 +28,7 @@ find_package(PNG REQUIRED)
 # --- templates and the schema are compiled into the library, so toonc needs no data path -----
 file(GLOB_RECURSE TOONC_TEMPLATE_FILES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/templates/*)
-set(TOONC_EMBEDDED_INPUTS ${TOONC_TEMPLATE_FILES} ${CMAKE_SOURCE_DIR}/style_presets/toonc.schema.json
+set(TOONC_EMBEDDED_INPUTS ${TOONC_TEMPLATE_FILES}
     ${CMAKE_SOURCE_DIR}/style_presets/toonc.scene.schema.json ${CMAKE_SOURCE_DIR}/tests/reference/study_handwritten.frag)
 set(TOONC_EMBEDDED_CPP ${CMAKE_BINARY_DIR}/generated/embedded_files.cpp)
 string(REPLACE ";" "|" TOONC_EMBEDDED_LIST "${TOONC_EMBEDDED_INPUTS}")

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "preset/preset_schema.h"
 
 namespace toonc::cli {
 
@@ -13,6 +14,10 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
   std::vector<PresetRun> runs;
   std::map<std::string, std::string> seen;  // preset name -> first path
   for (const auto& path : paths) {
+    if (is_toonc_schema_file(path)) {  // kept beside the presets for editors (docs/preset.md), so looks/*.json has it
+      std::cerr << "note: " << path << " is a toonc JSON Schema, not a preset; skipped\n";
+      continue;
+    }
     BuildOptions o = options;
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
     PresetRun run{path, compile_preset_file(path, o)};

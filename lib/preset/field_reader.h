@@ -111,17 +111,20 @@ class FieldReader {
     const json* v = member(obj, key);
     if (!v) return fallback;
     std::string p = json_pointer_append(pointer, key);
-    if (!v->is_number_integer()) {
-      error(p, "`" + key + "` must be an integer, got " + field_reader_detail::json_type_name(*v));
+    // JSON has one number type: 256.0 is the integer 256, as JSON Schema's "integer" says.
+    double d = v->is_number() ? v->get<double>() : 0.5;
+    bool integral = v->is_number_integer() || (v->is_number_float() && std::isfinite(d) && std::floor(d) == d);
+    if (!integral) {
+      std::string got = v->is_number() ? "a number with a fractional part" : field_reader_detail::json_type_name(*v);
+      error(p, "`" + key + "` must be an integer, got " + got);
       return fallback;
     }
-    long long i = v->get<long long>();
-    if (i < min || i > max) {
-      error(p, "`" + key + "` is " + std::to_string(i) + ", outside its range [" + std::to_string(min) + ", " +
-                   std::to_string(max) + "]");
+    if (d < min || d > max) {
+      error(p, "`" + key + "` is " + field_reader_detail::format_number(d) + ", outside its range [" +
+                   std::to_string(min) + ", " + std::to_string(max) + "]");
       return fallback;
     }
-    return static_cast<int>(i);
+    return static_cast<int>(d);
   }
 
   bool boolean(const json& obj, const std::string& pointer, const std::string& key, bool fallback) {

@@ -413,7 +413,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
          !hatch_texture_image(style.hatching, &pattern, error)) ||
         !render_hatch_reference(style, scene, pattern, 0.0, &hatch, error))
       return false;
-    const double* ic = style.hatching.shadow_color;
+    const double* ic = style.hatching.shadow_color.data();
     ink = lin(Color{ic[0], ic[1], ic[2]});
   }
   // Layered, blending reads the target's stored toon color: an 8-bit UNORM target has clamped it
