@@ -89,6 +89,7 @@ void plan_rim(const RimStyle& r, Plan& plan, std::vector<UniformSpec>& u) {
   u.push_back(field_uniform("/rim/color", r.color));
   u.push_back(field_uniform("/rim/threshold", r.threshold));
   u.push_back(field_uniform("/rim/spread", r.spread));
+  u.push_back(field_uniform("/rim/lift", r.lift));
   u.push_back(field_uniform("/rim/strength", r.strength));
   if (r.feather_px > 0) {
     plan.features.insert("rim.feather");

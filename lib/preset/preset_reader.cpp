@@ -173,6 +173,7 @@ class PresetReader : PresetFieldReader {
     r.enabled = boolean(*s, p, "/rim/enabled");
     r.threshold = number(*s, p, "/rim/threshold");
     r.spread = number(*s, p, "/rim/spread");
+    r.lift = number(*s, p, "/rim/lift");
     r.strength = number(*s, p, "/rim/strength");
     color(*s, p, "/rim/color", r.color);
     r.shape = static_cast<BandShape>(choice(*s, p, "/rim/shape"));

@@ -164,6 +164,12 @@ constexpr FieldDef kPresetFields[] = {
      .min = 0, .max = 1, .number = 0.5,
      .uniform = {.name = "rim_spread", .feature = "rim",
                  .comment = "how far the rim reaches toward the shaded side (N.L masking)"}},
+    {.path = "/rim/lift", .type = FieldType::Number,
+     .doc = "Raises the rim's facing-away term `1 - N·V` by this much before the threshold, so the rim reaches onto "
+            "surfaces that face the camera (MToon's rim lift, `parametricRimLiftFactor`). 0 = the study's rim.",
+     .min = 0, .max = 1, .number = 0,
+     .uniform = {.name = "rim_lift", .feature = "rim",
+                 .comment = "added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera"}},
     {.path = "/rim/strength", .type = FieldType::Number, .doc = "Brightness multiplier. 0 leaves the rim out.", .min = 0,
      .max = 16, .number = 1,
      .uniform = {.name = "rim_strength", .feature = "rim", .comment = "brightness of the rim light"}},

@@ -65,6 +65,7 @@ struct RimStyle {
   bool enabled = false;
   double threshold = field_default("/rim/threshold");  // larger: a wider rim
   double spread = field_default("/rim/spread");  // larger: the rim reaches further into the shade (pow(N.L, 1 - spread))
+  double lift = field_default("/rim/lift");  // added to 1 - N.V: the rim reaches onto surfaces facing the camera
   double strength = field_default("/rim/strength");
   Color color = default_color("/rim/color");
   BandShape shape = static_cast<BandShape>(field_default_choice("/rim/shape"));

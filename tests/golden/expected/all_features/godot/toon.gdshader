@@ -31,6 +31,8 @@ uniform float specular_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
 uniform float rim_threshold : hint_range(0.0, 1.0, 0.001) = 0.3;
 // how far the rim reaches toward the shaded side (N.L masking)
 uniform float rim_spread : hint_range(0.0, 1.0, 0.001) = 0.5;
+// added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera
+uniform float rim_lift : hint_range(0.0, 1.0, 0.001) = 0.0;
 // brightness of the rim light
 uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
 // softness of the rim's edge, in pixels
@@ -75,7 +77,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_feathered_step(1.0 - rim_threshold, rim_feather_px * fwidth(rim), rim);
 	lit *= rim;
