@@ -5,38 +5,46 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.7529412, 0.5019608, 0.2509804);
-// N.L above which a surface is lit; below it takes shade_color
-uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.2509804, 0.2509804, 0.3764706);
-// softness of band edges, in pixels (0 = hard)
-uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.5;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.0627451, 0.0627451, 0.0627451);
-// highlight tightness; the Blinn-Phong exponent is gloss squared
+
+group_uniforms diffuse;
+/** N.L above which a surface is lit; below it takes shade_color */
+uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
+/** softness of band edges, in pixels (0 = hard) */
+uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.5;
+
+group_uniforms specular;
+/** highlight tightness; the Blinn-Phong exponent is gloss squared */
 uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 10.0;
-// color of the toon highlight
-uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
-// Blinn-Phong value above which the highlight is drawn
+/** Blinn-Phong value above which the highlight is drawn */
 uniform float specular_threshold : hint_range(0.0, 1.0, 0.001) = 0.5;
-// color of the rim light
-uniform vec3 rim_color : source_color = vec3(1.0, 0.93333334, 0.8);
-// brightness of the highlight
+/** brightness of the highlight */
 uniform float specular_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
-// softness of the highlight's edge, in pixels
+/** color of the toon highlight */
+uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
+/** softness of the highlight's edge, in pixels */
 uniform float specular_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// rim width: larger values light more of the rim
+
+group_uniforms rim;
+/** rim width: larger values light more of the rim */
 uniform float rim_threshold : hint_range(0.0, 1.0, 0.001) = 0.3;
-// how far the rim reaches toward the shaded side (N.L masking)
+/** how far the rim reaches toward the shaded side (N.L masking) */
 uniform float rim_spread : hint_range(0.0, 1.0, 0.001) = 0.5;
-// added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera
+/** added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera */
 uniform float rim_lift : hint_range(0.0, 1.0, 0.001) = 0.0;
-// brightness of the rim light
+/** brightness of the rim light */
 uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
-// softness of the rim's edge, in pixels
+/** color of the rim light */
+uniform vec3 rim_color : source_color = vec3(1.0, 0.93333334, 0.8);
+/** softness of the rim's edge, in pixels */
 uniform float rim_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
+group_uniforms;
 
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 

@@ -5,14 +5,18 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// N.L above which a surface is lit; below it takes shade_color
-uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.5;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.05, 0.05, 0.07);
+
+group_uniforms diffuse;
+/** N.L above which a surface is lit; below it takes shade_color */
+uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.5;
+group_uniforms;
 
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 
