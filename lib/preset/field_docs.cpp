@@ -48,7 +48,9 @@ std::string type_and_range(const std::vector<const FieldDef*>& rows) {
   switch (f.type) {
     case FieldType::Section: return "object";
     case FieldType::Number: {
-      if (rows.size() == 1) return "number " + range(f);
+      bool one_range = true;
+      for (const FieldDef* r : rows) one_range = one_range && r->min == f.min && r->max == f.max;
+      if (one_range) return "number " + range(f);
       std::string out = "number";
       for (const FieldDef* r : rows) out += (r == rows.front() ? " " : ", ") + range(*r) + " for " + quoted_choices(r->when.values, " or ");
       return out;

@@ -42,7 +42,7 @@ constexpr FieldDef kPresetFields[] = {
     {.path = "/name", .type = FieldType::Text,
      .doc = "Identifier of the look: the output folder `DIR/<name>/` and the header comment of every generated shader.",
      .required = true, .required_message = "the preset has no `name` (an identifier such as \"anime_cel\")",
-     .doc_becomes = "folder name"},
+     .doc_default = "**required**", .doc_becomes = "folder name"},
     {.path = "/description", .type = FieldType::Text, .doc = "Free text for people. Never reaches shader code.",
      .doc_becomes = "nothing"},
     {.path = "/base_color", .type = FieldType::Color, .doc = "The surface's own color (albedo).", .color = {0.8, 0.8, 0.8},

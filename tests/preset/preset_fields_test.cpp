@@ -114,6 +114,15 @@ TEST(PresetSchemaFile, IsRecognizedAndSkippedByBuild) {
   EXPECT_TRUE(is_toonc_schema_file(test::source_path("style_presets/toonc.schema.json")));
   EXPECT_TRUE(is_toonc_schema_file(test::source_path("style_presets/toonc.scene.schema.json")));
   EXPECT_FALSE(is_toonc_schema_file(test::source_path("style_presets/anime_cel.json")));
+  // `toonc build looks/*.json` with the schema kept beside the presets, as docs/preset.md advises.
+  std::string out, err;
+  std::string dir = testing::TempDir() + "toonc_schema_skip";
+  int code = test::run_cli("build " + test::source_path("style_presets/toonc.schema.json") + " " +
+                               test::source_path("style_presets/flat_minimal.json") + " -o " + dir,
+                           &out, &err);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_NE(err.find("toonc.schema.json is a toonc JSON Schema, not a preset; skipped"), std::string::npos) << err;
+  EXPECT_NE(out.find("flat_minimal"), std::string::npos) << out;
 }
 
 }  // namespace
