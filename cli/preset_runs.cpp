@@ -8,6 +8,7 @@
 #include "diagnostics_format.h"
 #include "exit_codes.h"
 #include "pipeline/targets.h"
+#include "preset/preset_schema.h"
 #include "validate/shader_file_check.h"
 
 namespace toonc::cli {
@@ -19,6 +20,10 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
   for (size_t i = 0; i < paths.size(); ++i) {
     const std::string& path = paths[i];
     if (run_options.progress) std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
+    if (is_toonc_schema_file(path)) {  // kept beside the presets for editors (docs/preset.md), so looks/*.json has it
+      std::cerr << "note: " << path << " is a toonc JSON Schema, not a preset; skipped\n";
+      continue;
+    }
     BuildOptions o = options;
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
     std::string folder_problem;
