@@ -62,7 +62,9 @@ TEST(FieldTable, EveryFieldHasItsSectionAndADocSentence) {
   for (const FieldDef& f : preset_fields()) {
     EXPECT_FALSE(f.doc.empty()) << f.path;
     if (f.path.empty()) continue;
-    const FieldDef* parent = find_preset_field(field_parent(f.path));
+    std::string_view parent_path = field_parent(f.path);
+    if (parent_path.ends_with("/*")) parent_path = field_parent(parent_path);  // an array item: the array's row
+    const FieldDef* parent = find_preset_field(parent_path);
     ASSERT_NE(parent, nullptr) << f.path;
     EXPECT_TRUE(parent->type == FieldType::Section || parent->type == FieldType::Bands) << f.path;
   }
