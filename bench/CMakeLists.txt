@@ -16,3 +16,9 @@ add_custom_target(run_bench COMMAND toonc_bench DEPENDS toonc_bench USES_TERMINA
 add_executable(toonc_edges_bench edges_bench.cpp)
 target_compile_options(toonc_edges_bench PRIVATE -Wall -Wextra)
 target_link_libraries(toonc_edges_bench PRIVATE toonc_lib benchmark::benchmark)
+
+# The whole-process floor (one trivial GLSL + one trivial HLSL compile), timed beside whole
+# `toonc` processes and the shell pipeline by bench/whole_process_bench.py (docs/benchmarks.md).
+add_executable(toonc_glslang_floor glslang_floor.cpp)
+target_compile_options(toonc_glslang_floor PRIVATE -Wall -Wextra)
+target_link_libraries(toonc_glslang_floor PRIVATE toonc_lib)

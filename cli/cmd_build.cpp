@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "build_options.h"
+#include "build_speed_options.h"
 #include "command_registry.h"
 #include "diagnostics_format.h"
 #include "exit_codes.h"
@@ -19,6 +20,7 @@ struct BuildCommandArgs {
   BuildArgs build;
   std::string depfile;  // build: write a Make-syntax depfile here
   std::string against;  // check: compare with the outputs committed in this folder
+  BuildSpeedArgs speed;  // -j, --cost, --force (build_speed_options.h)
 };
 
 // The depfile of this run: every file written (each preset's outputs) depends on every file
@@ -30,8 +32,16 @@ std::string write_depfile(const std::vector<PresetRun>& runs, const std::string&
     for (const auto& in : build_inputs(r.result, r.preset_path))  // once each: the scene is shared
       if (std::find(inputs.begin(), inputs.end(), in) == inputs.end()) inputs.push_back(in);
   }
-  if (!write_file_text(path, make_depfile(outputs, inputs))) return "cannot write the depfile " + path;
+  std::string error;
+  if (!write_file_text(path, make_depfile(outputs, inputs), &error)) return "cannot write the depfile: " + error;
   return "";
+}
+
+// The shader and material files: not the textures, the .uid sidecars or the manifest.
+size_t validated_file_count(const BuildResult& r) {
+  size_t n = 0;
+  for (const auto& f : r.files) n += f.kind != "uid";
+  return n;
 }
 
 int run_build(const BuildCommandArgs& args, const GlobalOptions& global, bool write) {
@@ -43,17 +53,28 @@ int run_build(const BuildCommandArgs& args, const GlobalOptions& global, bool wr
     else std::cerr << scene_diags.format() << "toonc: nothing written\n";
     return kBadPreset;
   }
-  options->measure_cost = true;  // the manifest's per-stage `cost`
+  apply_build_speed_options(args.speed, write, *options);  // -j, --cost
+  if (!args.against.empty()) options->textures = true;   // compared byte for byte with DIR's
   // `check --against DIR` builds as if into DIR, so messages and folders match what is there.
   const std::string out_dir = write ? args.build.out_dir : args.against;
-  RunOptions run_options{args.build.folder_name, global.show_progress()};
+  // A depfile names every output and input of each preset, which an up-to-date preset (read, not
+  // compiled) does not know: with --depfile every preset is compiled (unchanged files are still
+  // left alone by the writer).
+  IncrementalBuild incremental(args.build.out_dir, write, args.speed.force || !args.depfile.empty());
+  if (!incremental.error().empty()) {
+    if (global.sarif()) std::cout << sarif_log({}, kInternalError, incremental.error()) << "\n";
+    else if (global.json) std::cout << error_report(kInternalError, incremental.error(), {}) << "\n";
+    else std::cerr << "toonc: error: " << printable_text(incremental.error()) << "\n";
+    return kInternalError;
+  }
+  RunOptions run_options{args.build.folder_name, global.show_progress(), incremental.up_to_date_check()};
   auto runs = compile_presets(args.build.presets, *options, out_dir, run_options);
   int code = exit_code_for(runs);
   std::string write_error;
   std::vector<const BuildResult*> results;
   for (const auto& r : runs) results.push_back(&r.result);
   if (write && code == kOk) {
-    write_error = write_outputs(results, args.build.out_dir);
+    write_error = incremental.write(runs);
     if (write_error.empty() && !args.depfile.empty()) write_error = write_depfile(runs, args.build.out_dir, args.depfile);
     if (!write_error.empty()) code = kInternalError;
   }
@@ -65,15 +86,19 @@ int run_build(const BuildCommandArgs& args, const GlobalOptions& global, bool wr
     all.insert(all.end(), differences.all().begin(), differences.all().end());
     std::cout << sarif_log(all, code, write_error) << "\n";
   } else if (global.json) {
-    std::cout << json_report(runs, code, write ? args.build.out_dir : "", write_error, differences) << "\n";
+    std::cout << json_report(runs, code, write ? args.build.out_dir : "", write_error, differences, incremental.warnings())
+              << "\n";
   } else {
     print_diagnostics(runs);
     std::cerr << differences.format();
+    for (const auto& w : incremental.warnings()) std::cerr << "toonc: warning: " << printable_text(w) << "\n";
     if (!write_error.empty()) std::cerr << "toonc: error: " << printable_text(write_error) << "\n";
     for (const auto& r : runs) {
       if (code != kOk) break;
-      std::cout << (write ? "wrote " + args.build.out_dir + "/" + r.result.folder + "/" : "ok " + r.preset_path) << " ("
-                << r.result.files.size() << " files validated)\n";
+      if (r.up_to_date) std::cout << "up to date " << args.build.out_dir << "/" << r.result.folder << "/\n";
+      else
+        std::cout << (write ? "wrote " + args.build.out_dir + "/" + r.result.folder + "/" : "ok " + r.preset_path) << " ("
+                  << validated_file_count(r.result) << " files validated)\n";
     }
     if (code == kOutputsDiffer)
       std::cerr << "toonc: " << differences.all().size() << " committed file(s) in " << args.against
@@ -87,6 +112,7 @@ CommandRegistrar build_command(10, [](CLI::App& app, const GlobalOptions& global
   auto args = std::make_shared<BuildCommandArgs>();
   auto* cmd = app.add_subcommand("build", "Emit and validate shaders for each preset into DIR/<preset name>/");
   add_build_options(cmd, args->build);
+  add_build_speed_options(cmd, args->speed, true);
   cmd->add_option("-o,--out", args->build.out_dir, "Output folder")->capture_default_str();
   cmd->add_option("--depfile", args->depfile,
                   "Also write a Make-syntax depfile naming every input read (preset, hatch texture, scene) for Ninja/Make/CMake");
@@ -97,6 +123,7 @@ CommandRegistrar check_command(20, [](CLI::App& app, const GlobalOptions& global
   auto args = std::make_shared<BuildCommandArgs>();
   auto* cmd = app.add_subcommand("check", "Emit and validate every shader of each preset, writing nothing");
   add_build_options(cmd, args->build);
+  add_build_speed_options(cmd, args->speed, false);
   cmd->add_option("--against", args->against,
                   "Also compare with the outputs committed in DIR: exit 7 naming each stale, hand-edited, missing or extra file")
       ->check(CLI::ExistingDirectory);

@@ -26,7 +26,7 @@ int run_outputs(const OutputsArgs& args, const GlobalOptions& global) {
     return kBadPreset;
   }
   options->validate = false;  // the file set is known from the plan; glslang would only cost time
-  auto runs = compile_presets(args.build.presets, *options, args.build.out_dir, {args.build.folder_name, false});
+  auto runs = compile_presets(args.build.presets, *options, args.build.out_dir, {args.build.folder_name, false, {}});
   int code = exit_code_for(runs);
   if (code != kOk) {
     if (global.json) std::cout << json_report(runs, code, "", "") << "\n";

@@ -61,7 +61,7 @@ class Watcher {
       return kBadPreset;
     }
     options_ = *options;
-    options_.measure_cost = true;  // the same manifest as `toonc build`
+    // The same manifest as `toonc build` without --cost: no per-stage `cost` (options_ leaves it off).
     for (const auto& s : args_.sources) {
       if (fs::is_directory(s)) {
         watch_folder(absolute_path(s));
@@ -105,7 +105,7 @@ class Watcher {
       const std::string& key = keys[i];
       if (global_.show_progress() && keys.size() > 1)
         std::cerr << "[" << i + 1 << "/" << keys.size() << "] " << display_[key] << "\n";
-      auto runs = compile_presets({display_[key]}, options_, args_.build.out_dir, {args_.build.folder_name, false});
+      auto runs = compile_presets({display_[key]}, options_, args_.build.out_dir, {args_.build.folder_name, false, {}});
       print_diagnostics(runs);
       const BuildResult& r = runs[0].result;
       if (r.preset_ok) {

@@ -2,9 +2,11 @@
 
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "build_options.h"
+#include "concurrency/parallel_for.h"
 #include "diagnostics_format.h"
 #include "exit_codes.h"
 #include "pipeline/targets.h"
@@ -14,30 +16,51 @@ namespace toonc::cli {
 
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
                                        const std::string& out_dir, const RunOptions& run_options) {
-  std::vector<PresetRun> runs;
-  std::map<std::string, std::string> seen;  // output folder -> first path
-  for (size_t i = 0; i < paths.size(); ++i) {
+  std::vector<PresetRun> runs(paths.size());
+  std::mutex progress_mutex;
+  // Presets compile on worker threads (-j), each into its own slot: the report's order is the
+  // command line's at any -j.
+  parallel_for(paths.size(), [&](size_t i) {
     const std::string& path = paths[i];
-    if (run_options.progress) std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
+    if (run_options.progress) {
+      std::lock_guard<std::mutex> lock(progress_mutex);
+      std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
+    }
+    PresetRun& run = runs[i];
+    run.preset_path = path;
     BuildOptions o = options;
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
     std::string folder_problem;
     o.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
     if (shader_file_kind(path) != ShaderFileKind::Unknown)  // `toonc check toon.frag`
       folder_problem = "this is a shader file, not a preset; check it with `toonc validate " + path + "`";
-    PresetRun run{path, folder_problem.empty() ? compile_preset_file(path, o) : BuildResult{}};
-    if (!folder_problem.empty()) run.result.diagnostics.error(path, {}, folder_problem);
+    if (!folder_problem.empty()) {
+      run.result.diagnostics.error(path, {}, folder_problem);
+      return;
+    }
+    if (run_options.up_to_date) {
+      BuildResult probe = read_preset_only(path, o);
+      if (probe.preset_ok && run_options.up_to_date(probe)) {
+        run.result = std::move(probe);
+        run.up_to_date = true;
+        return;
+      }
+    }
+    run.result = compile_preset_file(path, o);
+  });
+  std::map<std::string, std::string> seen;  // output folder -> first path
+  for (auto& run : runs) {
+    const std::string& path = run.preset_path;
     if (run.result.preset_ok) {
       auto [it, fresh] = seen.emplace(run.result.folder, path);
       if (!fresh) {
         run.result.preset_ok = false;
-        std::string what = o.folder_name.empty() ? "preset name `" : "output folder `";
+        std::string what = run_options.folder_name_mode == "file" ? "output folder `" : "preset name `";
         run.result.diagnostics.error(path, {}, what + run.result.folder + "` is also used by " +
                                                    it->second + "; each preset needs its own output folder");
       }
     }
     run.result.diagnostics.set_missing_rules("preset");
-    runs.push_back(std::move(run));
   }
   return runs;
 }
@@ -46,7 +69,7 @@ int exit_code_for(const std::vector<PresetRun>& runs) {
   int code = kOk;
   for (const auto& r : runs) {
     if (!r.result.preset_ok) return kBadPreset;
-    if (!r.result.shaders_ok) code = kValidationFailed;
+    if (!r.result.shaders_ok && !r.up_to_date) code = kValidationFailed;
   }
   return code;
 }
@@ -78,18 +101,25 @@ std::vector<Diagnostic> collect_diagnostics(const std::vector<PresetRun>& runs) 
 }
 
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
-                        const std::string& extra_error, const Diagnostics& differences) {
+                        const std::string& extra_error, const Diagnostics& differences,
+                        const std::vector<std::string>& warnings) {
   nlohmann::ordered_json report;
   report["ok"] = exit_code == kOk;
   report["exit_code"] = exit_code;
   if (!extra_error.empty()) report["error"] = printable_text(extra_error);
+  if (!warnings.empty()) {
+    nlohmann::ordered_json w = nlohmann::ordered_json::array();
+    for (const auto& text : warnings) w.push_back(printable_text(text));
+    report["warnings"] = w;
+  }
   nlohmann::ordered_json presets = nlohmann::ordered_json::array();
   for (const auto& r : runs) {
     nlohmann::ordered_json p;
     p["preset"] = printable_text(r.preset_path);
     p["name"] = r.result.style.name;
     p["preset_ok"] = r.result.preset_ok;
-    p["shaders_ok"] = r.result.shaders_ok;
+    p["shaders_ok"] = r.result.shaders_ok || r.up_to_date;
+    if (r.up_to_date) p["up_to_date"] = true;
     if (!out_dir.empty() && exit_code == 0) p["output"] = printable_text(out_dir + "/" + r.result.folder);
     nlohmann::ordered_json files = nlohmann::ordered_json::array();
     for (const auto& f : r.result.files) files.push_back({{"path", f.path}, {"valid", f.valid}});

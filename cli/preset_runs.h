@@ -2,6 +2,7 @@
 // and choose the exit code. Printing lives here; all compiling is in lib/pipeline/pipeline.h.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -12,14 +13,19 @@ namespace toonc::cli {
 
 struct PresetRun {
   std::string preset_path;
-  BuildResult result;
+  BuildResult result;        // up to date: only the preset read (no files, no manifest)
+  bool up_to_date = false;   // its folder already holds this build: nothing compiled
 };
 
 struct RunOptions {
   std::string folder_name_mode = "name";  // --folder-name: "name" or "file"
-  bool progress = false;                  // `[i/N] preset` on stderr before each preset
+  bool progress = false;                  // `[i/N] preset` on stderr as each preset starts
+  // Incremental builds: a preset it accepts (asked after reading the preset, with its inputs'
+  // fingerprint and its output folder) is not compiled.
+  std::function<bool(const BuildResult&)> up_to_date;
 };
 
+// Compiles each preset on worker threads (-j); the runs are in `paths` order at any -j.
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
                                        const std::string& out_dir, const RunOptions& run_options = {});
 
@@ -31,7 +37,8 @@ void print_diagnostics(const std::vector<PresetRun>& runs);
 std::vector<Diagnostic> collect_diagnostics(const std::vector<PresetRun>& runs);
 // `differences`: what `check --against` found, as the report's top-level "differences".
 std::string json_report(const std::vector<PresetRun>& runs, int exit_code, const std::string& out_dir,
-                        const std::string& extra_error, const Diagnostics& differences = {});
+                        const std::string& extra_error, const Diagnostics& differences = {},
+                        const std::vector<std::string>& warnings = {});
 
 // A --json report of a run that stopped before any preset ran (a bad scene file, an internal
 // error): {ok: false, exit_code, error, diagnostics}.

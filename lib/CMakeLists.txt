@@ -77,6 +77,7 @@ add_custom_command(
 # --- the layers, bottom-up -------------------------------------------------------------------
 toonc_layer(diag DIRS diag)
 toonc_layer(io DIRS io)
+toonc_layer(concurrency DIRS concurrency LIBS Threads::Threads)  # parallel_for: -j N workers
 toonc_layer(image DIRS image LIBS PNG::PNG)
 toonc_layer(style DIRS style USES diag)
 toonc_layer(preset DIRS preset USES diag io image style LIBS nlohmann_json::nlohmann_json)
@@ -84,7 +85,7 @@ toonc_layer(preset DIRS preset USES diag io image style LIBS nlohmann_json::nloh
 target_link_libraries(toonc_preset PUBLIC nlohmann_json::nlohmann_json)
 toonc_layer(scene DIRS scene USES diag io preset)
 toonc_layer(plan DIRS plan USES scene style)
-toonc_layer(texture DIRS texture USES image io style)
+toonc_layer(texture DIRS texture USES concurrency image io style)
 toonc_layer(shader_interface DIRS shader_interface)  # plain data: what a compiled stage declares
 toonc_layer(emit DIRS emit USES plan style shader_interface SOURCES ${TOONC_EMBEDDED_CPP})
 toonc_layer(godot_text DIRS godot_text USES diag)
@@ -96,7 +97,7 @@ toonc_layer(validate DIRS validate USES emit godot_text shader_interface
 toonc_layer(emit_godot DIRS emit/godot USES emit validate)
 toonc_layer(emit_glsl DIRS emit/glsl USES emit validate)
 toonc_layer(emit_hlsl DIRS emit/hlsl USES emit validate)
-toonc_layer(pipeline DIRS pipeline USES diag emit emit_godot emit_glsl emit_hlsl image io plan preset style texture
+toonc_layer(pipeline DIRS pipeline USES concurrency diag emit emit_godot emit_glsl emit_hlsl image io plan preset style texture
             validate LIBS nlohmann_json::nlohmann_json)
 toonc_layer(godot_engine DIRS godot_engine USES diag emit image io pipeline plan)
 toonc_layer(render DIRS render USES image pipeline preset shader_interface texture validate LIBS toonc_vulkan)

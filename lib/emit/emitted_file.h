@@ -41,6 +41,7 @@ struct EmittedFile {
 struct BinaryFile {
   std::string path;                  // e.g. "textures/band_curve.png"
   std::vector<uint8_t> bytes;
+  bool deferred = false;             // not made (BuildOptions::textures off): `bytes` is empty
 };
 
 }  // namespace toonc

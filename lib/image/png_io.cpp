@@ -1,6 +1,8 @@
 // PNG encode/decode with libpng's classic API and in-memory I/O. The classic API (rather than
 // the simplified png_image one) because the simplified API treats 16-bit data as linear light
 // and converts gamma on read; the band-curve LUT must come back bit-exact.
+#include "image/png_fast.h"
+
 #include <png.h>
 
 #include <csetjmp>
@@ -41,9 +43,10 @@ void on_error(png_structp png, png_const_charp message) {
 void on_warning(png_structp, png_const_charp) {}
 
 // Writes rows of `channels` x `bit_depth` samples; rows are already in PNG byte order.
+// `fast`: zlib level 1 and the SUB filter on every row, no filter search (see encode_png_fast).
 bool encode_rows(int width, int height, int color_type, int bit_depth,
                  const std::vector<std::vector<uint8_t>>& rows, std::vector<uint8_t>* bytes,
-                 std::string* error) {
+                 std::string* error, bool fast = false) {
   if (width <= 0 || height <= 0) {
     if (error) *error = "cannot write an empty image";
     return false;
@@ -67,6 +70,10 @@ bool encode_rows(int width, int height, int color_type, int bit_depth,
   png_set_write_fn(png, bytes, write_to_memory, flush_memory);
   png_set_IHDR(png, info, width, height, bit_depth, color_type, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (fast) {
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  }
   png_write_info(png, info);
   png_write_image(png, row_pointers.data());
   png_write_end(png, info);
@@ -155,6 +162,13 @@ bool encode_png(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::strin
   for (int y = 0; y < image.height; ++y)
     rows[y].assign(image.at(0, y), image.at(0, y) + static_cast<size_t>(image.width) * 4);
   return encode_rows(image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, rows, bytes, error);
+}
+
+bool encode_png_fast(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error) {
+  std::vector<std::vector<uint8_t>> rows(image.height);
+  for (int y = 0; y < image.height; ++y)
+    rows[y].assign(image.at(0, y), image.at(0, y) + static_cast<size_t>(image.width) * 4);
+  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, rows, bytes, error, true);
 }
 
 bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::string* error) {

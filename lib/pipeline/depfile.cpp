@@ -1,5 +1,7 @@
 #include "pipeline/depfile.h"
 
+#include "pipeline/build_inputs.h"
+
 namespace toonc {
 namespace {
 
@@ -26,9 +28,8 @@ std::string escape_make_path(const std::string& path) {
 
 std::vector<std::string> build_inputs(const BuildResult& r, const std::string& preset_path) {
   std::vector<std::string> inputs{preset_path};
-  const HatchSource& hatch = r.style.hatching.source;
-  if (r.style.hatching.enabled && !hatch.generated && !hatch.resolved_path.empty())
-    inputs.push_back(hatch.resolved_path);
+  // The same list the incremental build fingerprints (pipeline/build_inputs.h).
+  for (const auto& path : preset_referenced_files(r.style)) inputs.push_back(path);
   if (!r.plan.scene.source_file.empty()) inputs.push_back(r.plan.scene.source_file);
   return inputs;
 }

@@ -1,5 +1,7 @@
 #include "pipeline/manifest.h"
 
+#include "pipeline/build_inputs.h"
+
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -48,12 +50,13 @@ ordered_json file_entries(const BuildResult& result) {
       return j;
     };
     if (f.stages.empty()) {
-      bool resource = f.kind == "material" || f.kind == "scene";  // .tres, .tscn
+      bool resource = f.kind == "material" || f.kind == "scene" || f.kind == "uid";  // .tres, .tscn, .uid
       ordered_json j = base(resource ? f.kind : f.godot_shader_type);
       if (resource) j["kind"] = f.kind;
       j["validation"] = {{"ok", f.valid},
                          {"checks", f.kind == "material" ? "resource structure"
                                     : f.kind == "scene"  ? "Godot text format, scene structure, references emitted"
+                                    : f.kind == "uid"    ? "Godot ResourceUID text (uid://, base 34)"
                                                          : "built-in placement, render modes, library via glslang"}};
       files.push_back(j);
       continue;
@@ -192,6 +195,19 @@ ordered_json binding_entries(const BuildResult& result) {
   return out;
 }
 
+// What an incremental build compares (pipeline/build_inputs.h, pipeline/output_writer.h): the
+// inputs' fingerprint and each file this build writes beside the manifest, with its hash.
+ordered_json build_record(const BuildResult& result) {
+  ordered_json outputs = ordered_json::array();
+  for (const auto& [path, bytes] : result.outputs())
+    outputs.push_back({{"path", path}, {"size", bytes.size()}, {"hash", content_hash(bytes)}});
+  ordered_json j;
+  if (!result.inputs_fingerprint.empty()) j["inputs"] = result.inputs_fingerprint;
+  j["hash"] = "64-bit content hash (change detection, not security)";
+  j["outputs"] = outputs;
+  return j;
+}
+
 }  // namespace
 
 std::string make_manifest(const BuildResult& result, const std::string& preset_source_name) {
@@ -222,6 +238,7 @@ std::string make_manifest(const BuildResult& result, const std::string& preset_s
   m["uniforms"] = uniform_entries(result.plan);
   m["textures"] = texture_entries(result);
   m["bindings"] = binding_entries(result);
+  m["build"] = build_record(result);
   // Names come from the file system and may not be UTF-8: `replace` keeps dump() from throwing.
   return m.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }

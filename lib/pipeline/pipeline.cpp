@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <regex>
 
+#include "concurrency/parallel_for.h"
 #include "io/file_io.h"
+#include "pipeline/build_inputs.h"
 #include "pipeline/lut_texture.h"
 #include "pipeline/manifest.h"
 #include "pipeline/targets.h"
@@ -23,12 +25,18 @@ void add_message(Diagnostics& diags, const std::string& message, const char* rul
   diags.add(d);
 }
 
+// Every file validates on its own (its backend: glslang, spirv-val, reflection per stage; the
+// Godot lint and resource checks), so files run on worker threads (-j); their messages are then
+// added in file order, so the report is the same at any -j.
 void validate_files(BuildResult& r, const std::string& display_root, bool measure) {
   ValidationContext ctx{r.plan, r.files, r.binaries, display_root, measure};
-  for (auto& f : r.files) {
+  std::vector<std::vector<std::string>> messages(r.files.size());
+  parallel_for(r.files.size(), [&](size_t i) { messages[i] = backend_for(r.files[i].language).validate(r.files[i], ctx); });
+  for (size_t i = 0; i < r.files.size(); ++i) {
+    const EmittedFile& f = r.files[i];
     // The rule id a report (SARIF, --json) names: what kind of file the message is about.
-    const char* rule = f.kind == "material" ? "godot-resource" : f.kind == "scene" ? "godot-scene" : "shader";
-    for (const auto& m : backend_for(f.language).validate(f, ctx)) add_message(r.diagnostics, m, rule);
+    const char* rule = f.kind == "material" || f.kind == "uid" ? "godot-resource" : f.kind == "scene" ? "godot-scene" : "shader";
+    for (const auto& m : messages[i]) add_message(r.diagnostics, m, rule);
   }
 }
 
@@ -85,7 +93,10 @@ bool texture_bytes(const ResourceSpec& texture, const BuildResult& r, std::vecto
 }
 
 // Each texture file some requested target reads, once (the toon and hatch passes share them).
-void add_texture_files(BuildResult& r, const std::set<Target>& targets, const std::string& display_path) {
+// With BuildOptions::textures off (`check`), a generated texture is listed unmade: it is
+// deterministic and needs no checking. A preset's own file is still read and checked.
+void add_texture_files(BuildResult& r, const BuildOptions& options, const std::string& display_path) {
+  const std::set<Target>& targets = options.targets;
   std::set<ResourceId> written;
   for (const PassPlan& pass : r.plan.passes) {
     for (const ResourceSpec& res : pass.resources) {
@@ -96,7 +107,8 @@ void add_texture_files(BuildResult& r, const std::set<Target>& targets, const st
       written.insert(res.id);
       BinaryFile file{res.file, {}};
       std::string why;
-      if (texture_bytes(res, r, &file.bytes, &why)) r.binaries.push_back(std::move(file));
+      if (!options.textures && res.source == ResourceSource::Generated) file.deferred = true, r.binaries.push_back(std::move(file));
+      else if (texture_bytes(res, r, &file.bytes, &why)) r.binaries.push_back(std::move(file));
       else r.diagnostics.error(display_path, {}, why);
     }
   }
@@ -108,6 +120,14 @@ const EmittedFile* BuildResult::find_file(Target language, PassKind pass) const 
   for (const auto& f : files)
     if (f.language == language && f.pass == pass && f.kind == "shader") return &f;
   return nullptr;
+}
+
+std::vector<std::pair<std::string, std::string_view>> BuildResult::outputs() const {
+  std::vector<std::pair<std::string, std::string_view>> out;
+  for (const auto& f : files) out.emplace_back(f.path, f.text);
+  for (const auto& b : binaries)
+    if (!b.deferred) out.emplace_back(b.path, std::string_view(reinterpret_cast<const char*>(b.bytes.data()), b.bytes.size()));
+  return out;
 }
 
 const StageResult* BuildResult::find_stage(Target language, PassKind pass, const std::string& stage) const {
@@ -128,12 +148,33 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
     r.diagnostics.set_missing_rules("preset");
     return r;
   }
-  return compile_style(*style, display_path, options);
+  BuildOptions with_inputs = options;
+  with_inputs.inputs_fingerprint = inputs_fingerprint(json_text, *style, options);
+  return compile_style(*style, display_path, with_inputs);
+}
+
+BuildResult read_preset_only(const std::string& path, const BuildOptions& options) {
+  BuildResult r;
+  CheckedRead file = read_checked_file(path, {kMaxDocumentBytes, "", "the preset file"});
+  if (!file.ok) {
+    r.diagnostics.error(path, {}, file.error);
+    r.diagnostics.set_missing_rules("preset");
+    return r;
+  }
+  auto style = read_preset_text(file.bytes, path, r.diagnostics, options.preset);
+  r.diagnostics.set_missing_rules("preset");
+  if (!style) return r;
+  r.style = *style;
+  r.folder = options.folder_name.empty() ? r.style.name : options.folder_name;
+  r.preset_ok = true;
+  r.inputs_fingerprint = inputs_fingerprint(file.bytes, r.style, options);
+  return r;
 }
 
 BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
   BuildResult r;
   r.style = style;
+  r.inputs_fingerprint = options.inputs_fingerprint;
   // The edge pass reads buffers the scene must have (plan/plan_edges.cpp): a preset error.
   for (const auto& problem : edges_scene_problems(style.edges, options.plan.scene))
     r.diagnostics.error(display_path, {}, problem);
@@ -147,7 +188,7 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   if (r.diagnostics.has_errors()) return r;
   r.preset_ok = true;
   r.files = emit_all(r.style, r.plan, options.targets);
-  add_texture_files(r, options.targets, display_path);
+  add_texture_files(r, options, display_path);
   r.diagnostics.set_missing_rules("preset");  // the hatch texture the preset names
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.folder + "/";
   if (options.validate) {

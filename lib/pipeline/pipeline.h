@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "diag/diagnostics.h"
@@ -22,6 +24,7 @@ struct BuildOptions {
   bool validate = true;
   PlanOptions plan;             // the scene to specialize for, and --bake
   bool measure_cost = false;    // run spirv-opt -O on each stage and record its cost (manifest `cost`)
+  bool textures = true;         // make the generated textures' bytes (`check` needs only their names)
   // Where the files will be written, for messages: they name `<output_dir>/<preset name>/<file>`
   // (just `<preset name>/<file>` when empty).
   std::string output_dir;
@@ -29,6 +32,7 @@ struct BuildOptions {
   // The output folder's name under output_dir; empty: the preset's `name` (`--folder-name file`
   // sets the preset file's stem, so a build system knows it without reading the preset).
   std::string folder_name;
+  std::string inputs_fingerprint;  // set by compile_preset_text (pipeline/build_inputs.h)
 };
 
 struct BuildResult {
@@ -40,7 +44,12 @@ struct BuildResult {
   std::vector<EmittedFile> files;
   std::vector<BinaryFile> binaries;
   std::string manifest_json;         // contents of manifest.json
+  std::string inputs_fingerprint;    // pipeline/build_inputs.h; empty for a style made in code
   Diagnostics diagnostics;
+
+  // Every file of the preset's folder but the manifest, in a fixed order: path and bytes
+  // (a deferred texture is left out). The manifest lists these; the output writer writes them.
+  std::vector<std::pair<std::string, std::string_view>> outputs() const;
 
   const EmittedFile* find_file(Target language, PassKind pass) const;
   const StageResult* find_stage(Target language, PassKind pass, const std::string& stage) const;
@@ -51,5 +60,8 @@ BuildResult compile_preset_file(const std::string& path, const BuildOptions& opt
 BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options);
 BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
                                 const BuildOptions& options);
+// Reads and checks the preset and fingerprints its inputs, compiling nothing: what an
+// incremental build needs to decide whether the preset's folder is up to date.
+BuildResult read_preset_only(const std::string& path, const BuildOptions& options);
 
 }  // namespace toonc

@@ -3,7 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <tuple>
 
+#include "concurrency/parallel_for.h"
+
+#include "image/png_fast.h"
 
 namespace toonc {
 namespace {
@@ -49,65 +56,134 @@ std::vector<StrokeSet> stroke_sets(HatchPattern pattern) {
   return {};
 }
 
-// Distance (in tile units) from tile point (x, y) to the nearest stroke of set `s`, and that
-// stroke's half width at full growth.
-double stroke_value(const StrokeSet& s, int set_index, double x, double y) {
-  double c = s.count;
-  double along = 0, across = 0, spacing = 1.0 / c;
-  switch (s.family) {
-    case StrokeFamily::Horizontal: along = x, across = y * c - s.offset; break;
-    case StrokeFamily::Diagonal: along = x, across = (x + y) * c - s.offset, spacing /= std::sqrt(2.0); break;
-    case StrokeFamily::AntiDiagonal: along = x, across = (x - y) * c - s.offset, spacing /= std::sqrt(2.0); break;
-    case StrokeFamily::Dots: {
-      double dx = wrap_centered(x * c - s.offset), dy = wrap_centered(y * c - s.offset);
-      double radius = std::sqrt(dx * dx + dy * dy) / 0.62;  // 1 where neighbouring dots meet
-      return s.first_tone + kGrowthSpan * radius;
-    }
-  }
-  int stroke = static_cast<int>(std::lround(across));
-  // A hand-drawn wobble: whole periods across the tile, so the stroke still tiles.
+// The wobble of stroke `stroke` of set `set_index` at `along`: a hand-drawn waver of whole
+// periods across the tile, so the stroke still tiles.
+double stroke_wobble(int set_index, int stroke, double along) {
   double phase = stroke_hash(set_index, stroke);
-  double wobble = 0.035 * std::sin(2 * kPi * (2 * along + phase)) + 0.015 * std::sin(2 * kPi * (5 * along + 3 * phase));
-  double width = 0.8 + 0.4 * stroke_hash(set_index + 17, stroke);  // strokes vary a little in weight
-  double distance = std::abs(wrap_centered(across + wobble)) * spacing;  // tile units
-  double full_half_width = 0.3 * spacing * width;  // full growth covers 60% of the spacing
-  return s.first_tone + kGrowthSpan * distance / full_half_width;
-}
-
-// The threshold field at tile point (x, y): the lowest density at which any stroke reaches it.
-double threshold_at(const std::vector<StrokeSet>& sets, double x, double y) {
-  double v = 1.0;
-  for (size_t i = 0; i < sets.size(); ++i) v = std::min(v, stroke_value(sets[i], int(i), x, y));
-  return std::clamp(v, 0.0, 1.0);
+  return 0.035 * std::sin(2 * kPi * (2 * along + phase)) + 0.015 * std::sin(2 * kPi * (5 * along + 3 * phase));
 }
 
 uint8_t to_byte(double v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
-// The field box-filtered per texel (4x4 samples), so level 0 is not aliased.
-std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size) {
-  std::vector<double> field(size_t(size) * size);
-  for (int j = 0; j < size; ++j)
-    for (int i = 0; i < size; ++i) {
-      double sum = 0;
-      for (int sj = 0; sj < 4; ++sj)
-        for (int si = 0; si < 4; ++si)
-          sum += threshold_at(sets, (i + (si + 0.5) / 4) / size, (j + (sj + 0.5) / 4) / size) / 16.0;
-      field[size_t(j) * size + i] = sum;
+// One stroke set, prepared for a tile sampled at `samples` points per side: everything that
+// depends only on the column or only on the stroke is computed once here, so the per-sample
+// work is a few additions and one table read (no sin, no hash).
+class SampledSet {
+ public:
+  SampledSet(const StrokeSet& s, int set_index, int samples) : set_(s), samples_(samples) {
+    c_ = s.count;
+    if (s.family == StrokeFamily::Dots) {
+      dot_dx2_.resize(samples);
+      for (int x = 0; x < samples; ++x) {
+        double dx = wrap_centered(coord(x) * c_ - s.offset);
+        dot_dx2_[x] = dx * dx;
+      }
+      return;
     }
+    // across = y * c (Horizontal), (x + y) * c (Diagonal) or (x - y) * c (AntiDiagonal), less
+    // the offset: the strokes it can round to, with one to spare on each side.
+    double lowest = (s.family == StrokeFamily::AntiDiagonal ? -c_ : 0.0) - s.offset;
+    double highest = (s.family == StrokeFamily::Diagonal ? 2 * c_ : c_) - s.offset;
+    first_stroke_ = static_cast<int>(std::lround(lowest)) - 1;
+    int last = static_cast<int>(std::lround(highest)) + 1;
+    int strokes = last - first_stroke_ + 1;
+    wobble_.resize(size_t(strokes) * samples);
+    growth_.resize(strokes);
+    for (int k = 0; k < strokes; ++k) {
+      int stroke = first_stroke_ + k;
+      // growth per unit of |across|: kGrowthSpan * distance / full half width, where the
+      // spacing cancels (distance = |a| * spacing, full half width = 0.3 * spacing * width).
+      double width = 0.8 + 0.4 * stroke_hash(set_index + 17, stroke);
+      growth_[k] = kGrowthSpan / (0.3 * width);
+      for (int x = 0; x < samples; ++x) wobble_[size_t(k) * samples + x] = stroke_wobble(set_index, stroke, coord(x));
+    }
+  }
+
+  // Lowers row[x] to this set's value wherever it is lower, for the sample row at tile y.
+  void lower_row(double y, double* row) const {
+    const double ft = set_.first_tone;
+    if (set_.family == StrokeFamily::Dots) {
+      double dy = wrap_centered(y * c_ - set_.offset), dy2 = dy * dy;
+      for (int x = 0; x < samples_; ++x) {
+        double radius = std::sqrt(dot_dx2_[x] + dy2) / 0.62;  // 1 where neighbouring dots meet
+        row[x] = std::min(row[x], ft + kGrowthSpan * radius);
+      }
+      return;
+    }
+    const double slope = set_.family == StrokeFamily::Horizontal ? 0.0 : c_;  // d across / dx
+    const double base = (set_.family == StrokeFamily::AntiDiagonal ? -y : y) * c_ - set_.offset;
+    for (int x = 0; x < samples_; ++x) {
+      double across = base + slope * coord(x);
+      int k = nearest(across) - first_stroke_;
+      double a = across + wobble_[size_t(k) * samples_ + x];
+      row[x] = std::min(row[x], ft + growth_[k] * std::abs(a - nearest(a)));
+    }
+  }
+
+ private:
+  double coord(int x) const { return (x + 0.5) / samples_; }
+  // Round to nearest for the small values `across` takes (|a| < 64): a truncating conversion of
+  // a positive number, which compiles to one instruction where std::lround is a library call.
+  static int nearest(double a) { return static_cast<int>(a + 64.5) - 64; }
+
+  StrokeSet set_;
+  int samples_;
+  double c_ = 1;
+  int first_stroke_ = 0;
+  std::vector<double> wobble_;   // [stroke - first_stroke_][column]
+  std::vector<double> growth_;   // [stroke - first_stroke_]
+  std::vector<double> dot_dx2_;  // [column]
+};
+
+// Samples per texel side for the box filter. The field is continuous and piecewise smooth
+// (its kinks are the stroke centres and where two sets meet), so what matters is samples
+// across the finest stroke spacing (1/16 of the tile), not per texel: 4 x 4 per texel up to
+// 128², then fewer, keeping at least 512 samples across the tile (32 per finest spacing).
+int samples_per_texel(int size) { return std::clamp(512 / std::max(size, 1), 1, 4); }
+
+// The field box-filtered per texel, so level 0 is not aliased. Rows run on worker threads;
+// each writes only its own texels, so the result does not depend on the thread count.
+std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size) {
+  const int s = samples_per_texel(size), samples = size * s;
+  std::vector<SampledSet> prepared;
+  for (size_t i = 0; i < sets.size(); ++i) prepared.emplace_back(sets[i], int(i), samples);
+  std::vector<double> field(size_t(size) * size);
+  parallel_for(size_t(size), [&](size_t j) {
+    std::vector<double> row(samples), sum(size, 0.0);
+    for (int sj = 0; sj < s; ++sj) {
+      std::fill(row.begin(), row.end(), 1.0);
+      double y = (double(j) * s + sj + 0.5) / samples;
+      for (const auto& set : prepared) set.lower_row(y, row.data());
+      for (int x = 0; x < samples; ++x) sum[x / s] += std::clamp(row[x], 0.0, 1.0);
+    }
+    for (int i = 0; i < size; ++i) field[j * size + i] = sum[i] / (s * s);
+  });
   return field;
 }
 
 // Tone calibration: each value replaced by its rank (ties share their mean rank), so that ink at
 // density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
+// The values are in [0, 1]: ranked by a 32-bit fixed-point key (steps of 2^-32, far finer than
+// any difference the field's tie structure depends on) with a two-pass radix sort, linear time
+// (a comparison sort was most of a 1024² texture's cost).
 std::vector<double> equalized(const std::vector<double>& field) {
-  std::vector<size_t> order(field.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return field[a] < field[b]; });
-  std::vector<double> out(field.size());
-  for (size_t start = 0; start < order.size();) {
+  const size_t n = field.size();
+  std::vector<uint32_t> key(n);
+  for (size_t i = 0; i < n; ++i) key[i] = static_cast<uint32_t>(std::clamp(field[i], 0.0, 1.0) * 4294967295.0);
+  std::vector<uint32_t> order(n), scratch(n);
+  for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
+  for (int shift : {0, 16}) {  // stable counting sort by 16 bits, low half first
+    std::vector<uint32_t> count(65537, 0);
+    for (size_t i = 0; i < n; ++i) ++count[((key[order[i]] >> shift) & 0xFFFF) + 1];
+    for (size_t b = 1; b < count.size(); ++b) count[b] += count[b - 1];
+    for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & 0xFFFF]++] = order[i];
+    order.swap(scratch);
+  }
+  std::vector<double> out(n);
+  for (size_t start = 0; start < n;) {
     size_t end = start;
-    while (end < order.size() && field[order[end]] == field[order[start]]) ++end;
-    double rank = (start + end) / 2.0 / double(order.size());  // mean of (k + 0.5) / n over the tie
+    while (end < n && key[order[end]] == key[order[start]]) ++end;
+    double rank = (start + end) / 2.0 / double(n);  // mean of (k + 0.5) / n over the tie
     for (size_t k = start; k < end; ++k) out[order[k]] = rank;
     start = end;
   }
@@ -160,10 +236,39 @@ std::vector<ImageRGBA8> box_mip_chain(const ImageRGBA8& image) {
   return chain;
 }
 
+namespace {
+
+// One generated texture per (kind, pattern, size) and process: a batch of presets that share
+// a pattern draws it once. Entries are never removed, so the references handed out stay valid.
+struct GeneratedTexture {
+  ImageRGBA8 image;
+  std::vector<uint8_t> png;
+  std::string png_error;  // empty when `png` holds the encoding
+};
+
+const GeneratedTexture& generated_texture(const HatchSource& source) {
+  static std::mutex mutex;
+  static std::map<std::tuple<HatchSourceKind, HatchPattern, int>, std::unique_ptr<GeneratedTexture>> cache;
+  auto key = std::make_tuple(source.kind, source.pattern, source.texture_size);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return *it->second;
+  }
+  // Drawn outside the lock (two threads may both draw the same one; the first stored wins).
+  auto made = std::make_unique<GeneratedTexture>();
+  made->image = source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(source.pattern, source.texture_size)
+                                                           : generate_threshold_texture(source.pattern, source.texture_size);
+  if (!encode_png_fast(made->image, &made->png, &made->png_error) && made->png_error.empty())
+    made->png_error = "cannot encode the hatch texture";
+  std::lock_guard<std::mutex> lock(mutex);
+  return *cache.emplace(key, std::move(made)).first->second;
+}
+
+}  // namespace
+
 bool hatch_texture_image(const HatchStyle& h, ImageRGBA8* image, std::string* error) {
   if (!h.source.generated) return decode_png(h.source.png, image, error);
-  *image = h.source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(h.source.pattern, h.source.texture_size)
-                                                        : generate_threshold_texture(h.source.pattern, h.source.texture_size);
+  *image = generated_texture(h.source).image;
   return true;
 }
 
@@ -176,8 +281,13 @@ bool hatch_texture_png(const HatchStyle& h, std::vector<uint8_t>* png, std::stri
     *png = h.source.png;  // the bytes the reader checked, not a second read of the path
     return true;
   }
-  ImageRGBA8 image;
-  return hatch_texture_image(h, &image, error) && encode_png(image, png, error);
+  const GeneratedTexture& t = generated_texture(h.source);
+  if (!t.png_error.empty()) {
+    *error = t.png_error;
+    return false;
+  }
+  *png = t.png;
+  return true;
 }
 
 }  // namespace toonc

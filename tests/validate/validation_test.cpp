@@ -31,8 +31,8 @@ TEST_P(BundledPreset, EveryTargetValidates) {
   }
   size_t passes = r.plan.passes.size();
   bool edges = r.plan.pass(PassKind::Edges) != nullptr;
-  // Shaders + the .tres; the edge pass adds its own .tres and the quad's .tscn.
-  EXPECT_EQ(godot, static_cast<int>(passes) + 1 + (edges ? 2 : 0));
+  // Shaders, their .uid sidecars and the .tres; the edge pass adds its own .tres and the quad's .tscn.
+  EXPECT_EQ(godot, 2 * static_cast<int>(passes) + 1 + (edges ? 2 : 0));
   // vert + frag per pass; thick edge lines add the dilation pass edges_dilate.frag.
   EXPECT_EQ(glsl, static_cast<int>(passes) * 2 + (r.plan.has("edges.dilate") ? 1 : 0));
   EXPECT_EQ(hlsl, static_cast<int>(passes));

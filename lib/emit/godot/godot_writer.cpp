@@ -3,6 +3,7 @@
 #include <regex>
 
 #include "emit/edges_emit.h"
+#include "emit/godot/godot_uid.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 #include "plan/plan_edges.h"
@@ -292,6 +293,7 @@ class GodotBackend final : public Backend {
     files.push_back(std::move(tres));
     if (const PassPlan* edges = plan.pass(PassKind::Edges))
       for (auto& f : edges_resources(*edges, plan.baked)) files.push_back(std::move(f));
+    add_godot_uids(style.name, files);  // godot_uid.h: uid= headers and ext_resources, .gdshader.uid sidecars
     return files;
   }
 
@@ -299,6 +301,7 @@ class GodotBackend final : public Backend {
     std::string display = ctx.display_root + file.path;
     auto messages = file.kind == "material" ? check_godot_material(file, ctx.files, ctx.binaries, display)
                     : file.kind == "scene"  ? check_godot_scene(file, ctx.files, display)
+                    : file.kind == "uid"    ? check_godot_uid_file(file, display)  // emit/godot/godot_uid.h
                                             : lint_godot_shader(file.text, display);
     file.valid = messages.empty();
     return messages;
