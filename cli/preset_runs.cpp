@@ -10,6 +10,7 @@
 #include "diagnostics_format.h"
 #include "exit_codes.h"
 #include "pipeline/targets.h"
+#include "preset/preset_schema.h"
 #include "validate/shader_file_check.h"
 
 namespace toonc::cli {
@@ -22,12 +23,16 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
   // command line's at any -j.
   parallel_for(paths.size(), [&](size_t i) {
     const std::string& path = paths[i];
+    PresetRun& run = runs[i];
+    run.preset_path = path;
+    if (is_toonc_schema_file(path)) {  // kept beside the presets for editors (docs/preset.md), so looks/*.json has it
+      run.skipped = true;
+      return;
+    }
     if (run_options.progress) {
       std::lock_guard<std::mutex> lock(progress_mutex);
       std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
     }
-    PresetRun& run = runs[i];
-    run.preset_path = path;
     BuildOptions o = options;
     o.output_dir = out_dir;  // messages name the emitted files where they would be written
     std::string folder_problem;
@@ -48,6 +53,10 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
     }
     run.result = compile_preset_file(path, o);
   });
+  // Schema files are noted, in the command line's order, and leave the report.
+  for (const auto& run : runs)
+    if (run.skipped) std::cerr << "note: " << run.preset_path << " is a toonc JSON Schema, not a preset; skipped\n";
+  std::erase_if(runs, [](const PresetRun& run) { return run.skipped; });
   std::map<std::string, std::string> seen;  // output folder -> first path
   for (auto& run : runs) {
     const std::string& path = run.preset_path;

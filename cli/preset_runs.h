@@ -15,6 +15,7 @@ struct PresetRun {
   std::string preset_path;
   BuildResult result;        // up to date: only the preset read (no files, no manifest)
   bool up_to_date = false;   // its folder already holds this build: nothing compiled
+  bool skipped = false;      // a toonc JSON Schema kept beside the presets: not a preset
 };
 
 struct RunOptions {

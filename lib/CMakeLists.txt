@@ -58,10 +58,10 @@ function(toonc_layer name)
   endif()
 endfunction()
 
-# --- templates, the schemas and the study's shader are compiled into emit ---------------------
+# --- templates, the scene schema and the study's shader are compiled into emit (the preset schema is
+# generated from the field table, lib/preset/preset_schema.cpp) ---------------------
 file(GLOB_RECURSE TOONC_TEMPLATE_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/*)
 set(TOONC_EMBEDDED_INPUTS ${TOONC_TEMPLATE_FILES}
-    ${PROJECT_SOURCE_DIR}/style_presets/toonc.schema.json
     ${PROJECT_SOURCE_DIR}/style_presets/toonc.scene.schema.json
     ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/study_handwritten.frag)
 set(TOONC_EMBEDDED_CPP ${PROJECT_BINARY_DIR}/generated/embedded_files.cpp)

@@ -21,6 +21,13 @@ add_test(NAME schema.bundled_presets_validate
                  ${PROJECT_SOURCE_DIR}/style_presets
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# The schema and toonc agree on a corpus of valid and invalid presets, except the rules JSON
+# Schema cannot express (listed in the script).
+add_test(NAME schema.corpus_agrees_with_toonc
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/check_corpus.py $<TARGET_FILE:toonc>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/schema/corpus ${CMAKE_SOURCE_DIR}/style_presets/toonc.schema.json
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
 # The Godot harness's own unit tests (no browser), in the copy scripts/install-godot-check.sh
 # installs; the engine itself is exercised by tests/godot/godot_engine_test.cpp.
 # node is looked up when the test runs: on a fresh machine it arrives with that script, after

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plan/field_uniforms.h"
 #include "plan/plan_edges.h"
 #include "plan/plan_hatch.h"
 
@@ -46,38 +47,19 @@ const PassPlan* Plan::pass(PassKind kind) const {
 
 namespace {
 
-UniformSpec color_uniform(std::string name, const Color& c, std::string comment, std::string feature,
-                          std::string field) {
-  return {std::move(name), UniformType::Color, {c.r, c.g, c.b}, 0, 1, std::move(comment), std::move(feature),
-          std::move(field)};
-}
-
-UniformSpec float_uniform(std::string name, double v, double min, double max, std::string comment,
-                          std::string feature, std::string field) {
-  return {std::move(name), UniformType::Float, {v}, min, max, std::move(comment), std::move(feature),
-          std::move(field)};
-}
-
 void plan_diffuse(const StyleModel& s, Plan& plan, std::vector<UniformSpec>& u) {
   const DiffuseStyle& d = s.diffuse;
   switch (d.mode) {
     case BandMode::Step:
       plan.features.insert("diffuse.step");
-      u.push_back(float_uniform("band_threshold", d.threshold, 0, 1,
-                                "N.L above which a surface is lit; below it takes shade_color",
-                                "diffuse.step", "/diffuse/threshold"));
+      u.push_back(field_uniform("/diffuse/threshold", d.threshold));
       break;
     case BandMode::Bands:
       plan.features.insert("diffuse.bands");
       for (size_t i = 0; i < d.bands.size(); ++i) {
-        std::string n = "band_" + std::to_string(i + 1);
-        std::string field = "/diffuse/bands/" + std::to_string(i);
-        u.push_back(float_uniform(n + "_threshold", d.bands[i].threshold, 0, 1,
-                                  "N.L where band " + std::to_string(i + 1) + " starts", "diffuse.bands",
-                                  field + "/threshold"));
-        u.push_back(color_uniform(n + "_color", d.bands[i].color,
-                                  "light multiplier inside band " + std::to_string(i + 1), "diffuse.bands",
-                                  field + "/color"));
+        UniformFill band{.band = static_cast<int>(i + 1)};
+        u.push_back(field_uniform("/diffuse/bands/*/threshold", d.bands[i].threshold, band));
+        u.push_back(field_uniform("/diffuse/bands/*/color", d.bands[i].color, band));
       }
       break;
     case BandMode::Curve:
@@ -89,29 +71,20 @@ void plan_diffuse(const StyleModel& s, Plan& plan, std::vector<UniformSpec>& u) 
   if (d.shape == BandShape::Graded && d.mode != BandMode::Bands) plan.features.insert("diffuse.graded");
   if (d.feather_px > 0 && d.mode != BandMode::Curve) {  // a curve has no threshold to feather
     plan.features.insert("diffuse.feather");
-    u.push_back(float_uniform("band_feather_px", d.feather_px, 0, 16,
-                              "softness of band edges, in pixels (0 = hard)", "diffuse.feather",
-                              "/diffuse/feather_px"));
+    u.push_back(field_uniform("/diffuse/feather_px", d.feather_px));
   }
 }
 
 void plan_specular(const SpecularStyle& sp, Plan& plan, std::vector<UniformSpec>& u) {
   if (!sp.enabled) return;
   plan.features.insert("specular");
-  u.push_back(color_uniform("specular_color", sp.color, "color of the toon highlight", "specular", "/specular/color"));
-  u.push_back(float_uniform("specular_gloss", sp.gloss, 0, std::max(256.0, sp.gloss),
-                            "highlight tightness; the Blinn-Phong exponent is gloss squared", "specular",
-                            "/specular/gloss"));
-  u.push_back(float_uniform("specular_threshold", sp.threshold, 0, 1,
-                            "Blinn-Phong value above which the highlight is drawn", "specular",
-                            "/specular/threshold"));
-  u.push_back(float_uniform("specular_strength", sp.strength, 0, 16, "brightness of the highlight", "specular",
-                            "/specular/strength"));
+  u.push_back(field_uniform("/specular/color", sp.color));
+  u.push_back(field_uniform("/specular/gloss", sp.gloss));
+  u.push_back(field_uniform("/specular/threshold", sp.threshold));
+  u.push_back(field_uniform("/specular/strength", sp.strength));
   if (sp.feather_px > 0) {
     plan.features.insert("specular.feather");
-    u.push_back(float_uniform("specular_feather_px", sp.feather_px, 0, 16,
-                              "softness of the highlight's edge, in pixels", "specular.feather",
-                              "/specular/feather_px"));
+    u.push_back(field_uniform("/specular/feather_px", sp.feather_px));
   }
 }
 
@@ -119,17 +92,14 @@ void plan_rim(const RimStyle& r, Plan& plan, std::vector<UniformSpec>& u) {
   if (!r.enabled) return;
   plan.features.insert("rim");
   if (r.shape == BandShape::Graded) plan.features.insert("rim.graded");
-  u.push_back(color_uniform("rim_color", r.color, "color of the rim light", "rim", "/rim/color"));
-  u.push_back(float_uniform("rim_threshold", r.threshold, 0, 1, "rim width: larger values light more of the rim",
-                            "rim", "/rim/threshold"));
-  u.push_back(float_uniform("rim_spread", r.spread, 0, 1,
-                            "how far the rim reaches toward the shaded side (N.L masking)", "rim", "/rim/spread"));
-  u.push_back(float_uniform("rim_strength", r.strength, 0, 16, "brightness of the rim light", "rim",
-                            "/rim/strength"));
+  u.push_back(field_uniform("/rim/color", r.color));
+  u.push_back(field_uniform("/rim/threshold", r.threshold));
+  u.push_back(field_uniform("/rim/spread", r.spread));
+  u.push_back(field_uniform("/rim/lift", r.lift));
+  u.push_back(field_uniform("/rim/strength", r.strength));
   if (r.feather_px > 0) {
     plan.features.insert("rim.feather");
-    u.push_back(float_uniform("rim_feather_px", r.feather_px, 0, 16, "softness of the rim's edge, in pixels",
-                              "rim.feather", "/rim/feather_px"));
+    u.push_back(field_uniform("/rim/feather_px", r.feather_px));
   }
 }
 
@@ -138,13 +108,11 @@ PassPlan plan_toon_pass(const StyleModel& s, Plan& plan) {
   pass.kind = PassKind::Toon;
   pass.material_block = "ToonMaterial";
   std::vector<UniformSpec> u;
-  u.push_back(color_uniform("base_color", s.base_color, "the surface's own color (albedo)", "base", "/base_color"));
-  u.push_back(color_uniform("shade_color", s.shade_color,
-                            "light multiplier in the unlit band: the color of shadows", "base", "/shade_color"));
+  u.push_back(field_uniform("/base_color", s.base_color));
+  u.push_back(field_uniform("/shade_color", s.shade_color));
   if (!(s.ambient_color == Color{0, 0, 0})) {  // black ambient adds nothing: no term, no uniform
     plan.features.insert("ambient");
-    u.push_back(color_uniform("ambient_color", s.ambient_color, "light that reaches every side, times albedo",
-                              "ambient", "/ambient_color"));
+    u.push_back(field_uniform("/ambient_color", s.ambient_color));
   }
   plan_diffuse(s, plan, u);
   plan_specular(s.specular, plan, u);
@@ -170,19 +138,12 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   plan.features.insert("outline");
   plan.features.insert(o.unit == OutlineUnit::Pixels ? "outline.pixels" : "outline.model");
   std::vector<UniformSpec> u;
-  u.push_back(color_uniform("outline_color", o.color, "color of the outline", "outline", "/outline/color"));
-  if (o.unit == OutlineUnit::Pixels) {
-    u.push_back(float_uniform("outline_width", o.width, 0, 64, "outline width in screen pixels", "outline",
-                              "/outline/width"));
-    if (o.fade_distance > 0) {
-      plan.features.insert("outline.fade");
-      u.push_back(float_uniform("outline_fade_distance", o.fade_distance, 0, std::max(1000.0, o.fade_distance),
-                                "view depth beyond which the outline thins with distance", "outline.fade",
-                                "/outline/fade_distance"));
-    }
-  } else {
-    u.push_back(float_uniform("outline_width", o.width, 0, 1, "outline width in object units", "outline",
-                              "/outline/width"));
+  u.push_back(field_uniform("/outline/color", o.color));
+  bool pixels = o.unit == OutlineUnit::Pixels;
+  u.push_back(field_uniform(variant_row("/outline/width", pixels ? "pixels" : "model"), o.width));
+  if (pixels && o.fade_distance > 0) {
+    plan.features.insert("outline.fade");
+    u.push_back(field_uniform("/outline/fade_distance", o.fade_distance));
   }
   pass.uniforms = order_for_block(std::move(u));
   return pass;

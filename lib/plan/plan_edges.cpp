@@ -2,26 +2,20 @@
 
 #include <cmath>
 
+#include "plan/field_uniforms.h"
+
 namespace toonc {
 namespace {
 
-UniformSpec edge_float(std::string name, double v, double min, double max, std::string comment, std::string feature,
-                       std::string field) {
-  return {std::move(name), UniformType::Float, {v}, min, max, std::move(comment), std::move(feature), std::move(field)};
-}
-
 // weight, tolerance and min_magnitude of one source, named edge_<source>_*.
-void source_uniforms(const std::string& source, const EdgeSource& s, double max_magnitude, const std::string& unit,
+// `unit` names what the source's response measures, in the uniforms' comments.
+void source_uniforms(const std::string& source, const EdgeSource& s, const std::string& unit,
                      std::vector<UniformSpec>& u) {
-  std::string f = "edges." + source, field = "/edges/sources/" + source;
-  u.push_back(edge_float("edge_" + source + "_weight", s.weight, 0, 1,
-                         "strength of the lines this source draws (combined with the others by the combine rule)", f,
-                         field + "/weight"));
-  u.push_back(edge_float("edge_" + source + "_tolerance", s.tolerance, 0, max_magnitude,
-                         "per-axis " + unit + " response below which an axis counts as no edge", f,
-                         field + "/tolerance"));
-  u.push_back(edge_float("edge_" + source + "_min_magnitude", s.min_magnitude, 0, max_magnitude,
-                         "edge magnitude (" + unit + ") from which a line is drawn", f, field + "/min_magnitude"));
+  std::string field = "/edges/sources/" + source;
+  UniformFill fill{.unit = unit};
+  u.push_back(field_uniform(field + "/weight", s.weight, fill));
+  u.push_back(field_uniform(field + "/tolerance", s.tolerance, fill));
+  u.push_back(field_uniform(field + "/min_magnitude", s.min_magnitude, fill));
 }
 
 const char* gray_feature(EdgeGray g) {
@@ -46,25 +40,23 @@ void plan_edges(const StyleModel& style, Plan& plan) {
   if (e.kernel == EdgeKernel::Roberts) plan.features.insert("edges.roberts");
   if (e.combine == EdgeCombine::Sum) plan.features.insert("edges.combine_sum");
   std::vector<UniformSpec> u;
-  u.push_back({"edge_line_color", UniformType::Color, {e.line_color.r, e.line_color.g, e.line_color.b}, 0, 1,
-               "color of the edge lines", "edges", "/edges/line/color"});
-  u.push_back(edge_float("edge_opacity", e.opacity, 0, 1, "how much the line covers the scene (1 = solid ink)",
-                         "edges", "/edges/line/opacity"));
+  u.push_back(field_uniform("/edges/line/color", e.line_color));
+  u.push_back(field_uniform("/edges/line/opacity", e.opacity));
   if (e.color.enabled) {
     plan.features.insert("edges.color");
     plan.features.insert(gray_feature(e.color.grayscale));
-    source_uniforms("color", e.color, 16, "gray", u);
+    source_uniforms("color", e.color, "gray", u);
   }
   if (e.normal.enabled) {
     plan.features.insert("edges.normal");
     if (e.normal.mode == EdgeNormalMode::PerChannel) plan.features.insert("edges.normal.per_channel");
-    source_uniforms("normal", e.normal, 32, "normal", u);
+    source_uniforms("normal", e.normal, "normal", u);
   }
   if (e.depth.enabled) {
     plan.features.insert("edges.depth");
     if (e.depth.scale_with_depth) plan.features.insert("edges.depth_scaled");
     if (e.grazing_mask) plan.features.insert("edges.grazing_mask");
-    source_uniforms("depth", e.depth, 1000, e.depth.scale_with_depth ? "relative depth" : "view depth", u);
+    source_uniforms("depth", e.depth, e.depth.scale_with_depth ? "relative depth" : "view depth", u);
   }
   if (e.thickness_px > 1) {
     plan.features.insert("edges.dilate");
@@ -73,9 +65,7 @@ void plan_edges(const StyleModel& style, Plan& plan) {
                          "runs at each of the " + std::to_string(taps) + " offsets of the dilation disc (" +
                          std::to_string(taps) + " detections per pixel); GLSL/HLSL use a second pass that reads " +
                          std::to_string(taps) + " mask texels per pixel instead");
-    u.push_back(edge_float("edge_thickness_px", e.thickness_px, 1, 16,
-                           "line width in pixels: the edge mask is dilated with a disc this wide", "edges.dilate",
-                           "/edges/line/thickness_px"));
+    u.push_back(field_uniform("/edges/line/thickness_px", e.thickness_px));
   }
   pass.uniforms = order_for_block(std::move(u));
   pass.resources.push_back(make_resource(ResourceId::SceneColor));

@@ -1,13 +1,9 @@
 #include "plan/plan_hatch.h"
 
+#include "plan/field_uniforms.h"
+
 namespace toonc {
 namespace {
-
-UniformSpec hatch_float(std::string name, double v, double min, double max, std::string comment, std::string feature,
-                        std::string field) {
-  return {std::move(name), UniformType::Float, {v}, min, max, std::move(comment), std::move(feature),
-          "/hatching/" + std::move(field)};
-}
 
 const char* source_feature(const HatchSource& s) {
   switch (s.kind) {
@@ -27,16 +23,19 @@ const char* source_feature(const HatchSource& s) {
 // thresholds (same names, same preset fields) from its own block.
 void add_band_uniforms(const StyleModel& s, std::vector<UniformSpec>& u) {
   const DiffuseStyle& d = s.diffuse;
+  // The same fields read for another purpose: the comment and the owning feature are the hatch pass's.
+  auto for_hatching = [](UniformSpec spec, std::string comment) {
+    spec.comment = std::move(comment);
+    spec.feature = "hatching.banded";
+    return spec;
+  };
   if (d.mode == BandMode::Step) {
-    u.push_back({"band_threshold", UniformType::Float, {d.threshold}, 0, 1,
-                 "N.L below which the toon pass shades: the hatch mask's edge", "hatching.banded",
-                 "/diffuse/threshold"});
+    u.push_back(for_hatching(field_uniform("/diffuse/threshold", d.threshold),
+                             "N.L below which the toon pass shades: the hatch mask's edge"));
   } else if (d.mode == BandMode::Bands) {
     for (size_t i = 0; i < d.bands.size(); ++i) {
-      std::string n = "band_" + std::to_string(i + 1) + "_threshold";
-      u.push_back({n, UniformType::Float, {d.bands[i].threshold}, 0, 1,
-                   "N.L where band " + std::to_string(i + 1) + " starts: one step less hatch above it",
-                   "hatching.banded", "/diffuse/bands/" + std::to_string(i) + "/threshold"});
+      UniformSpec spec = field_uniform("/diffuse/bands/*/threshold", d.bands[i].threshold, {.band = static_cast<int>(i + 1)});
+      u.push_back(for_hatching(spec, spec.comment + ": one step less hatch above it"));
     }
   }  // curve mode: the band curve texture, bound to the hatch pass too
 }
@@ -44,34 +43,15 @@ void add_band_uniforms(const StyleModel& s, std::vector<UniformSpec>& u) {
 std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
   const HatchStyle& h = s.hatching;
   std::vector<UniformSpec> u;
-  u.push_back({"hatch_color", UniformType::Color, {h.shadow_color[0], h.shadow_color[1], h.shadow_color[2]}, 0, 1,
-               "ink color of the hatch strokes", "hatching", "/hatching/shadow_color"});
-  u.push_back(hatch_float("hatch_opacity", h.opacity, 0, 1, "stroke opacity in the deepest shade", "hatching",
-                          "opacity"));
-  u.push_back(hatch_float("hatch_light_shade_opacity", h.light_shade_opacity, 0, 1,
-                          "stroke opacity in the lightest shade: lower keeps light shade less pronounced", "hatching",
-                          "light_shade_opacity"));
+  u.push_back(field_uniform("/hatching/shadow_color", Color{h.shadow_color[0], h.shadow_color[1], h.shadow_color[2]}));
+  u.push_back(field_uniform("/hatching/opacity", h.opacity));
+  u.push_back(field_uniform("/hatching/light_shade_opacity", h.light_shade_opacity));
   bool thresholds = h.source.kind != HatchSourceKind::RgbTexture;
-  if (thresholds)
-    u.push_back(hatch_float("hatch_max_density", h.max_density, 0, 1,
-                            "the most of a tile the strokes may cover, even in the deepest shade", "hatching",
-                            "max_density"));
-  u.push_back(hatch_float("hatch_scale", h.scale, 0, std::max(1.0, h.scale),
-                          h.space == HatchSpace::Screen ? "size of one pattern tile, as a fraction of the screen height"
-                                                        : "size of one pattern tile, in object units",
-                          "hatching", "scale"));
-  if (plan.has("hatching.rotation"))
-    u.push_back(hatch_float("hatch_rotation_degrees", h.rotation_degrees, -180, 180,
-                            "pattern rotation, counter-clockwise, in degrees", "hatching.rotation",
-                            "rotation_degrees"));
-  if (plan.has("hatching.soft"))
-    u.push_back(hatch_float("hatch_edge_softness", h.edge_softness, 0, 0.5,
-                            "width of a stroke's soft edge (0 = hard, aliased strokes)", "hatching.soft",
-                            "edge_softness"));
-  if (plan.has("hatching.continuous"))
-    u.push_back(hatch_float("hatch_tone_start", h.tone_start, 0, 1,
-                            "N.L above which no ink is drawn; below it the density grows smoothly to N.L = -1",
-                            "hatching.continuous", "tone_start"));
+  if (thresholds) u.push_back(field_uniform("/hatching/max_density", h.max_density));
+  u.push_back(field_uniform(variant_row("/hatching/scale", h.space == HatchSpace::Screen ? "screen" : "object"), h.scale));
+  if (plan.has("hatching.rotation")) u.push_back(field_uniform("/hatching/rotation_degrees", h.rotation_degrees));
+  if (plan.has("hatching.soft")) u.push_back(field_uniform("/hatching/edge_softness", h.edge_softness));
+  if (plan.has("hatching.continuous")) u.push_back(field_uniform("/hatching/tone_start", h.tone_start));
   if (plan.has("hatching.banded")) add_band_uniforms(s, u);
   return order_for_block(std::move(u));
 }

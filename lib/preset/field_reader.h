@@ -118,19 +118,22 @@ class FieldReader {
     const json* v = member(obj, key);
     if (!v) return fallback;
     std::string p = json_pointer_append(pointer, key);
-    if (!v->is_number_integer()) {
-      error(p, "`" + key + "` must be an integer, got " + field_reader_detail::json_type_name(*v));
+    // JSON has one number type: 256.0 is the integer 256, as JSON Schema's "integer" says.
+    double d = v->is_number() ? v->get<double>() : 0.5;
+    bool integral = v->is_number_integer() || (v->is_number_float() && std::isfinite(d) && std::floor(d) == d);
+    if (!integral) {
+      std::string got = v->is_number() ? "a number with a fractional part" : field_reader_detail::json_type_name(*v);
+      error(p, "`" + key + "` must be an integer, got " + got);
       return fallback;
     }
-    // Above INT64_MAX nlohmann keeps an unsigned value; get<long long> would wrap it negative.
-    bool too_large = v->is_number_unsigned() && v->get<unsigned long long>() > static_cast<unsigned long long>(max);
-    long long i = too_large ? max : v->get<long long>();
-    if (too_large || i < min || i > max) {
-      error(p, "`" + key + "` is " + as_written(p, static_cast<double>(i)) + ", outside its range [" +
+    // d, not get<long long>: above INT64_MAX nlohmann keeps an unsigned value that would wrap
+    // negative; as a double it is simply out of range.
+    if (d < min || d > max) {
+      error(p, "`" + key + "` is " + as_written(p, d) + ", outside its range [" +
                    std::to_string(min) + ", " + std::to_string(max) + "]");
       return fallback;
     }
-    return static_cast<int>(i);
+    return static_cast<int>(d);
   }
 
   bool boolean(const json& obj, const std::string& pointer, const std::string& key, bool fallback) {

@@ -4,40 +4,40 @@
 
 #include "image/image.h"
 #include "io/file_io.h"
-#include "preset/field_reader.h"
+#include "preset/preset_field_reader.h"
 
 namespace toonc {
 namespace {
 
 namespace fs = std::filesystem;
 
-class HatchingReader : FieldReader {
+// Reads `hatching`; keys, ranges, defaults and which source fields apply come from the field
+// table (style/preset_fields.h). What it adds: the PNG a texture path names must exist, decode
+// and stay inside the preset's folder.
+class HatchingReader : PresetFieldReader {
  public:
   HatchingReader(const JsonDocument& doc, Diagnostics& diags, const PresetReadOptions& options)
-      : FieldReader(doc, diags), options_(options) {}
+      : PresetFieldReader(doc, diags), options_(options) {}
 
   void read(const json& root, HatchStyle& h) {
     const json* s = section(root, "hatching");
     if (!s) return;
     const std::string p = "/hatching";
-    check_keys(*s, p, {"enabled", "passes", "space", "scale", "rotation_degrees", "source", "tone", "shadow_color",
-                       "opacity", "light_shade_opacity", "max_density", "edge_softness", "tone_start"});
-    h.enabled = boolean(*s, p, "enabled", true);
-    h.passes = static_cast<HatchPasses>(choice(*s, p, "passes", {"layered", "folded"}, 0));
-    h.space = static_cast<HatchSpace>(choice(*s, p, "space", {"screen", "object"}, 0));
-    h.scale = number(*s, p, "scale", h.scale, 0, 100);
-    h.rotation_degrees = number(*s, p, "rotation_degrees", h.rotation_degrees, -360, 360);
-    h.tone = static_cast<HatchTone>(choice(*s, p, "tone", {"banded", "continuous"}, 0));
+    check_section(*s, p, p);
+    h.enabled = boolean(*s, p, "/hatching/enabled");
+    h.passes = static_cast<HatchPasses>(choice(*s, p, "/hatching/passes"));
+    h.space = static_cast<HatchSpace>(choice(*s, p, "/hatching/space"));
+    h.scale = number(*s, p, "/hatching/scale");
+    h.rotation_degrees = number(*s, p, "/hatching/rotation_degrees");
+    h.tone = static_cast<HatchTone>(choice(*s, p, "/hatching/tone"));
     Color ink{h.shadow_color[0], h.shadow_color[1], h.shadow_color[2]};
-    color(*s, p, "shadow_color", ink);
-    h.shadow_color[0] = ink.r, h.shadow_color[1] = ink.g, h.shadow_color[2] = ink.b;
-    h.opacity = number(*s, p, "opacity", h.opacity, 0, 1);
-    h.light_shade_opacity = number(*s, p, "light_shade_opacity", h.light_shade_opacity, 0, 1);
-    h.max_density = number(*s, p, "max_density", h.max_density, 0, 1);
-    h.edge_softness = number(*s, p, "edge_softness", h.edge_softness, 0, 0.5);
-    h.tone_start = number(*s, p, "tone_start", h.tone_start, 0, 1);
-    if (member(*s, "tone_start") && h.tone != HatchTone::Continuous)
-      key_error(p + "/tone_start", "`tone_start` applies only when `tone` is \"continuous\"");
+    color(*s, p, "/hatching/shadow_color", ink);
+    h.shadow_color = {ink.r, ink.g, ink.b};
+    h.opacity = number(*s, p, "/hatching/opacity");
+    h.light_shade_opacity = number(*s, p, "/hatching/light_shade_opacity");
+    h.max_density = number(*s, p, "/hatching/max_density");
+    h.edge_softness = number(*s, p, "/hatching/edge_softness");
+    h.tone_start = number(*s, p, "/hatching/tone_start");
     read_source(*s, p, h.source);
   }
 
@@ -50,29 +50,15 @@ class HatchingReader : FieldReader {
       error(p, "`source` must be an object such as {\"kind\": \"threshold_texture\", \"texture\": \"generated\"}");
       return;
     }
-    check_keys(*v, p, {"kind", "texture", "pattern", "texture_size"});
-    src.kind = static_cast<HatchSourceKind>(
-        choice(*v, p, "kind", {"rgb_texture", "threshold_texture", "procedural"}, static_cast<int>(src.kind)));
-    src.pattern = static_cast<HatchPattern>(choice(*v, p, "pattern", {"lines", "cross_hatch", "dots"}, 0));
-    src.texture_size = integer(*v, p, "texture_size", src.texture_size, 32, 1024);
-    if (member(*v, "texture_size") && (src.texture_size & (src.texture_size - 1)) != 0)
-      error(p + "/texture_size", "`texture_size` must be a power of two (tileable mip chain), got " +
-                                     std::to_string(src.texture_size));
-    if (src.kind == HatchSourceKind::Procedural) {
-      if (member(*v, "texture"))
-        key_error(p + "/texture", "`texture` is used only by the texture kinds; a procedural pattern needs none");
-      if (member(*v, "texture_size"))
-        key_error(p + "/texture_size", "`texture_size` is used only by generated textures");
-      return;
-    }
-    std::string texture = string_value(*v, p, "texture", "generated");
-    if (texture == "generated") return;
+    check_section(*v, p, p);
+    src.kind = static_cast<HatchSourceKind>(choice(*v, p, "/hatching/source/kind"));
+    src.pattern = static_cast<HatchPattern>(choice(*v, p, "/hatching/source/pattern"));
+    src.texture_size = integer(*v, p, "/hatching/source/texture_size");
+    if (src.kind == HatchSourceKind::Procedural) return;
+    std::string texture = text(*v, p, "/hatching/source/texture");
+    if (texture == preset_field("/hatching/source/texture").text) return;  // "generated"
     src.generated = false;
     src.texture_path = texture;
-    if (member(*v, "texture_size"))
-      key_error(p + "/texture_size", "`texture_size` is used only when `texture` is \"generated\"");
-    if (member(*v, "pattern"))
-      key_error(p + "/pattern", "`pattern` is used only by procedural and generated patterns, not by a PNG file");
     check_texture_file(p + "/texture", texture, src);
   }
 

@@ -10,6 +10,7 @@
 #include "io/file_io.h"
 #include "preset/edges_section.h"
 #include "preset/field_reader.h"
+#include "preset/preset_field_reader.h"
 #include "preset/json_document.h"
 
 namespace toonc {
@@ -19,30 +20,14 @@ using nlohmann::json;
 using field_reader_detail::format_number;
 using field_reader_detail::json_type_name;
 
-// More control points than a curve editor shows, and than the LUT (at most 4096 texels) can
-// tell apart at any useful spacing; a million points would only make a huge .tres.
-constexpr size_t kMaxCurvePoints = 256;
-
-// Words no generated identifier may take: keywords and built-ins of the three languages that
-// a preset name could plausibly collide with.
-const std::set<std::string>& reserved_words() {
-  static const std::set<std::string> words = {
-      "void", "bool", "int", "uint", "float", "double", "vec2", "vec3", "vec4", "mat2", "mat3",
-      "mat4", "float2", "float3", "float4", "float4x4", "half", "true", "false", "if", "else",
-      "for", "while", "do", "return", "break", "continue", "discard", "struct", "uniform",
-      "varying", "const", "in", "out", "inout", "shader_type", "render_mode", "sampler",
-      "sampler2D", "texture", "Texture2D", "SamplerState", "cbuffer", "register", "static",
-      "main", "fragment", "vertex", "light", "switch", "case", "default", "precision", "layout",
-      "instance", "global", "group_uniforms", "namespace", "typedef", "asm"};
-  return words;
-}
-
-// Reads one preset. Each accessor checks type and range and reports at the value's position;
-// on a problem it reports, keeps the default and goes on, so all errors come out in one run.
-class PresetReader : FieldReader {
+// Reads one preset. Keys, types, ranges, defaults and mode rules come from the field table
+// (style/preset_fields.h); what is left here is where each value goes and the rules between
+// fields that the table cannot state. On a problem it reports, keeps the default and goes on,
+// so all errors come out in one run.
+class PresetReader : PresetFieldReader {
  public:
   PresetReader(const JsonDocument& doc, Diagnostics& diags, const PresetReadOptions& options)
-      : FieldReader(doc, diags), options_(options) {}
+      : PresetFieldReader(doc, diags), options_(options) {}
 
   std::optional<StyleModel> read() {
     const json& root = doc_.root();
@@ -52,15 +37,13 @@ class PresetReader : FieldReader {
     }
     StyleModel m;
     m.source_file = doc_.file();
-    check_keys(root, "", {"$schema", "name", "description", "base_color", "shade_color", "ambient_color",
-                          "diffuse", "specular", "rim", "shadows", "lights", "outline", "edges",
-                          "hatching"});
-    if (root.contains("$schema")) string_value(root, "", "$schema", "");
+    check_section(root, "", "");
+    text(root, "", "/$schema");
     read_name(root, m);
-    if (root.contains("description")) m.description = string_value(root, "", "description", "");
-    color(root, "", "base_color", m.base_color);
-    color(root, "", "shade_color", m.shade_color);
-    color(root, "", "ambient_color", m.ambient_color);
+    m.description = text(root, "", "/description");
+    color(root, "", "/base_color", m.base_color);
+    color(root, "", "/shade_color", m.shade_color);
+    color(root, "", "/ambient_color", m.ambient_color);
     read_diffuse(root, m.diffuse);
     read_specular(root, m.specular);
     read_rim(root, m.rim);
@@ -75,12 +58,8 @@ class PresetReader : FieldReader {
 
  private:
   void read_name(const json& root, StyleModel& m) {
-    if (!member(root, "name")) {
-      error("", "the preset has no `name` (an identifier such as \"anime_cel\")");
-      return;
-    }
-    m.name = string_value(root, "", "name", "");
-    if (member(root, "name")->is_string() && !is_safe_identifier(m.name)) {
+    m.name = text(root, "", "/name");
+    if (member(root, "name") && member(root, "name")->is_string() && !is_safe_identifier(m.name)) {
       error("/name", "`name` must be an identifier ([A-Za-z_][A-Za-z0-9_]*, at most 64 characters, no `gl_` "
                      "prefix or `__`, not a reserved word), got \"" + m.name + "\"");
     }
@@ -90,32 +69,22 @@ class PresetReader : FieldReader {
     const json* s = section(root, "diffuse");
     if (!s) return;
     const std::string p = "/diffuse";
-    check_keys(*s, p, {"mode", "shape", "threshold", "bands", "curve", "feather_px"});
-    d.mode = static_cast<BandMode>(choice(*s, p, "mode", {"step", "bands", "curve"}, 0));
-    d.shape = static_cast<BandShape>(choice(*s, p, "shape", {"flat", "graded"}, 0));
-    d.threshold = number(*s, p, "threshold", d.threshold, 0, 1);
-    d.feather_px = number(*s, p, "feather_px", d.feather_px, 0, 16);
+    check_section(*s, p, p);
+    d.mode = static_cast<BandMode>(choice(*s, p, "/diffuse/mode"));
+    d.shape = static_cast<BandShape>(choice(*s, p, "/diffuse/shape"));
+    d.threshold = number(*s, p, "/diffuse/threshold");
+    d.feather_px = number(*s, p, "/diffuse/feather_px");
     if (d.mode == BandMode::Bands) read_bands(*s, p, d);
     if (d.mode == BandMode::Curve) read_curve(*s, p, d);
-    if (d.mode == BandMode::Bands && member(*s, "shape") && d.shape == BandShape::Graded) {
-      error(p + "/shape", "`shape` \"graded\" applies to the step and curve modes; bands have one color each");
-    }
-    auto misplaced = [&](const char* key, BandMode needs, const char* mode) {
-      if (member(*s, key) && d.mode != needs)
-        key_error(json_pointer_append(p, key), std::string("`") + key + "` is used only when `mode` is \"" + mode + "\"");
-    };
-    misplaced("threshold", BandMode::Step, "step");
-    misplaced("bands", BandMode::Bands, "bands");
-    misplaced("curve", BandMode::Curve, "curve");
-    if (member(*s, "feather_px") && d.mode == BandMode::Curve)
-      key_error(p + "/feather_px", "`feather_px` applies to the step and bands modes; a curve sets its own softness");
   }
 
   void read_bands(const json& s, const std::string& p, DiffuseStyle& d) {
     const json* bands = member(s, "bands");
+    if (!bands) return;  // reported as missing by check_section
+    const FieldDef& rule = preset_field("/diffuse/bands");
     std::string bp = p + "/bands";
-    if (!bands || !bands->is_array() || bands->empty() || bands->size() > 8) {
-      error(bands ? bp : p, "`bands` mode needs `bands`: an array of 1 to 8 {\"threshold\", \"color\"} objects");
+    if (!bands->is_array() || bands->size() < rule.min || bands->size() > rule.max) {
+      error(bp, std::string(rule.required_message));
       return;
     }
     double previous = -1;
@@ -126,12 +95,11 @@ class PresetReader : FieldReader {
         error(ip, "each band must be an object with `threshold` and `color`");
         continue;
       }
-      check_keys(b, ip, {"threshold", "color"});
+      check_section(b, ip, "/diffuse/bands/*");
       Band band;
-      if (!member(b, "threshold")) error(ip, "band " + std::to_string(i) + " has no `threshold`");
-      if (!member(b, "color")) error(ip, "band " + std::to_string(i) + " has no `color`");
-      band.threshold = number(b, ip, "threshold", 0.5, 0, 1);
-      color(b, ip, "color", band.color);
+      band.threshold = number(b, ip, "/diffuse/bands/*/threshold");
+      color(b, ip, "/diffuse/bands/*/color", band.color);
+      // Not in the table: a rule between array items, which JSON Schema cannot state either.
       if (member(b, "threshold") && band.threshold <= previous) {
         error(ip + "/threshold", "band thresholds must increase: " + format_number(band.threshold) +
                                      " does not exceed the previous band's " + format_number(previous));
@@ -143,19 +111,28 @@ class PresetReader : FieldReader {
 
   void read_curve(const json& s, const std::string& p, DiffuseStyle& d) {
     const json* c = member(s, "curve");
+    if (!c) return;  // reported as missing by check_section
     std::string cp = p + "/curve";
-    if (!c || !c->is_object()) {
-      error(c ? cp : p, "`curve` mode needs `curve`: {\"points\": [[x, y], ...], \"log2_remap\", \"lut_size\"}");
+    if (!c->is_object()) {
+      error(cp, std::string(preset_field("/diffuse/curve").required_message));
       return;
     }
-    check_keys(*c, cp, {"points", "log2_remap", "lut_size"});
-    d.log2_remap = boolean(*c, cp, "log2_remap", false);
-    d.lut_size = integer(*c, cp, "lut_size", d.lut_size, 2, 4096);
-    const json* pts = member(*c, "points");
+    check_section(*c, cp, cp);
+    d.log2_remap = boolean(*c, cp, "/diffuse/curve/log2_remap");
+    d.lut_size = integer(*c, cp, "/diffuse/curve/lut_size");
+    read_curve_points(*c, cp, d);
+  }
+
+  void read_curve_points(const json& c, const std::string& cp, DiffuseStyle& d) {
+    const json* pts = member(c, "points");
+    if (!pts) return;  // reported as missing by check_section
+    const FieldDef& rule = preset_field("/diffuse/curve/points");
     std::string pp = cp + "/points";
-    if (!pts || !pts->is_array() || pts->size() < 2 || pts->size() > kMaxCurvePoints) {
-      error(pts ? pp : cp, "`points` must be an array of 2 to " + std::to_string(kMaxCurvePoints) + " [x, y] pairs" +
-                               (pts && pts->is_array() ? ", got " + std::to_string(pts->size()) : std::string()));
+    // At most `max` (256) points: more than a curve editor shows and than the LUT (at most 4096
+    // texels) can tell apart at any useful spacing; a million points would only make a huge .tres.
+    if (!pts->is_array() || pts->size() < rule.min || pts->size() > rule.max) {
+      error(pp, std::string(rule.required_message) +
+                    (pts->is_array() ? ", got " + std::to_string(pts->size()) : std::string()));
       return;
     }
     for (size_t i = 0; i < pts->size(); ++i) {
@@ -178,71 +155,79 @@ class PresetReader : FieldReader {
     }
   }
 
-  // A section that is present is on unless it says `"enabled": false`.
-  bool enabled(const json& s, const std::string& p) { return boolean(s, p, "enabled", true); }
-
   void read_specular(const json& root, SpecularStyle& sp) {
     const json* s = section(root, "specular");
     if (!s) return;
     const std::string p = "/specular";
-    check_keys(*s, p, {"enabled", "gloss", "threshold", "strength", "color", "feather_px"});
-    sp.enabled = enabled(*s, p);
-    sp.gloss = number(*s, p, "gloss", sp.gloss, 0, 1000);
-    sp.threshold = number(*s, p, "threshold", sp.threshold, 0, 1);
-    sp.strength = number(*s, p, "strength", sp.strength, 0, 16);
-    color(*s, p, "color", sp.color);
-    sp.feather_px = number(*s, p, "feather_px", sp.feather_px, 0, 16);
+    check_section(*s, p, p);
+    sp.enabled = boolean(*s, p, "/specular/enabled");
+    sp.gloss = number(*s, p, "/specular/gloss");
+    sp.threshold = number(*s, p, "/specular/threshold");
+    sp.strength = number(*s, p, "/specular/strength");
+    color(*s, p, "/specular/color", sp.color);
+    sp.feather_px = number(*s, p, "/specular/feather_px");
   }
 
   void read_rim(const json& root, RimStyle& r) {
     const json* s = section(root, "rim");
     if (!s) return;
     const std::string p = "/rim";
-    check_keys(*s, p, {"enabled", "threshold", "spread", "strength", "color", "shape", "feather_px"});
-    r.enabled = enabled(*s, p);
-    r.threshold = number(*s, p, "threshold", r.threshold, 0, 1);
-    r.spread = number(*s, p, "spread", r.spread, 0, 1);
-    r.strength = number(*s, p, "strength", r.strength, 0, 16);
-    color(*s, p, "color", r.color);
-    r.shape = static_cast<BandShape>(choice(*s, p, "shape", {"flat", "graded"}, static_cast<int>(r.shape)));
-    r.feather_px = number(*s, p, "feather_px", r.feather_px, 0, 16);
+    check_section(*s, p, p);
+    r.enabled = boolean(*s, p, "/rim/enabled");
+    r.threshold = number(*s, p, "/rim/threshold");
+    r.spread = number(*s, p, "/rim/spread");
+    r.lift = number(*s, p, "/rim/lift");
+    r.strength = number(*s, p, "/rim/strength");
+    color(*s, p, "/rim/color", r.color);
+    r.shape = static_cast<BandShape>(choice(*s, p, "/rim/shape"));
+    r.feather_px = number(*s, p, "/rim/feather_px");
   }
 
   void read_shadows(const json& root, StyleModel& m) {
     const json* s = section(root, "shadows");
     if (!s) return;
-    check_keys(*s, "/shadows", {"received"});
-    m.shadows = static_cast<ShadowMode>(
-        choice(*s, "/shadows", "received", {"none", "fold", "after"}, static_cast<int>(m.shadows)));
+    check_section(*s, "/shadows", "/shadows");
+    m.shadows = static_cast<ShadowMode>(choice(*s, "/shadows", "/shadows/received"));
   }
 
   void read_lights(const json& root, StyleModel& m) {
     const json* s = section(root, "lights");
     if (!s) return;
-    check_keys(*s, "/lights", {"policy", "clamp"});
-    m.multi_light = static_cast<MultiLightPolicy>(choice(*s, "/lights", "policy", {"per_light", "accumulate"}, 0));
-    m.clamp_light = boolean(*s, "/lights", "clamp", m.clamp_light);
+    check_section(*s, "/lights", "/lights");
+    m.multi_light = static_cast<MultiLightPolicy>(choice(*s, "/lights", "/lights/policy"));
+    m.clamp_light = boolean(*s, "/lights", "/lights/clamp");
   }
 
   void read_outline(const json& root, OutlineStyle& o) {
     const json* s = section(root, "outline");
     if (!s) return;
     const std::string p = "/outline";
-    check_keys(*s, p, {"enabled", "unit", "width", "color", "fade_distance"});
-    o.enabled = enabled(*s, p);
-    o.unit = static_cast<OutlineUnit>(choice(*s, p, "unit", {"model", "pixels"}, static_cast<int>(o.unit)));
-    double max_width = o.unit == OutlineUnit::Pixels ? 64.0 : 1.0;
-    o.width = number(*s, p, "width", o.width, 0, max_width);
-    color(*s, p, "color", o.color);
-    o.fade_distance = number(*s, p, "fade_distance", o.fade_distance, 0, 1e6);
-    if (member(*s, "fade_distance") && o.unit != OutlineUnit::Pixels)
-      key_error(p + "/fade_distance", "`fade_distance` applies only when `unit` is \"pixels\"");
+    check_section(*s, p, p);
+    o.enabled = boolean(*s, p, "/outline/enabled");
+    o.unit = static_cast<OutlineUnit>(choice(*s, p, "/outline/unit"));
+    o.width = number(*s, p, "/outline/width");
+    color(*s, p, "/outline/color", o.color);
+    o.fade_distance = number(*s, p, "/outline/fade_distance");
   }
 
   const PresetReadOptions& options_;
 };
 
 }  // namespace
+
+// Words no generated identifier may take: keywords and built-ins of the three languages that
+// a preset name could plausibly collide with.
+const std::set<std::string>& reserved_words() {
+  static const std::set<std::string> words = {
+      "void", "bool", "int", "uint", "float", "double", "vec2", "vec3", "vec4", "mat2", "mat3",
+      "mat4", "float2", "float3", "float4", "float4x4", "half", "true", "false", "if", "else",
+      "for", "while", "do", "return", "break", "continue", "discard", "struct", "uniform",
+      "varying", "const", "in", "out", "inout", "shader_type", "render_mode", "sampler",
+      "sampler2D", "texture", "Texture2D", "SamplerState", "cbuffer", "register", "static",
+      "main", "fragment", "vertex", "light", "switch", "case", "default", "precision", "layout",
+      "instance", "global", "group_uniforms", "namespace", "typedef", "asm"};
+  return words;
+}
 
 bool is_safe_identifier(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 
 #include "diag/diagnostics.h"
@@ -22,5 +23,9 @@ std::optional<StyleModel> read_preset_file(const std::string& path, Diagnostics&
 // True for [A-Za-z_][A-Za-z0-9_]{0,63} that is not a reserved word of GLSL, HLSL or Godot's
 // shading language: the only preset strings that may reach shader code.
 bool is_safe_identifier(const std::string& name);
+
+// The words `name` may not take: keywords and built-ins of the three languages that a preset
+// name could plausibly collide with (the JSON Schema lists them too).
+const std::set<std::string>& reserved_words();
 
 }  // namespace toonc

@@ -98,7 +98,7 @@ Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
   Vec3 p = t ? dir * *t : dir * dot(dir, c.center);
   r.n = normalize(p - c.center);
   r.v = -dir;
-  double r0 = 1 - clamp01(dot(r.v, r.n));
+  double r0 = clamp01(1 - clamp01(dot(r.v, r.n)) + s.rim.lift);
   double rim_power = std::max(1 - s.rim.spread, 1e-3);
   double exponent = std::max(s.specular.gloss * s.specular.gloss, 1e-3);
   double weighted = 0;
@@ -441,7 +441,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
          !hatch_texture_image(style.hatching, &pattern, error)) ||
         !render_hatch_reference(style, scene, pattern, 0.0, &hatch, error))
       return false;
-    const double* ic = style.hatching.shadow_color;
+    const double* ic = style.hatching.shadow_color.data();
     ink = lin(Color{ic[0], ic[1], ic[2]});
   }
   // Layered, blending reads the target's stored toon color: an 8-bit UNORM target has clamped it

@@ -16,34 +16,48 @@ enum class EdgeCombine { Max, Sum };                        // several sources: 
 // `weight`.
 struct EdgeSource {
   bool enabled = false;
-  double weight = 1.0;
-  double tolerance = 0.0;
-  double min_magnitude = 0.5;
+  double weight = 0, tolerance = 0, min_magnitude = 0;  // set by each source from its table rows
 };
 
+// Each source's defaults come from its rows of the field table (style/preset_fields.h).
+#define TOONC_EDGE_SOURCE_DEFAULTS(source)                                              \
+  {                                                                                     \
+    weight = field_default("/edges/sources/" source "/weight");                         \
+    tolerance = field_default("/edges/sources/" source "/tolerance");                   \
+    min_magnitude = field_default("/edges/sources/" source "/min_magnitude");           \
+  }
+
 struct EdgeColorSource : EdgeSource {
-  EdgeGray grayscale = EdgeGray::Bt709;
+  EdgeColorSource() TOONC_EDGE_SOURCE_DEFAULTS("color")
+  EdgeGray grayscale = static_cast<EdgeGray>(field_default_choice("/edges/sources/color/grayscale"));
 };
 
 struct EdgeNormalSource : EdgeSource {
-  EdgeNormalMode mode = EdgeNormalMode::PerChannel;
+  EdgeNormalSource() TOONC_EDGE_SOURCE_DEFAULTS("normal")
+  EdgeNormalMode mode = static_cast<EdgeNormalMode>(field_default_choice("/edges/sources/normal/mode"));
 };
 
 struct EdgeDepthSource : EdgeSource {
-  bool scale_with_depth = true;  // divide the response by the centre's view distance: a relative threshold
+  EdgeDepthSource() TOONC_EDGE_SOURCE_DEFAULTS("depth")
+  // Divide the response by the centre's view distance: a relative threshold.
+  bool scale_with_depth = field_default("/edges/sources/depth/scale_with_depth") != 0;
 };
+
+#undef TOONC_EDGE_SOURCE_DEFAULTS
 
 struct EdgeStyle {
   bool enabled = false;
-  EdgeKernel kernel = EdgeKernel::Sobel;
-  EdgeCombine combine = EdgeCombine::Max;
+  EdgeKernel kernel = static_cast<EdgeKernel>(field_default_choice("/edges/kernel"));
+  EdgeCombine combine = static_cast<EdgeCombine>(field_default_choice("/edges/combine"));
   EdgeColorSource color;
   EdgeNormalSource normal;
   EdgeDepthSource depth;
-  Color line_color{0, 0, 0};
-  double opacity = 1.0;
-  int thickness_px = 1;          // 1..16; above 1 the line mask is dilated with a disc this wide
-  bool grazing_mask = false;     // depth response times N.V: floors seen edge-on do not fill with lines
+  Color line_color = default_color("/edges/line/color");
+  double opacity = field_default("/edges/line/opacity");
+  // 1..16; above 1 the line mask is dilated with a disc this wide.
+  int thickness_px = static_cast<int>(field_default("/edges/line/thickness_px"));
+  // Depth response times N.V: floors seen edge-on do not fill with lines.
+  bool grazing_mask = field_default("/edges/grazing_mask") != 0;
 
   bool any_source() const { return color.enabled || normal.enabled || depth.enabled; }
 };

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "style/field_defaults.h"
+
 namespace toonc {
 
 // How the layer is drawn: "layered" is a second draw blended over the toon pass (Godot: the
@@ -25,7 +27,7 @@ enum class HatchPattern { Lines, CrossHatch, Dots };
 enum class HatchTone { Banded, Continuous };
 
 struct HatchSource {
-  HatchSourceKind kind = HatchSourceKind::ThresholdTexture;
+  HatchSourceKind kind = static_cast<HatchSourceKind>(field_default_choice("/hatching/source/kind"));
   // Texture kinds: "generated" (toonc draws it, lib/texture/) or the user's PNG. `texture_path`
   // is the path as written in the preset; `resolved_path` the checked file it names (relative
   // to the working directory, resolved against the preset's folder).
@@ -36,25 +38,27 @@ struct HatchSource {
   std::string texture_path;
   std::string resolved_path;
   std::vector<uint8_t> png;
-  HatchPattern pattern = HatchPattern::Lines;  // procedural kind, and the generated textures' strokes
-  int texture_size = 256;                       // generated textures: width = height, a power of two
+  HatchPattern pattern = static_cast<HatchPattern>(field_default_choice("/hatching/source/pattern"));  // procedural kind,
+                                                  // and the generated textures' strokes
+  int texture_size = static_cast<int>(field_default("/hatching/source/texture_size"));  // generated: width = height,
+                                                                                       // a power of two
 };
 
 struct HatchStyle {
   bool enabled = false;
-  HatchPasses passes = HatchPasses::Layered;
-  HatchSpace space = HatchSpace::Screen;
-  double scale = 0.15;             // screen: one pattern tile as a fraction of the viewport height;
+  HatchPasses passes = static_cast<HatchPasses>(field_default_choice("/hatching/passes"));
+  HatchSpace space = static_cast<HatchSpace>(field_default_choice("/hatching/space"));
+  double scale = field_default("/hatching/scale");             // screen: one pattern tile as a fraction of the viewport height;
                                    // object: one tile in object units
-  double rotation_degrees = 0.0;   // pattern rotation, counter-clockwise
+  double rotation_degrees = field_default("/hatching/rotation_degrees");  // pattern rotation, counter-clockwise
   HatchSource source;
-  HatchTone tone = HatchTone::Banded;
-  double shadow_color[3] = {0.08, 0.07, 0.12};  // sRGB-encoded ink color
-  double opacity = 1.0;            // ink alpha in the deepest shade
-  double light_shade_opacity = 0.45;  // ink alpha in the lightest shade: less pronounced there
-  double max_density = 0.6;        // ink coverage at depth 1 (the study capped it at 0.9)
-  double tone_start = 0.6;         // continuous tone: N.L above which no ink is drawn
-  double edge_softness = 0.04;     // width of a stroke's edge in pattern-value units (0 = hard)
+  HatchTone tone = static_cast<HatchTone>(field_default_choice("/hatching/tone"));
+  std::array<double, 3> shadow_color = field_default_color("/hatching/shadow_color");  // sRGB-encoded ink color
+  double opacity = field_default("/hatching/opacity");  // ink alpha in the deepest shade
+  double light_shade_opacity = field_default("/hatching/light_shade_opacity");  // ink alpha in the lightest shade
+  double max_density = field_default("/hatching/max_density");  // ink coverage at depth 1
+  double tone_start = field_default("/hatching/tone_start");  // continuous tone: N.L above which no ink is drawn
+  double edge_softness = field_default("/hatching/edge_softness");  // a stroke's edge in pattern-value units
 };
 
 }  // namespace toonc

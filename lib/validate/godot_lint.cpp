@@ -181,7 +181,9 @@ std::string library_as_glsl(const std::vector<std::string>& lines, const std::ve
   for (size_t i = 0; i < lines.size(); ++i) {
     std::string code = strip_comment(lines[i]);
     std::smatch m;
-    if (blank[i + 1] || code.find("shader_type") != std::string::npos || code.find("render_mode") != std::string::npos) {
+    bool godot_only = code.find("shader_type") != std::string::npos || code.find("render_mode") != std::string::npos ||
+                      code.find("group_uniforms") != std::string::npos;  // inspector headings
+    if (blank[i + 1] || godot_only) {
       out += "\n";
     } else if (std::regex_search(code, m, uniform_re)) {
       std::string type = m[1], name = m[2], b = std::to_string(binding++);

@@ -62,7 +62,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 {{#rim_feather}}
 	float lit = toon_feathered_step(1.0 - rim_threshold, toon_feather_width(rim_feather_px, rim), rim);

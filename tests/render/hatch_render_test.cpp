@@ -58,7 +58,7 @@ const BuildResult& built(const StyleModel& style) {
   auto same = [&](const StyleModel& a) {
     const HatchStyle &x = a.hatching, &y = style.hatching;
     return x.enabled == y.enabled && x.passes == y.passes && x.space == y.space &&
-           std::equal(x.shadow_color, x.shadow_color + 3, y.shadow_color) && a.base_color == style.base_color &&
+           x.shadow_color == y.shadow_color && a.base_color == style.base_color &&
            a.ambient_color == style.ambient_color && a.shade_color == style.shade_color &&
            x.source.kind == y.source.kind && x.source.pattern == y.source.pattern &&
            x.tone == y.tone && x.scale == y.scale && x.rotation_degrees == y.rotation_degrees &&

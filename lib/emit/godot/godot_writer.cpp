@@ -1,12 +1,16 @@
 #include "emit/godot/godot_writer.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <regex>
+#include <tuple>
 
 #include "emit/edges_emit.h"
 #include "emit/godot/godot_uid.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 #include "plan/plan_edges.h"
+#include "style/preset_fields.h"
 #include "validate/godot_lint.h"
 #include "validate/godot_scene_check.h"
 
@@ -94,20 +98,63 @@ std::string edge_textures(const PassPlan& pass) {
   return without_last_newline(out);
 }
 
+// Where a uniform sits in the preset: its field table row and, for band rows, the band. Godot's
+// inspector lists the uniforms in this order (the GLSL/HLSL blocks keep their packing order).
+struct PresetPlace {
+  size_t row = 0, band = 0, band_row = 0;
+  bool operator<(const PresetPlace& o) const {
+    return std::tie(row, band, band_row) < std::tie(o.row, o.band, o.band_row);
+  }
+};
+
+PresetPlace preset_place(const UniformSpec& u) {
+  const FieldDef* f = find_preset_field(u.preset_field);
+  if (!f) return {SIZE_MAX, 0, 0};
+  size_t star = f->path.find('*');
+  if (star == std::string_view::npos) return {field_order(*f), 0, 0};
+  const FieldDef& array = preset_field(f->path.substr(0, star - 1));
+  size_t band = std::stoul(u.preset_field.substr(star));
+  return {field_order(array), band, field_order(*f)};
+}
+
+// The inspector group: the preset section the field lives in; the top-level colors are "surface".
+std::string inspector_group(const UniformSpec& u) {
+  std::string_view path = u.preset_field;
+  size_t second = path.find('/', 1);
+  return second == std::string_view::npos ? "surface" : std::string(path.substr(1, second - 1));
+}
+
+std::vector<const UniformSpec*> in_preset_order(const PassPlan& pass) {
+  std::vector<const UniformSpec*> out;
+  for (const auto& u : pass.uniforms) out.push_back(&u);
+  std::stable_sort(out.begin(), out.end(),
+                   [](const UniformSpec* a, const UniformSpec* b) { return preset_place(*a) < preset_place(*b); });
+  return out;
+}
+
+std::string godot_uniform(const UniformSpec& u) {
+  // `/** ... */` right above a uniform is its tooltip in Godot's inspector (Godot 4.4+).
+  std::string out = "/** " + u.comment + " */\n";
+  if (u.type == UniformType::Color)
+    return out + "uniform vec3 " + u.name + " : source_color = " + format_vec3(u.value) + ";\n";
+  double step = (u.max - u.min) > 10 ? 0.01 : 0.001;
+  return out + "uniform float " + u.name + " : hint_range(" + format_float(u.min) + ", " + format_float(u.max) +
+         ", " + format_float(step) + ") = " + format_float(u.value[0]) + ";\n";
+}
+
+// In the preset's order (the field table's), one `group_uniforms` heading per preset section, so
+// the inspector reads like the preset (surface colors, diffuse, specular, rim, ...).
 std::string godot_uniforms(const PassPlan& pass, bool baked) {
   if (baked) return baked_constants(pass, glsl_block_syntax());
-  std::string out;
-  for (const auto& u : pass.uniforms) {
-    out += "// " + u.comment + "\n";
-    if (u.type == UniformType::Color) {
-      out += "uniform vec3 " + u.name + " : source_color = " + format_vec3(u.value) + ";\n";
-    } else {
-      double step = (u.max - u.min) > 10 ? 0.01 : 0.001;
-      out += "uniform float " + u.name + " : hint_range(" + format_float(u.min) + ", " + format_float(u.max) + ", " +
-             format_float(step) + ") = " + format_float(u.value[0]) + ";\n";
-    }
+  std::string out, group;
+  for (const UniformSpec* u : in_preset_order(pass)) {
+    std::string g = inspector_group(*u);
+    if (g != group) out += (group.empty() ? "" : "\n") + std::string("group_uniforms ") + g + ";\n";
+    group = g;
+    out += godot_uniform(*u);
   }
-  return without_last_newline(out);
+  if (!group.empty()) out += "group_uniforms;";
+  return out;
 }
 
 std::string shader_parameters(const PassPlan& pass, bool baked) {

@@ -4,12 +4,14 @@
 shader_type spatial;
 render_mode unshaded, cull_front;
 
-// color of the outline
-uniform vec3 outline_color : source_color = vec3(0.0627451, 0.0627451, 0.09411765);
-// outline width in screen pixels
+group_uniforms outline;
+/** outline width in screen pixels */
 uniform float outline_width : hint_range(0.0, 64.0, 0.01) = 3.0;
-// view depth beyond which the outline thins with distance
+/** color of the outline */
+uniform vec3 outline_color : source_color = vec3(0.0627451, 0.0627451, 0.09411765);
+/** view depth beyond which the outline thins with distance */
 uniform float outline_fade_distance : hint_range(0.0, 1000.0, 0.01) = 20.0;
+group_uniforms;
 
 // ---- toonc shading library: outline (templates/common/outline_math.glsl) ----
 

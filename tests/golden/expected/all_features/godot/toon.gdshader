@@ -5,36 +5,46 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.7529412, 0.5019608, 0.2509804);
-// N.L above which a surface is lit; below it takes shade_color
-uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.2509804, 0.2509804, 0.3764706);
-// softness of band edges, in pixels (0 = hard)
-uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.5;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.0627451, 0.0627451, 0.0627451);
-// highlight tightness; the Blinn-Phong exponent is gloss squared
+
+group_uniforms diffuse;
+/** N.L above which a surface is lit; below it takes shade_color */
+uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
+/** softness of band edges, in pixels (0 = hard) */
+uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.5;
+
+group_uniforms specular;
+/** highlight tightness; the Blinn-Phong exponent is gloss squared */
 uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 10.0;
-// color of the toon highlight
-uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
-// Blinn-Phong value above which the highlight is drawn
+/** Blinn-Phong value above which the highlight is drawn */
 uniform float specular_threshold : hint_range(0.0, 1.0, 0.001) = 0.5;
-// color of the rim light
-uniform vec3 rim_color : source_color = vec3(1.0, 0.93333334, 0.8);
-// brightness of the highlight
+/** brightness of the highlight */
 uniform float specular_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
-// softness of the highlight's edge, in pixels
+/** color of the toon highlight */
+uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
+/** softness of the highlight's edge, in pixels */
 uniform float specular_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// rim width: larger values light more of the rim
+
+group_uniforms rim;
+/** rim width: larger values light more of the rim */
 uniform float rim_threshold : hint_range(0.0, 1.0, 0.001) = 0.3;
-// how far the rim reaches toward the shaded side (N.L masking)
+/** how far the rim reaches toward the shaded side (N.L masking) */
 uniform float rim_spread : hint_range(0.0, 1.0, 0.001) = 0.5;
-// brightness of the rim light
+/** added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera */
+uniform float rim_lift : hint_range(0.0, 1.0, 0.001) = 0.0;
+/** brightness of the rim light */
 uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
-// softness of the rim's edge, in pixels
+/** color of the rim light */
+uniform vec3 rim_color : source_color = vec3(1.0, 0.93333334, 0.8);
+/** softness of the rim's edge, in pixels */
 uniform float rim_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
+group_uniforms;
 
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
@@ -104,7 +114,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_feathered_step(1.0 - rim_threshold, toon_feather_width(rim_feather_px, rim), rim);
 	lit *= rim;

@@ -29,6 +29,7 @@
 	float specular_feather_px;  // [0.0, 16.0] softness of the highlight's edge, in pixels
 	float rim_threshold;  // [0.0, 1.0] rim width: larger values light more of the rim
 	float rim_spread;  // [0.0, 1.0] how far the rim reaches toward the shaded side (N.L masking)
+	float rim_lift;  // [0.0, 1.0] added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera
 	float rim_strength;  // [0.0, 16.0] brightness of the rim light
 	float rim_feather_px;  // [0.0, 16.0] softness of the rim's edge, in pixels
 };
@@ -116,7 +117,7 @@ float3 toon_specular(float3 N, float3 V, float3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 float3 toon_rim(float3 N, float3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_feathered_step(1.0 - rim_threshold, toon_feather_width(rim_feather_px, rim), rim);
 	lit *= rim;

@@ -36,6 +36,7 @@ layout(std140, set = 0, binding = 1) uniform ToonMaterial {
 	float rim_threshold;  // [0.0, 1.0] rim width: larger values light more of the rim
 	vec3 rim_color;  // color of the rim light; linear RGB
 	float rim_spread;  // [0.0, 1.0] how far the rim reaches toward the shaded side (N.L masking)
+	float rim_lift;  // [0.0, 1.0] added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera
 	float rim_strength;  // [0.0, 16.0] brightness of the rim light
 };
 
@@ -99,7 +100,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_hard_step(1.0 - rim_threshold, rim);
 	return lit * rim_strength * rim_color;

@@ -4,10 +4,12 @@
 shader_type spatial;
 render_mode unshaded, cull_front;
 
-// color of the outline
-uniform vec3 outline_color : source_color = vec3(0.0, 0.0, 0.0);
-// outline width in object units
+group_uniforms outline;
+/** outline width in object units */
 uniform float outline_width : hint_range(0.0, 1.0, 0.001) = 0.05;
+/** color of the outline */
+uniform vec3 outline_color : source_color = vec3(0.0, 0.0, 0.0);
+group_uniforms;
 
 void vertex() {
 	// Width in object units.

@@ -5,40 +5,50 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// N.L where band 1 starts
-uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.1;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// N.L where band 2 starts
-uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.45;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.05, 0.05, 0.07);
-// N.L where band 3 starts
-uniform float band_3_threshold : hint_range(0.0, 1.0, 0.001) = 0.8;
-// light multiplier inside band 1
+
+group_uniforms diffuse;
+/** N.L where band 1 starts */
+uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.1;
+/** light multiplier inside band 1 */
 uniform vec3 band_1_color : source_color = vec3(0.1882353, 0.1882353, 0.3137255);
-// highlight tightness; the Blinn-Phong exponent is gloss squared
-uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 20.0;
-// light multiplier inside band 2
+/** N.L where band 2 starts */
+uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.45;
+/** light multiplier inside band 2 */
 uniform vec3 band_2_color : source_color = vec3(0.5647059, 0.5647059, 0.6901961);
-// Blinn-Phong value above which the highlight is drawn
-uniform float specular_threshold : hint_range(0.0, 1.0, 0.001) = 0.9;
-// light multiplier inside band 3
+/** N.L where band 3 starts */
+uniform float band_3_threshold : hint_range(0.0, 1.0, 0.001) = 0.8;
+/** light multiplier inside band 3 */
 uniform vec3 band_3_color : source_color = vec3(1.0, 1.0, 1.0);
-// brightness of the highlight
+
+group_uniforms specular;
+/** highlight tightness; the Blinn-Phong exponent is gloss squared */
+uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 20.0;
+/** Blinn-Phong value above which the highlight is drawn */
+uniform float specular_threshold : hint_range(0.0, 1.0, 0.001) = 0.9;
+/** brightness of the highlight */
 uniform float specular_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
-// color of the toon highlight
+/** color of the toon highlight */
 uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
-// rim width: larger values light more of the rim
+
+group_uniforms rim;
+/** rim width: larger values light more of the rim */
 uniform float rim_threshold : hint_range(0.0, 1.0, 0.001) = 0.3;
-// color of the rim light
-uniform vec3 rim_color : source_color = vec3(1.0, 1.0, 1.0);
-// how far the rim reaches toward the shaded side (N.L masking)
+/** how far the rim reaches toward the shaded side (N.L masking) */
 uniform float rim_spread : hint_range(0.0, 1.0, 0.001) = 0.5;
-// brightness of the rim light
+/** added to the rim's 1 - N.V: lifts the rim onto surfaces that face the camera */
+uniform float rim_lift : hint_range(0.0, 1.0, 0.001) = 0.0;
+/** brightness of the rim light */
 uniform float rim_strength : hint_range(0.0, 16.0, 0.01) = 1.0;
+/** color of the rim light */
+uniform vec3 rim_color : source_color = vec3(1.0, 1.0, 1.0);
+group_uniforms;
 
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
@@ -101,7 +111,7 @@ vec3 toon_specular(vec3 N, vec3 V, vec3 L, float d) {
 // Rim light color (before the light's radiance): bright where the surface turns away from the
 // camera, masked by N.L so the rim sits on the lit side (the study's rim).
 vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
-	float facing_away = 1.0 - clamp(dot(V, N), 0.0, 1.0);
+	float facing_away = clamp(1.0 - clamp(dot(V, N), 0.0, 1.0) + rim_lift, 0.0, 1.0);
 	float rim = facing_away * pow(clamp(n_dot_l, 0.0, 1.0), max(1.0 - rim_spread, 0.001));
 	float lit = toon_hard_step(1.0 - rim_threshold, rim);
 	return lit * rim_strength * toon_linear_color(rim_color);

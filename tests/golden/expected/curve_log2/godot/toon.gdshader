@@ -5,12 +5,14 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.05, 0.05, 0.07);
+group_uniforms;
 
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material

@@ -10,30 +10,32 @@ shader_type spatial;
 // No lighting, fog or depth writes: the quad only shows the frame it reads.
 render_mode unshaded, fog_disabled, depth_draw_never;
 
-// color of the edge lines
-uniform vec3 edge_line_color : source_color = vec3(0.101960786, 0.0627451, 0.1254902);
-// how much the line covers the scene (1 = solid ink)
-uniform float edge_opacity : hint_range(0.0, 1.0, 0.001) = 0.9;
-// strength of the lines this source draws (combined with the others by the combine rule)
+group_uniforms edges;
+/** strength of the lines this source draws (combined with the others by the combine rule) */
 uniform float edge_color_weight : hint_range(0.0, 1.0, 0.001) = 0.5;
-// per-axis gray response below which an axis counts as no edge
+/** per-axis gray response below which an axis counts as no edge */
 uniform float edge_color_tolerance : hint_range(0.0, 16.0, 0.01) = 0.05;
-// edge magnitude (gray) from which a line is drawn
+/** edge magnitude (gray) from which a line is drawn */
 uniform float edge_color_min_magnitude : hint_range(0.0, 16.0, 0.01) = 0.4;
-// strength of the lines this source draws (combined with the others by the combine rule)
+/** strength of the lines this source draws (combined with the others by the combine rule) */
 uniform float edge_normal_weight : hint_range(0.0, 1.0, 0.001) = 1.0;
-// per-axis normal response below which an axis counts as no edge
+/** per-axis normal response below which an axis counts as no edge */
 uniform float edge_normal_tolerance : hint_range(0.0, 32.0, 0.01) = 0.1;
-// edge magnitude (normal) from which a line is drawn
+/** edge magnitude (normal) from which a line is drawn */
 uniform float edge_normal_min_magnitude : hint_range(0.0, 32.0, 0.01) = 1.0;
-// strength of the lines this source draws (combined with the others by the combine rule)
+/** strength of the lines this source draws (combined with the others by the combine rule) */
 uniform float edge_depth_weight : hint_range(0.0, 1.0, 0.001) = 1.0;
-// per-axis relative depth response below which an axis counts as no edge
+/** per-axis relative depth response below which an axis counts as no edge */
 uniform float edge_depth_tolerance : hint_range(0.0, 1000.0, 0.01) = 0.02;
-// edge magnitude (relative depth) from which a line is drawn
+/** edge magnitude (relative depth) from which a line is drawn */
 uniform float edge_depth_min_magnitude : hint_range(0.0, 1000.0, 0.01) = 0.5;
-// line width in pixels: the edge mask is dilated with a disc this wide
+/** color of the edge lines */
+uniform vec3 edge_line_color : source_color = vec3(0.101960786, 0.0627451, 0.1254902);
+/** how much the line covers the scene (1 = solid ink) */
+uniform float edge_opacity : hint_range(0.0, 1.0, 0.001) = 0.9;
+/** line width in pixels: the edge mask is dilated with a disc this wide */
 uniform float edge_thickness_px : hint_range(1.0, 16.0, 0.01) = 3.0;
+group_uniforms;
 
 // The frame as the scene left it, read texel by texel: nearest, and no wrap at the border.
 uniform sampler2D screen_texture : hint_screen_texture, filter_nearest, repeat_disable;

@@ -7,46 +7,54 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// N.L where band 1 starts
-uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.2;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// N.L where band 2 starts
-uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.6;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.101960786, 0.101960786, 0.14117648);
-// softness of band edges, in pixels (0 = hard)
-uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// light multiplier inside band 1
+
+group_uniforms diffuse;
+/** N.L where band 1 starts */
+uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.2;
+/** light multiplier inside band 1 */
 uniform vec3 band_1_color : source_color = vec3(0.5019608, 0.5019608, 0.5019608);
-// highlight tightness; the Blinn-Phong exponent is gloss squared
-uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 10.0;
-// light multiplier inside band 2
+/** N.L where band 2 starts */
+uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** light multiplier inside band 2 */
 uniform vec3 band_2_color : source_color = vec3(1.0, 1.0, 1.0);
-// Blinn-Phong value above which the highlight is drawn
+/** softness of band edges, in pixels (0 = hard) */
+uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
+
+group_uniforms specular;
+/** highlight tightness; the Blinn-Phong exponent is gloss squared */
+uniform float specular_gloss : hint_range(0.0, 256.0, 0.01) = 10.0;
+/** Blinn-Phong value above which the highlight is drawn */
 uniform float specular_threshold : hint_range(0.0, 1.0, 0.001) = 0.5;
-// color of the toon highlight
-uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
-// brightness of the highlight
+/** brightness of the highlight */
 uniform float specular_strength : hint_range(0.0, 16.0, 0.01) = 0.6;
-// ink color of the hatch strokes
-uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
-// softness of the highlight's edge, in pixels
+/** color of the toon highlight */
+uniform vec3 specular_color : source_color = vec3(1.0, 1.0, 1.0);
+/** softness of the highlight's edge, in pixels */
 uniform float specular_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// stroke opacity in the deepest shade
-uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
-// stroke opacity in the lightest shade: lower keeps light shade less pronounced
-uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
-// the most of a tile the strokes may cover, even in the deepest shade
-uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
-// size of one pattern tile, as a fraction of the screen height
+
+group_uniforms hatching;
+/** size of one pattern tile, as a fraction of the screen height */
 uniform float hatch_scale : hint_range(0.0, 1.0, 0.001) = 0.15;
-// pattern rotation, counter-clockwise, in degrees
+/** pattern rotation, counter-clockwise, in degrees */
 uniform float hatch_rotation_degrees : hint_range(-180.0, 180.0, 0.01) = 30.0;
-// width of a stroke's soft edge (0 = hard, aliased strokes)
+/** ink color of the hatch strokes */
+uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
+/** stroke opacity in the deepest shade */
+uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
+/** stroke opacity in the lightest shade: lower keeps light shade less pronounced */
+uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
+/** the most of a tile the strokes may cover, even in the deepest shade */
+uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** width of a stroke's soft edge (0 = hard, aliased strokes) */
 uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
+group_uniforms;
 
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material

@@ -6,24 +6,28 @@
 shader_type spatial;
 render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, specular_disabled;
 
-// ink color of the hatch strokes
-uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
-// stroke opacity in the deepest shade
-uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
-// stroke opacity in the lightest shade: lower keeps light shade less pronounced
-uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
-// the most of a tile the strokes may cover, even in the deepest shade
-uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
-// size of one pattern tile, as a fraction of the screen height
-uniform float hatch_scale : hint_range(0.0, 1.0, 0.001) = 0.15;
-// pattern rotation, counter-clockwise, in degrees
-uniform float hatch_rotation_degrees : hint_range(-180.0, 180.0, 0.01) = 30.0;
-// width of a stroke's soft edge (0 = hard, aliased strokes)
-uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
-// N.L where band 1 starts: one step less hatch above it
+group_uniforms diffuse;
+/** N.L where band 1 starts: one step less hatch above it */
 uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.2;
-// N.L where band 2 starts: one step less hatch above it
+/** N.L where band 2 starts: one step less hatch above it */
 uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.6;
+
+group_uniforms hatching;
+/** size of one pattern tile, as a fraction of the screen height */
+uniform float hatch_scale : hint_range(0.0, 1.0, 0.001) = 0.15;
+/** pattern rotation, counter-clockwise, in degrees */
+uniform float hatch_rotation_degrees : hint_range(-180.0, 180.0, 0.01) = 30.0;
+/** ink color of the hatch strokes */
+uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
+/** stroke opacity in the deepest shade */
+uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
+/** stroke opacity in the lightest shade: lower keeps light shade less pronounced */
+uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
+/** the most of a tile the strokes may cover, even in the deepest shade */
+uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** width of a stroke's soft edge (0 = hard, aliased strokes) */
+uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
+group_uniforms;
 
 // The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps.
 uniform sampler2D hatch_pattern : filter_linear_mipmap, repeat_enable;

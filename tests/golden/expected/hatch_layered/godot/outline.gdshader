@@ -4,10 +4,12 @@
 shader_type spatial;
 render_mode unshaded, cull_front;
 
-// color of the outline
-uniform vec3 outline_color : source_color = vec3(0.0, 0.0, 0.0);
-// outline width in screen pixels
+group_uniforms outline;
+/** outline width in screen pixels */
 uniform float outline_width : hint_range(0.0, 64.0, 0.01) = 2.0;
+/** color of the outline */
+uniform vec3 outline_color : source_color = vec3(0.0, 0.0, 0.0);
+group_uniforms;
 
 // ---- toonc shading library: outline (templates/common/outline_math.glsl) ----
 

@@ -5,22 +5,26 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// N.L where band 1 starts
-uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.2;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// N.L where band 2 starts
-uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.6;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.05, 0.05, 0.07);
-// softness of band edges, in pixels (0 = hard)
-uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// light multiplier inside band 1
+
+group_uniforms diffuse;
+/** N.L where band 1 starts */
+uniform float band_1_threshold : hint_range(0.0, 1.0, 0.001) = 0.2;
+/** light multiplier inside band 1 */
 uniform vec3 band_1_color : source_color = vec3(0.5019608, 0.5019608, 0.5019608);
-// light multiplier inside band 2
+/** N.L where band 2 starts */
+uniform float band_2_threshold : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** light multiplier inside band 2 */
 uniform vec3 band_2_color : source_color = vec3(1.0, 1.0, 1.0);
+/** softness of band edges, in pixels (0 = hard) */
+uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
+group_uniforms;
 
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material

@@ -5,20 +5,22 @@
 shader_type spatial;
 render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, specular_disabled;
 
-// ink color of the hatch strokes
-uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
-// stroke opacity in the deepest shade
-uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
-// stroke opacity in the lightest shade: lower keeps light shade less pronounced
-uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
-// the most of a tile the strokes may cover, even in the deepest shade
-uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
-// size of one pattern tile, in object units
+group_uniforms hatching;
+/** size of one pattern tile, in object units */
 uniform float hatch_scale : hint_range(0.0, 1.0, 0.001) = 0.15;
-// width of a stroke's soft edge (0 = hard, aliased strokes)
-uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
-// N.L above which no ink is drawn; below it the density grows smoothly to N.L = -1
+/** N.L above which no ink is drawn; below it the density grows smoothly to N.L = -1 */
 uniform float hatch_tone_start : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** ink color of the hatch strokes */
+uniform vec3 hatch_color : source_color = vec3(0.08, 0.07, 0.12);
+/** stroke opacity in the deepest shade */
+uniform float hatch_opacity : hint_range(0.0, 1.0, 0.001) = 1.0;
+/** stroke opacity in the lightest shade: lower keeps light shade less pronounced */
+uniform float hatch_light_shade_opacity : hint_range(0.0, 1.0, 0.001) = 0.45;
+/** the most of a tile the strokes may cover, even in the deepest shade */
+uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
+/** width of a stroke's soft edge (0 = hard, aliased strokes) */
+uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
+group_uniforms;
 
 // Object-space position and normal, for the triplanar projection.
 varying vec3 object_position;

@@ -5,35 +5,20 @@
 shader_type spatial;
 render_mode ambient_light_disabled;
 
-// the surface's own color (albedo)
+group_uniforms surface;
+/** the surface's own color (albedo) */
 uniform vec3 base_color : source_color = vec3(0.8, 0.8, 0.8);
-// N.L above which a surface is lit; below it takes shade_color
-uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
-// light multiplier in the unlit band: the color of shadows
+/** light multiplier in the unlit band: the color of shadows */
 uniform vec3 shade_color : source_color = vec3(0.35, 0.35, 0.45);
-// softness of band edges, in pixels (0 = hard)
-uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
-// light that reaches every side, times albedo
+/** light that reaches every side, times albedo */
 uniform vec3 ambient_color : source_color = vec3(0.05, 0.05, 0.07);
 
-// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
-// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
-// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
-// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
-// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
-vec3 toon_linear_color(vec3 c) {
-	if (OUTPUT_IS_SRGB) {
-		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
-	}
-	return c;
-}
-
-vec3 toon_emission_color(vec3 linear) {
-	if (OUTPUT_IS_SRGB) {
-		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
-	}
-	return linear;
-}
+group_uniforms diffuse;
+/** N.L above which a surface is lit; below it takes shade_color */
+uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.4;
+/** softness of band edges, in pixels (0 = hard) */
+uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
+group_uniforms;
 
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 
@@ -66,7 +51,7 @@ float toon_feathered_step(float edge, float w, float x) {
 // white (or the band's color) in the lit ones.
 vec3 toon_band_tone(float d) {
 	float lit = toon_feathered_step(band_threshold, toon_feather_width(band_feather_px, d), d);
-	return mix(toon_linear_color(shade_color), vec3(1.0, 1.0, 1.0), lit);
+	return mix(shade_color, vec3(1.0, 1.0, 1.0), lit);
 }
 
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
@@ -83,7 +68,7 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance, inout vec3 diffuse) {
 
 void fragment() {
 	ALBEDO = base_color;
-	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
+	EMISSION = base_color * ambient_color;
 }
 
 void light() {
