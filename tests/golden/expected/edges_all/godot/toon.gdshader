@@ -20,6 +20,25 @@ uniform float band_threshold : hint_range(0.0, 1.0, 0.001) = 0.45;
 uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
 group_uniforms;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve Godot uses), and EMISSION is
+// encoded back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+	}
+	return linear;
+}
+
 // ---- toonc shading library: helpers (templates/common/toon_helpers.glsl) ----
 
 // v scaled to unit length, or the zero vector when v has no length (V + L = 0): never NaN.
@@ -51,7 +70,7 @@ float toon_feathered_step(float edge, float w, float x) {
 // white (or the band's color) in the lit ones.
 vec3 toon_band_tone(float d) {
 	float lit = toon_feathered_step(band_threshold, toon_feather_width(band_feather_px, d), d);
-	return mix(shade_color, vec3(1.0, 1.0, 1.0), lit);
+	return mix(toon_linear_color(shade_color), vec3(1.0, 1.0, 1.0), lit);
 }
 
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
@@ -69,7 +88,7 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance, float shadow, inout vec3 
 
 void fragment() {
 	ALBEDO = base_color;
-	EMISSION = base_color * ambient_color;
+	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
 }
 
 void light() {
