@@ -148,7 +148,7 @@ int run_sheet(const SheetArgs& a) {
       }
       cells.push_back(edges.gpu.image);
     }
-    if (build.plan.has("hatching") && !draw(scenes[2], input)) return code;
+    if (build.plan.has(Feature::Hatching) && !draw(scenes[2], input)) return code;
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};
     ImageRGBA8 row = tile_images(cells, int(cells.size()), 1, 2, bg);
     ImageRGBA8 labelled(row.width, row.height + label_h);

@@ -13,8 +13,14 @@
 #    that CMake depends on, so the next build re-configures and declares the new files.
 # The folders are named after the preset files (`--folder-name file`), never the JSON `name`,
 # so they are known without reading the presets. The target's property TOONC_OUTPUT_DIR holds
-# <dir>. JOBS passes `-j <n>` to toonc when this toonc has it (one preset per rule: the build
-# tool runs the rules in parallel already); otherwise it is accepted and has no effect.
+# <dir>. JOBS passes `-j <n>` to each toonc call: the threads one preset's stages compile on
+# (toonc's default is the number of cores). The build tool already runs one rule per preset in
+# parallel, so JOBS 1 keeps a many-preset build from oversubscribing the machine.
+#
+# Make: toonc leaves outputs whose bytes did not change untouched (mtimes too, so Godot does not
+# re-import). Ninja re-stats the outputs after a rule and is content; make compares mtimes, so
+# after an input is touched without a change, each later make runs that preset's toonc rule
+# again, which compiles and rewrites nothing.
 #
 # Works with find_package(toonc) (the installed toonc::toonc) and add_subdirectory(toonc).
 include_guard(GLOBAL)
@@ -59,11 +65,11 @@ function(toonc_add_looks target)
     get_target_property(toonc_now toonc::toonc IMPORTED_LOCATION)
   endif()
   set(build_options "")
-  if(arg_JOBS AND toonc_now)
-    execute_process(COMMAND "${toonc_now}" build --help OUTPUT_VARIABLE build_help ERROR_QUIET)
-    if(build_help MATCHES "--jobs")
-      set(build_options -j ${arg_JOBS})
+  if(arg_JOBS)
+    if(NOT arg_JOBS MATCHES "^[1-9][0-9]*$")
+      message(FATAL_ERROR "toonc_add_looks(${target}): JOBS must be a positive integer, not `${arg_JOBS}`")
     endif()
+    set(build_options -j ${arg_JOBS})
   endif()
 
   set(depfile_options "")

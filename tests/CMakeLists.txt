@@ -55,6 +55,12 @@ add_test(NAME cmake_package.consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_package_work
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package/consumer_test.cmake)
 set_tests_properties(cmake_package.consumer PROPERTIES TIMEOUT 300)
+# The same under make, whose depfile handling is CMake's own (not Ninja's).
+add_test(NAME cmake_package.consumer_makefiles
+         COMMAND ${CMAKE_COMMAND} -DTOONC_BUILD_DIR=${PROJECT_BINARY_DIR} -DTOONC_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cmake_package_make_work "-DGENERATOR=Unix Makefiles"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake_package/consumer_test.cmake)
+set_tests_properties(cmake_package.consumer_makefiles PROPERTIES TIMEOUT 300)
 # `toonc watch` with a preset saved half-written (bounded: 60 s per step).
 add_test(NAME cli.watch COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/watch_test.py $<TARGET_FILE:toonc>)
 set_tests_properties(cli.watch PROPERTIES TIMEOUT 240)

@@ -106,13 +106,23 @@ void Diagnostics::note(std::string file, SourcePos pos, std::string message) {
   add({Severity::Note, std::move(file), pos, std::move(message)});
 }
 void Diagnostics::add(Diagnostic d) {
+  if (d.severity == Severity::Error && ++errors_ > kErrorLimit) {
+    if (left_out_++ == 0) {
+      left_out_note_ = items_.size();
+      items_.push_back({Severity::Note, printable_text(d.file), {}, "", d.rule});
+    }
+    items_[left_out_note_].message = std::to_string(left_out_) + " more error" + (left_out_ == 1 ? "" : "s") +
+                                     " after the first " + std::to_string(kErrorLimit) + " not shown";
+    return;
+  }
   // The one place untrusted text enters a message: escape it here, for every renderer.
   d.file = printable_text(d.file);
   d.message = printable_text(d.message);
   items_.push_back(std::move(d));
 }
 void Diagnostics::append(const Diagnostics& other) {
-  items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  for (const auto& d : other.items_) add(d);  // the limit holds for the merged list too
+  errors_ += other.left_out_;                  // counted there but not kept: errors all the same
 }
 
 void Diagnostics::set_missing_rules(const std::string& rule) {
@@ -122,10 +132,7 @@ void Diagnostics::set_missing_rules(const std::string& rule) {
 
 bool Diagnostics::has_errors() const { return error_count() > 0; }
 
-int Diagnostics::error_count() const {
-  return static_cast<int>(std::count_if(items_.begin(), items_.end(),
-                                        [](const Diagnostic& d) { return d.severity == Severity::Error; }));
-}
+int Diagnostics::error_count() const { return errors_; }
 
 std::string Diagnostics::format() const {
   std::string out;

@@ -25,6 +25,12 @@ struct Diagnostic {
   std::string rule;
 };
 
+// A runaway input (a megabyte of unknown keys) must neither bury the first errors under
+// thousands more nor cost memory and output per error: after kErrorLimit errors one list keeps
+// counting errors but stops keeping them, and one note at the end says how many were left out
+// (clang's -ferror-limit). Warnings and notes are kept as before.
+constexpr int kErrorLimit = 100;
+
 class Diagnostics {
  public:
   void error(std::string file, SourcePos pos, std::string message);
@@ -36,7 +42,7 @@ class Diagnostics {
   void set_missing_rules(const std::string& rule);
 
   bool has_errors() const;
-  int error_count() const;
+  int error_count() const;  // every error added, the ones left out past kErrorLimit included
   const std::vector<Diagnostic>& all() const { return items_; }
 
   // Every diagnostic, one `file:line:col: severity: message` per line.
@@ -44,6 +50,9 @@ class Diagnostics {
 
  private:
   std::vector<Diagnostic> items_;
+  int errors_ = 0;                 // errors added (kept or left out)
+  int left_out_ = 0;               // errors past kErrorLimit, counted only
+  size_t left_out_note_ = 0;       // index in items_ of the note that counts them
 };
 
 std::string format_diagnostic(const Diagnostic& d);

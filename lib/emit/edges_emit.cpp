@@ -5,16 +5,11 @@
 namespace toonc {
 namespace {
 
-const char* kEdgeFeatures[] = {"edges", "edges.roberts", "edges.combine_sum", "edges.color", "edges.color.lightness",
-                               "edges.color.average", "edges.color.bt601", "edges.color.bt709", "edges.normal",
-                               "edges.normal.per_channel", "edges.depth", "edges.depth_scaled",
-                               "edges.grazing_mask", "edges.dilate"};
-
 std::string source_list(const Plan& plan) {
   std::vector<std::string> names;
-  if (plan.has("edges.color")) names.push_back("color");
-  if (plan.has("edges.normal")) names.push_back("normals");
-  if (plan.has("edges.depth")) names.push_back("depth");
+  if (plan.has(Feature::EdgesColor)) names.push_back("color");
+  if (plan.has(Feature::EdgesNormal)) names.push_back("normals");
+  if (plan.has(Feature::EdgesDepth)) names.push_back("depth");
   std::string out;
   for (size_t i = 0; i < names.size(); ++i)
     out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
@@ -29,18 +24,6 @@ int thickness(const Plan& plan) {
 }
 
 }  // namespace
-
-void add_edges_flags(TemplateContext& ctx, const Plan& plan) {
-  for (const char* f : kEdgeFeatures) {
-    std::string flag = f;
-    for (char& c : flag)
-      if (c == '.') c = '_';
-    ctx.set_flag(flag, plan.has(f));
-  }
-  ctx.set_flag("edges_detector", true);
-  ctx.set_flag("edges_one_pass_dilate", false);
-  ctx.set_flag("edges_normal_buffer", edges_reads_normal(plan));
-}
 
 void set_edges_values(TemplateContext& ctx, const Plan& plan, const TargetTraits& target,
                       const TemplateContext& library_flags) {

@@ -10,11 +10,6 @@
 
 namespace toonc {
 
-// Flags for every edges.* feature ('.' -> '_'), `edges_detector` (on), `edges_one_pass_dilate`
-// (off; Godot turns it on: it widens lines in one pass) and `edges_normal_buffer`. Called by
-// make_shader_context.
-void add_edges_flags(TemplateContext& ctx, const Plan& plan);
-
 // Sets `edge_sources`, `edge_thickness` and `edge_math` (the library in the target's language,
 // rendered with `library_flags`: a target that splits the pass in two programs renders each half)
 // for one edge shader.

@@ -21,14 +21,8 @@ std::string hatch_band_lines(const Plan& plan) {
 
 }  // namespace
 
-void add_hatch_flags(const Plan& plan, TemplateContext& ctx) {
-  bool procedural = plan.has("hatching.procedural.lines") || plan.has("hatching.procedural.cross_hatch") ||
-                    plan.has("hatching.procedural.dots");
-  ctx.set_flag("hatching_procedural", procedural);
-  ctx.set_flag("hatching_thresholds", procedural || plan.has("hatching.threshold_texture"));
-  ctx.set_flag("hatch_texture", hatch_uses_texture(plan));
-  ctx.set_flag("hatch_band_curve", plan.has("hatching.banded") && plan.has("diffuse.curve"));
-  ctx.values["hatch_band_lines"] = plan.has("hatching.banded") && plan.has("diffuse.bands") ? hatch_band_lines(plan) : "";
+void add_hatch_values(const Plan& plan, TemplateContext& ctx) {
+  ctx.values["hatch_band_lines"] = plan.has(Feature::HatchingBanded) && plan.has(Feature::DiffuseBands) ? hatch_band_lines(plan) : "";
 }
 
 }  // namespace toonc

@@ -1,5 +1,5 @@
-// Template flags and values of the hatching layer (templates/common/hatch_math.glsl and the
-// hatch skeletons), derived from the plan's hatch features.
+// Template values of the hatching layer (templates/common/hatch_math.glsl and the hatch
+// skeletons); its flags are the plan's features (plan/features.h).
 #pragma once
 
 #include "emit/template.h"
@@ -7,8 +7,7 @@
 
 namespace toonc {
 
-// Sets `hatching_procedural`, `hatching_thresholds`, `hatch_texture`, `hatch_band_curve` and the
-// value `hatch_band_lines` (bands mode: one line per band of the banded mask).
-void add_hatch_flags(const Plan& plan, TemplateContext& ctx);
+// Sets `hatch_band_lines` (bands mode: one line per band of the banded mask).
+void add_hatch_values(const Plan& plan, TemplateContext& ctx);
 
 }  // namespace toonc

@@ -223,7 +223,7 @@ std::string make_manifest(const BuildResult& result, const std::string& preset_s
                 {"godot_renderer", godot_renderer_name(scene.godot_renderer)},
                 {"platform", scene.platform == Platform::Mobile ? "mobile" : "desktop"}};
   m["baked"] = result.plan.baked;
-  m["features"] = result.plan.features;  // std::set: sorted, deterministic
+  m["features"] = result.plan.features.listed_names();  // sorted, deterministic
   ordered_json notes = ordered_json::array();
   for (const auto& n : result.plan.notes) {
     // A note that starts with a target's name is about that target only: kept when it was built.

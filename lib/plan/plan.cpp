@@ -51,11 +51,11 @@ void plan_diffuse(const StyleModel& s, Plan& plan, std::vector<UniformSpec>& u) 
   const DiffuseStyle& d = s.diffuse;
   switch (d.mode) {
     case BandMode::Step:
-      plan.features.insert("diffuse.step");
+      plan.features.insert(Feature::DiffuseStep);
       u.push_back(field_uniform("/diffuse/threshold", d.threshold));
       break;
     case BandMode::Bands:
-      plan.features.insert("diffuse.bands");
+      plan.features.insert(Feature::DiffuseBands);
       for (size_t i = 0; i < d.bands.size(); ++i) {
         UniformFill band{.band = static_cast<int>(i + 1)};
         u.push_back(field_uniform("/diffuse/bands/*/threshold", d.bands[i].threshold, band));
@@ -63,42 +63,42 @@ void plan_diffuse(const StyleModel& s, Plan& plan, std::vector<UniformSpec>& u) 
       }
       break;
     case BandMode::Curve:
-      plan.features.insert("diffuse.curve");
-      if (d.log2_remap) plan.features.insert("diffuse.curve.log2_remap");
+      plan.features.insert(Feature::DiffuseCurve);
+      if (d.log2_remap) plan.features.insert(Feature::DiffuseCurveLog2Remap);
       plan.band_lut = bake_band_curve(d.curve, d.lut_size);
       break;
   }
-  if (d.shape == BandShape::Graded && d.mode != BandMode::Bands) plan.features.insert("diffuse.graded");
+  if (d.shape == BandShape::Graded && d.mode != BandMode::Bands) plan.features.insert(Feature::DiffuseGraded);
   if (d.feather_px > 0 && d.mode != BandMode::Curve) {  // a curve has no threshold to feather
-    plan.features.insert("diffuse.feather");
+    plan.features.insert(Feature::DiffuseFeather);
     u.push_back(field_uniform("/diffuse/feather_px", d.feather_px));
   }
 }
 
 void plan_specular(const SpecularStyle& sp, Plan& plan, std::vector<UniformSpec>& u) {
   if (!sp.enabled) return;
-  plan.features.insert("specular");
+  plan.features.insert(Feature::Specular);
   u.push_back(field_uniform("/specular/color", sp.color));
   u.push_back(field_uniform("/specular/gloss", sp.gloss));
   u.push_back(field_uniform("/specular/threshold", sp.threshold));
   u.push_back(field_uniform("/specular/strength", sp.strength));
   if (sp.feather_px > 0) {
-    plan.features.insert("specular.feather");
+    plan.features.insert(Feature::SpecularFeather);
     u.push_back(field_uniform("/specular/feather_px", sp.feather_px));
   }
 }
 
 void plan_rim(const RimStyle& r, Plan& plan, std::vector<UniformSpec>& u) {
   if (!r.enabled) return;
-  plan.features.insert("rim");
-  if (r.shape == BandShape::Graded) plan.features.insert("rim.graded");
+  plan.features.insert(Feature::Rim);
+  if (r.shape == BandShape::Graded) plan.features.insert(Feature::RimGraded);
   u.push_back(field_uniform("/rim/color", r.color));
   u.push_back(field_uniform("/rim/threshold", r.threshold));
   u.push_back(field_uniform("/rim/spread", r.spread));
   u.push_back(field_uniform("/rim/lift", r.lift));
   u.push_back(field_uniform("/rim/strength", r.strength));
   if (r.feather_px > 0) {
-    plan.features.insert("rim.feather");
+    plan.features.insert(Feature::RimFeather);
     u.push_back(field_uniform("/rim/feather_px", r.feather_px));
   }
 }
@@ -111,22 +111,22 @@ PassPlan plan_toon_pass(const StyleModel& s, Plan& plan) {
   u.push_back(field_uniform("/base_color", s.base_color));
   u.push_back(field_uniform("/shade_color", s.shade_color));
   if (!(s.ambient_color == Color{0, 0, 0})) {  // black ambient adds nothing: no term, no uniform
-    plan.features.insert("ambient");
+    plan.features.insert(Feature::Ambient);
     u.push_back(field_uniform("/ambient_color", s.ambient_color));
   }
   plan_diffuse(s, plan, u);
   plan_specular(s.specular, plan, u);
   plan_rim(s.rim, plan, u);
-  if (s.shadows == ShadowMode::Fold) plan.features.insert("shadows.fold");
-  if (s.shadows == ShadowMode::After) plan.features.insert("shadows.after");
+  if (s.shadows == ShadowMode::Fold) plan.features.insert(Feature::ShadowsFold);
+  if (s.shadows == ShadowMode::After) plan.features.insert(Feature::ShadowsAfter);
   if (s.multi_light == MultiLightPolicy::Accumulate) {
-    plan.features.insert("lights.accumulate");
+    plan.features.insert(Feature::LightsAccumulate);
     plan.notes.push_back("godot: lights.policy \"accumulate\" needs every light at once, but Godot's light() runs "
                          "once per light; the Godot shader bands each light on its own (\"per_light\")");
   }
-  if (s.clamp_light) plan.features.insert("lights.clamp");
+  if (s.clamp_light) plan.features.insert(Feature::LightsClamp);
   pass.uniforms = order_for_block(std::move(u));
-  if (plan.has("diffuse.curve")) pass.resources.push_back(make_resource(ResourceId::BandCurve));
+  if (plan.has(Feature::DiffuseCurve)) pass.resources.push_back(make_resource(ResourceId::BandCurve));
   if (s.shadows != ShadowMode::None) pass.resources.push_back(make_resource(ResourceId::ShadowMap));
   return pass;
 }
@@ -135,14 +135,14 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   PassPlan pass;
   pass.kind = PassKind::Outline;
   pass.material_block = "OutlineMaterial";
-  plan.features.insert("outline");
-  plan.features.insert(o.unit == OutlineUnit::Pixels ? "outline.pixels" : "outline.model");
+  plan.features.insert(Feature::Outline);
+  plan.features.insert(o.unit == OutlineUnit::Pixels ? Feature::OutlinePixels : Feature::OutlineModel);
   std::vector<UniformSpec> u;
   u.push_back(field_uniform("/outline/color", o.color));
   bool pixels = o.unit == OutlineUnit::Pixels;
   u.push_back(field_uniform(variant_row("/outline/width", pixels ? "pixels" : "model"), o.width));
   if (pixels && o.fade_distance > 0) {
-    plan.features.insert("outline.fade");
+    plan.features.insert(Feature::OutlineFade);
     u.push_back(field_uniform("/outline/fade_distance", o.fade_distance));
   }
   pass.uniforms = order_for_block(std::move(u));
@@ -158,6 +158,32 @@ void add_blocks_and_bindings(PassPlan& pass, bool baked) {
   }
   pass.resources.insert(pass.resources.begin(), blocks.begin(), blocks.end());
   allocate_bindings(pass.resources);
+}
+
+// The derived features (plan/features.h): facts that combine others, decided here once so that
+// no emitter has to.
+void derive_combined_features(Plan& plan) {
+  auto set_if = [&](Feature f, bool on) {
+    if (on) plan.features.insert(f);
+  };
+  auto hard_unless = [&](Feature step, Feature feather) { return plan.has(step) && !plan.has(feather); };
+  set_if(Feature::AnyFeather, plan.has(Feature::DiffuseFeather) || plan.has(Feature::SpecularFeather) ||
+                                  plan.has(Feature::RimFeather));
+  set_if(Feature::AnyHardStep,
+         hard_unless(Feature::DiffuseStep, Feature::DiffuseFeather) ||
+             hard_unless(Feature::DiffuseBands, Feature::DiffuseFeather) ||
+             hard_unless(Feature::Specular, Feature::SpecularFeather) || hard_unless(Feature::Rim, Feature::RimFeather) ||
+             hard_unless(Feature::HatchingBanded, Feature::DiffuseCurve));  // the hatch mask's band edges
+  set_if(Feature::ReceivedShadows, plan.has(Feature::ShadowsFold) || plan.has(Feature::ShadowsAfter));
+  const PassPlan* toon = plan.pass(PassKind::Toon);
+  set_if(Feature::ToonShadowMap, toon && toon->uses(ResourceId::ShadowMap));
+  bool procedural = plan.has(Feature::HatchingProceduralLines) || plan.has(Feature::HatchingProceduralCrossHatch) ||
+                    plan.has(Feature::HatchingProceduralDots);
+  set_if(Feature::HatchingProcedural, procedural);
+  set_if(Feature::HatchingThresholds, procedural || plan.has(Feature::HatchingThresholdTexture));
+  set_if(Feature::HatchTexture, hatch_uses_texture(plan));
+  set_if(Feature::HatchBandCurve, plan.has(Feature::HatchingBanded) && plan.has(Feature::DiffuseCurve));
+  set_if(Feature::EdgesNormalBuffer, edges_reads_normal(plan));
 }
 
 }  // namespace
@@ -248,13 +274,14 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   plan.baked = options.bake;
   StyleModel style = specialize(input, options.scene, plan.notes);
   plan.preset_name = style.name;
-  if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert("lights.point");
-  if (options.scene.total_lights() == 1) plan.features.insert("lights.single");
+  if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert(Feature::LightsPoint);
+  if (options.scene.total_lights() == 1) plan.features.insert(Feature::LightsSingle);
   plan.passes.push_back(plan_toon_pass(toon_style_under_hatching(style, plan.notes), plan));
   plan_hatching(style, style.shadows, plan);
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
   plan_edges(style, plan);  // the screen pass comes last (plan/plan_edges.cpp)
   for (PassPlan& pass : plan.passes) add_blocks_and_bindings(pass, plan.baked);
+  derive_combined_features(plan);
   return plan;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "plan/features.h"
 #include "plan/resources.h"
 #include "scene/scene_model.h"
 #include "style/style_model.h"
@@ -52,14 +53,14 @@ struct PassPlan {
 
 struct Plan {
   std::string preset_name;
-  std::set<std::string> features;     // e.g. "diffuse.curve", "specular", "outline.pixels"
+  FeatureSet features;                // plan/features.h; only the plan sets them
   std::vector<PassPlan> passes;       // toon first, then outline when enabled
   std::vector<std::string> notes;     // what was adapted per target, for the manifest
   std::vector<float> band_lut;        // curve mode: the baked LUT, lut_size texels
   bool baked = false;                 // uniforms folded into constants (--bake)
   SceneModel scene;                   // the scene it was specialized for
 
-  bool has(const std::string& feature) const { return features.count(feature) != 0; }
+  bool has(Feature feature) const { return features.has(feature); }
   const PassPlan* pass(PassKind kind) const;
 };
 

@@ -18,14 +18,14 @@ void source_uniforms(const std::string& source, const EdgeSource& s, const std::
   u.push_back(field_uniform(field + "/min_magnitude", s.min_magnitude, fill));
 }
 
-const char* gray_feature(EdgeGray g) {
+Feature gray_feature(EdgeGray g) {
   switch (g) {
-    case EdgeGray::Lightness: return "edges.color.lightness";
-    case EdgeGray::Average: return "edges.color.average";
-    case EdgeGray::Bt601: return "edges.color.bt601";
-    case EdgeGray::Bt709: return "edges.color.bt709";
+    case EdgeGray::Lightness: return Feature::EdgesColorLightness;
+    case EdgeGray::Average: return Feature::EdgesColorAverage;
+    case EdgeGray::Bt601: return Feature::EdgesColorBt601;
+    case EdgeGray::Bt709: return Feature::EdgesColorBt709;
   }
-  return "edges.color.bt709";
+  return Feature::EdgesColorBt709;
 }
 
 }  // namespace
@@ -36,30 +36,30 @@ void plan_edges(const StyleModel& style, Plan& plan) {
   PassPlan pass;
   pass.kind = PassKind::Edges;
   pass.material_block = "EdgesMaterial";
-  plan.features.insert("edges");
-  if (e.kernel == EdgeKernel::Roberts) plan.features.insert("edges.roberts");
-  if (e.combine == EdgeCombine::Sum) plan.features.insert("edges.combine_sum");
+  plan.features.insert(Feature::Edges);
+  if (e.kernel == EdgeKernel::Roberts) plan.features.insert(Feature::EdgesRoberts);
+  if (e.combine == EdgeCombine::Sum) plan.features.insert(Feature::EdgesCombineSum);
   std::vector<UniformSpec> u;
   u.push_back(field_uniform("/edges/line/color", e.line_color));
   u.push_back(field_uniform("/edges/line/opacity", e.opacity));
   if (e.color.enabled) {
-    plan.features.insert("edges.color");
+    plan.features.insert(Feature::EdgesColor);
     plan.features.insert(gray_feature(e.color.grayscale));
     source_uniforms("color", e.color, "gray", u);
   }
   if (e.normal.enabled) {
-    plan.features.insert("edges.normal");
-    if (e.normal.mode == EdgeNormalMode::PerChannel) plan.features.insert("edges.normal.per_channel");
+    plan.features.insert(Feature::EdgesNormal);
+    if (e.normal.mode == EdgeNormalMode::PerChannel) plan.features.insert(Feature::EdgesNormalPerChannel);
     source_uniforms("normal", e.normal, "normal", u);
   }
   if (e.depth.enabled) {
-    plan.features.insert("edges.depth");
-    if (e.depth.scale_with_depth) plan.features.insert("edges.depth_scaled");
-    if (e.grazing_mask) plan.features.insert("edges.grazing_mask");
+    plan.features.insert(Feature::EdgesDepth);
+    if (e.depth.scale_with_depth) plan.features.insert(Feature::EdgesDepthScaled);
+    if (e.grazing_mask) plan.features.insert(Feature::EdgesGrazingMask);
     source_uniforms("depth", e.depth, e.depth.scale_with_depth ? "relative depth" : "view depth", u);
   }
   if (e.thickness_px > 1) {
-    plan.features.insert("edges.dilate");
+    plan.features.insert(Feature::EdgesDilate);
     size_t taps = edge_dilation_offsets(e.thickness_px).size();
     plan.notes.push_back("godot: " + std::to_string(e.thickness_px) + " px edge lines in one pass: the edge detector "
                          "runs at each of the " + std::to_string(taps) + " offsets of the dilation disc (" +
@@ -71,12 +71,12 @@ void plan_edges(const StyleModel& style, Plan& plan) {
   pass.resources.push_back(make_resource(ResourceId::SceneColor));
   if (edges_reads_normal(plan)) pass.resources.push_back(make_resource(ResourceId::SceneNormal));
   if (edges_reads_depth(plan)) pass.resources.push_back(make_resource(ResourceId::SceneDepth));
-  if (plan.has("edges.dilate")) pass.resources.push_back(make_resource(ResourceId::EdgeMask));
+  if (plan.has(Feature::EdgesDilate)) pass.resources.push_back(make_resource(ResourceId::EdgeMask));
   plan.passes.push_back(std::move(pass));
 }
 
-bool edges_reads_normal(const Plan& plan) { return plan.has("edges.normal") || plan.has("edges.grazing_mask"); }
-bool edges_reads_depth(const Plan& plan) { return plan.has("edges.depth"); }
+bool edges_reads_normal(const Plan& plan) { return plan.has(Feature::EdgesNormal) || plan.has(Feature::EdgesGrazingMask); }
+bool edges_reads_depth(const Plan& plan) { return plan.has(Feature::EdgesDepth); }
 
 std::vector<std::string> edges_scene_problems(const EdgeStyle& e, const SceneModel& scene) {
   std::vector<std::string> out;

@@ -5,18 +5,18 @@
 namespace toonc {
 namespace {
 
-const char* source_feature(const HatchSource& s) {
+Feature source_feature(const HatchSource& s) {
   switch (s.kind) {
-    case HatchSourceKind::RgbTexture: return "hatching.rgb_texture";
-    case HatchSourceKind::ThresholdTexture: return "hatching.threshold_texture";
+    case HatchSourceKind::RgbTexture: return Feature::HatchingRgbTexture;
+    case HatchSourceKind::ThresholdTexture: return Feature::HatchingThresholdTexture;
     case HatchSourceKind::Procedural: break;
   }
   switch (s.pattern) {
-    case HatchPattern::Lines: return "hatching.procedural.lines";
-    case HatchPattern::CrossHatch: return "hatching.procedural.cross_hatch";
-    case HatchPattern::Dots: return "hatching.procedural.dots";
+    case HatchPattern::Lines: return Feature::HatchingProceduralLines;
+    case HatchPattern::CrossHatch: return Feature::HatchingProceduralCrossHatch;
+    case HatchPattern::Dots: return Feature::HatchingProceduralDots;
   }
-  return "?";
+  return Feature::HatchingProceduralLines;
 }
 
 // The banded mode masks with the toon pass's own bands, so the hatch pass reads the same
@@ -49,10 +49,10 @@ std::vector<UniformSpec> hatch_uniforms(const StyleModel& s, const Plan& plan) {
   bool thresholds = h.source.kind != HatchSourceKind::RgbTexture;
   if (thresholds) u.push_back(field_uniform("/hatching/max_density", h.max_density));
   u.push_back(field_uniform(variant_row("/hatching/scale", h.space == HatchSpace::Screen ? "screen" : "object"), h.scale));
-  if (plan.has("hatching.rotation")) u.push_back(field_uniform("/hatching/rotation_degrees", h.rotation_degrees));
-  if (plan.has("hatching.soft")) u.push_back(field_uniform("/hatching/edge_softness", h.edge_softness));
-  if (plan.has("hatching.continuous")) u.push_back(field_uniform("/hatching/tone_start", h.tone_start));
-  if (plan.has("hatching.banded")) add_band_uniforms(s, u);
+  if (plan.has(Feature::HatchingRotation)) u.push_back(field_uniform("/hatching/rotation_degrees", h.rotation_degrees));
+  if (plan.has(Feature::HatchingSoft)) u.push_back(field_uniform("/hatching/edge_softness", h.edge_softness));
+  if (plan.has(Feature::HatchingContinuous)) u.push_back(field_uniform("/hatching/tone_start", h.tone_start));
+  if (plan.has(Feature::HatchingBanded)) add_band_uniforms(s, u);
   return order_for_block(std::move(u));
 }
 
@@ -81,7 +81,7 @@ void fold_into_toon_pass(const StyleModel& s, std::vector<UniformSpec> hatch, Pl
   }
   toon->uniforms = order_for_block(std::move(toon->uniforms));
   if (hatch_uses_texture(plan)) toon->resources.push_back(hatch_pattern(s));
-  if (!toon->uses(ResourceId::ShadowMap) && plan.has("hatching.received_shadow"))
+  if (!toon->uses(ResourceId::ShadowMap) && plan.has(Feature::HatchingReceivedShadow))
     toon->resources.push_back(make_resource(ResourceId::ShadowMap));
   plan.notes.push_back("hatching: passes \"folded\": the toon pass mixes the ink into its own color (one draw, no "
                        "hatch pass), so the hatch uniforms are part of ToonMaterial");
@@ -105,15 +105,15 @@ void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan)
     plan.notes.push_back("hatching: opacity and light_shade_opacity are 0, so the hatch pass is left out");
     return;
   }
-  plan.features.insert("hatching");
+  plan.features.insert(Feature::Hatching);
   bool folded = h.passes == HatchPasses::Folded;
-  plan.features.insert(folded ? "hatching.folded" : "hatching.layered");
-  plan.features.insert(h.space == HatchSpace::Screen ? "hatching.screen" : "hatching.triplanar");
+  plan.features.insert(folded ? Feature::HatchingFolded : Feature::HatchingLayered);
+  plan.features.insert(h.space == HatchSpace::Screen ? Feature::HatchingScreen : Feature::HatchingTriplanar);
   plan.features.insert(source_feature(h.source));
-  plan.features.insert(h.tone == HatchTone::Banded ? "hatching.banded" : "hatching.continuous");
-  if (h.rotation_degrees != 0) plan.features.insert("hatching.rotation");
-  if (h.edge_softness > 0 && h.source.kind != HatchSourceKind::RgbTexture) plan.features.insert("hatching.soft");
-  if (received_shadows != ShadowMode::None) plan.features.insert("hatching.received_shadow");
+  plan.features.insert(h.tone == HatchTone::Banded ? Feature::HatchingBanded : Feature::HatchingContinuous);
+  if (h.rotation_degrees != 0) plan.features.insert(Feature::HatchingRotation);
+  if (h.edge_softness > 0 && h.source.kind != HatchSourceKind::RgbTexture) plan.features.insert(Feature::HatchingSoft);
+  if (received_shadows != ShadowMode::None) plan.features.insert(Feature::HatchingReceivedShadow);
   if (folded) {
     fold_into_toon_pass(s, hatch_uniforms(s, plan), plan);
     return;
@@ -123,18 +123,18 @@ void plan_hatching(const StyleModel& s, ShadowMode received_shadows, Plan& plan)
   pass.kind = PassKind::Hatch;
   pass.material_block = "HatchMaterial";
   pass.uniforms = hatch_uniforms(s, plan);
-  if (plan.has("hatching.banded") && s.diffuse.mode == BandMode::Curve) {
+  if (plan.has(Feature::HatchingBanded) && s.diffuse.mode == BandMode::Curve) {
     pass.resources.push_back(make_resource(ResourceId::BandCurve));
     pass.resources.back().comment = "The toon pass's band curve LUT (lut_size x 1, red channel): the banded mask follows it.";
     pass.resources.back().godot_comment = "The toon material's band curve (the same CurveTexture), sampled at texel centres only.";
   }
-  if (plan.has("hatching.received_shadow")) pass.resources.push_back(make_resource(ResourceId::ShadowMap));
+  if (plan.has(Feature::HatchingReceivedShadow)) pass.resources.push_back(make_resource(ResourceId::ShadowMap));
   if (hatch_uses_texture(plan)) pass.resources.push_back(hatch_pattern(s));
   plan.passes.push_back(std::move(pass));
 }
 
 bool hatch_uses_texture(const Plan& plan) {
-  return plan.has("hatching.rgb_texture") || plan.has("hatching.threshold_texture");
+  return plan.has(Feature::HatchingRgbTexture) || plan.has(Feature::HatchingThresholdTexture);
 }
 
 }  // namespace toonc

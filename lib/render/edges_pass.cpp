@@ -182,7 +182,7 @@ bool make_edges_input(const BuildResult& build, Target target, EdgesPassInput* i
     *error = std::string("the ") + target_name(target) + " edge pass did not compile to valid SPIR-V";
     return false;
   }
-  if (build.plan.has("edges.dilate") != (dilate != nullptr)) {
+  if (build.plan.has(Feature::EdgesDilate) != (dilate != nullptr)) {
     *error = "the plan and the emitted files disagree about the dilation pass";
     return false;
   }

@@ -141,13 +141,16 @@ class SampledSet {
 // 128², then fewer, keeping at least 512 samples across the tile (32 per finest spacing).
 int samples_per_texel(int size) { return std::clamp(512 / std::max(size, 1), 1, 4); }
 
-// The field box-filtered per texel, so level 0 is not aliased. Rows run on worker threads;
-// each writes only its own texels, so the result does not depend on the thread count.
-std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size) {
+// The field box-filtered per texel, so level 0 is not aliased, as the 32-bit fixed-point keys
+// `equalized` ranks (steps of 2^-32, far finer than any difference the field's tie structure
+// depends on): 4 bytes a texel, not 8, because at 1024² first touching the memory costs more than
+// drawing the field. Rows run on worker threads; each writes only its own texels, so the result
+// does not depend on the thread count.
+std::vector<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, int size) {
   const int s = samples_per_texel(size), samples = size * s;
   std::vector<SampledSet> prepared;
   for (size_t i = 0; i < sets.size(); ++i) prepared.emplace_back(sets[i], int(i), samples);
-  std::vector<double> field(size_t(size) * size);
+  std::vector<uint32_t> keys(size_t(size) * size);
   parallel_for(size_t(size), [&](size_t j) {
     std::vector<double> row(samples), sum(size, 0.0);
     for (int sj = 0; sj < s; ++sj) {
@@ -156,20 +159,19 @@ std::vector<double> filtered_field(const std::vector<StrokeSet>& sets, int size)
       for (const auto& set : prepared) set.lower_row(y, row.data());
       for (int x = 0; x < samples; ++x) sum[x / s] += std::clamp(row[x], 0.0, 1.0);
     }
-    for (int i = 0; i < size; ++i) field[j * size + i] = sum[i] / (s * s);
+    for (int i = 0; i < size; ++i)
+      keys[j * size + i] = static_cast<uint32_t>(std::clamp(sum[i] / (s * s), 0.0, 1.0) * 4294967295.0);
   });
-  return field;
+  return keys;
 }
 
 // Tone calibration: each value replaced by its rank (ties share their mean rank), so that ink at
 // density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
-// The values are in [0, 1]: ranked by a 32-bit fixed-point key (steps of 2^-32, far finer than
-// any difference the field's tie structure depends on) with a two-pass radix sort, linear time
-// (a comparison sort was most of a 1024² texture's cost).
-std::vector<double> equalized(const std::vector<double>& field) {
-  const size_t n = field.size();
-  std::vector<uint32_t> key(n);
-  for (size_t i = 0; i < n; ++i) key[i] = static_cast<uint32_t>(std::clamp(field[i], 0.0, 1.0) * 4294967295.0);
+// Ranked with a two-pass radix sort of the keys, linear time (a comparison sort was most of a
+// 1024² texture's cost). A rank is (2k + m) / 2n for integers k, m: exact in a float while
+// 2n < 2^24 (up to 2048² texels), so floats give the same bytes as doubles at half the memory.
+std::vector<float> equalized(const std::vector<uint32_t>& key) {
+  const size_t n = key.size();
   std::vector<uint32_t> order(n), scratch(n);
   for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
   for (int shift : {0, 16}) {  // stable counting sort by 16 bits, low half first
@@ -179,25 +181,25 @@ std::vector<double> equalized(const std::vector<double>& field) {
     for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & 0xFFFF]++] = order[i];
     order.swap(scratch);
   }
-  std::vector<double> out(n);
+  std::vector<float> out(n);
   for (size_t start = 0; start < n;) {
     size_t end = start;
     while (end < n && key[order[end]] == key[order[start]]) ++end;
-    double rank = (start + end) / 2.0 / double(n);  // mean of (k + 0.5) / n over the tie
+    float rank = static_cast<float>((start + end) / 2.0 / double(n));  // mean of (k + 0.5) / n over the tie
     for (size_t k = start; k < end; ++k) out[order[k]] = rank;
     start = end;
   }
   return out;
 }
 
-std::vector<double> calibrated_field(HatchPattern pattern, int size) {
-  return equalized(filtered_field(stroke_sets(pattern), size));
+std::vector<float> calibrated_field(HatchPattern pattern, int size) {
+  return equalized(filtered_field_keys(stroke_sets(pattern), size));
 }
 
 }  // namespace
 
 ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
-  std::vector<double> field = calibrated_field(pattern, size);
+  std::vector<float> field = calibrated_field(pattern, size);
   ImageRGBA8 image(size, size);
   for (size_t i = 0; i < field.size(); ++i) {
     uint8_t v = to_byte(field[i]);
@@ -208,7 +210,7 @@ ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
 }
 
 ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) {
-  std::vector<double> field = calibrated_field(pattern, size);
+  std::vector<float> field = calibrated_field(pattern, size);
   ImageRGBA8 image(size, size);
   for (size_t i = 0; i < field.size(); ++i) {
     uint8_t* p = &image.pixels[i * 4];

@@ -5,9 +5,14 @@
 #   - editing one preset rebuilds that preset only;
 #   - touching the hatch PNG one preset names rebuilds that preset only (the depfile);
 #   - a downstream rule on a declared output (shaders/hero/glsl/toon.frag) builds.
-# And that add_subdirectory(toonc) configures with no settings leaked.
-# Arguments: -DTOONC_BUILD_DIR= -DTOONC_SOURCE_DIR= -DWORK_DIR=
+#   - JOBS reaches each toonc call as `-j`.
+# With GENERATOR "Unix Makefiles" the same checks run under make (its depfile support differs
+# from Ninja's). Under Ninja, also that add_subdirectory(toonc) configures with no settings leaked.
+# Arguments: -DTOONC_BUILD_DIR= -DTOONC_SOURCE_DIR= -DWORK_DIR= [-DGENERATOR=Ninja]
 cmake_minimum_required(VERSION 3.25)
+if(NOT GENERATOR)
+  set(GENERATOR Ninja)
+endif()
 
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -21,7 +26,10 @@ endfunction()
 function(build_and_expect label)
   cmake_parse_arguments(arg "NOTHING" "" "RAN;NOT_RAN" ${ARGN})
   run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
-  if(arg_NOTHING AND NOT out MATCHES "no work to do")
+  if(arg_NOTHING AND out MATCHES "toonc: ")  # make prints no "no work to do"; no rule ran is the test
+    message(FATAL_ERROR "${label}: expected a no-op build, got:\n${out}")
+  endif()
+  if(arg_NOTHING AND GENERATOR STREQUAL "Ninja" AND NOT out MATCHES "no work to do")
     message(FATAL_ERROR "${label}: expected a no-op build, got:\n${out}")
   endif()
   foreach(name IN LISTS arg_RAN)
@@ -58,7 +66,7 @@ file(WRITE ${looks}/villain.json
 run(${prefix}/bin/toonc textures ${TOONC_SOURCE_DIR}/style_presets/comic_ink.json -o ${WORK_DIR}/tex)
 file(COPY_FILE ${WORK_DIR}/tex/comic_ink/textures/hatch_pattern.png ${looks}/ink.png)
 
-run(${CMAKE_COMMAND} -S ${src} -B ${WORK_DIR}/build -G Ninja -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} -S ${src} -B ${WORK_DIR}/build -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix})
 build_and_expect("first build" RAN hero villain)
 foreach(f shaders/hero/glsl/toon.frag shaders/hero/godot/toon.gdshader shaders/villain/glsl/hatch.frag
           shaders/villain/textures/hatch_pattern.png hero_toon.frag.copy)
@@ -78,7 +86,35 @@ build_and_expect("no-op build after the edit" NOTHING)
 
 file(TOUCH ${looks}/ink.png)
 build_and_expect("hatch PNG touched" RAN villain NOT_RAN hero)
-build_and_expect("no-op build after the touch" NOTHING)
+if(GENERATOR STREQUAL "Ninja")
+  build_and_expect("no-op build after the touch" NOTHING)
+else()
+  # make: the touched PNG is newer than villain's unchanged outputs, so its rule runs again
+  # (cmake/toonc_add_looks.cmake says why); it must rewrite nothing and rebuild nothing else.
+  file(TIMESTAMP ${WORK_DIR}/build/shaders/villain/glsl/hatch.frag before "%s%f")
+  build_and_expect("build after the touch (make)" NOT_RAN hero)
+  file(TIMESTAMP ${WORK_DIR}/build/shaders/villain/glsl/hatch.frag after "%s%f")
+  if(NOT before STREQUAL after)
+    message(FATAL_ERROR "make: the rerun after a touch rewrote villain's unchanged hatch.frag")
+  endif()
+endif()
+
+# JOBS 1 in the consumer: each toonc build call carries it.
+file(GLOB_RECURSE rule_files ${WORK_DIR}/build/build.ninja ${WORK_DIR}/build/CMakeFiles/looks.dir/build.make)
+set(commands "")
+foreach(f IN LISTS rule_files)
+  file(READ ${f} text)
+  string(APPEND commands "${text}")
+endforeach()
+if(NOT commands MATCHES "toonc[^\n]* build [^\n]*hero\.json[^\n]* -j 1")
+  message(FATAL_ERROR "JOBS 1 did not reach the toonc build command of hero.json")
+endif()
+message(STATUS "JOBS: ok")
+
+if(NOT GENERATOR STREQUAL "Ninja")
+  file(REMOVE_RECURSE ${WORK_DIR})
+  return()
+endif()
 
 # add_subdirectory(toonc): configures (toonc's own targets not built here), nothing leaked.
 file(COPY ${TOONC_SOURCE_DIR}/tests/cmake_package/subproject/ DESTINATION ${WORK_DIR}/vendoring)

@@ -63,13 +63,13 @@ TEST(HatchEmit, OffMeansNoHatchFileCodeOrTexture) {
   auto t = tokens(r);
   for (const char* id : {"hatch_color", "hatch_pattern", "hatch_alpha", "HatchMaterial"}) EXPECT_FALSE(t.count(id)) << id;
   EXPECT_FALSE(has_binary(r, "textures/hatch_pattern.png"));
-  EXPECT_FALSE(r.plan.has("hatching"));
+  EXPECT_FALSE(r.plan.has(Feature::Hatching));
 }
 
 TEST(HatchEmit, InvisibleInkIsLeftOutWithANote) {
   BuildResult r = build(hatched({{"opacity", 0}, {"light_shade_opacity", 0}}));
   EXPECT_FALSE(r.plan.pass(PassKind::Hatch));
-  EXPECT_TRUE(r.plan.has("shadows.after"));  // the toon pass keeps its shadows then
+  EXPECT_TRUE(r.plan.has(Feature::ShadowsAfter));  // the toon pass keeps its shadows then
   bool noted = false;
   for (const auto& n : r.plan.notes) noted = noted || n.find("hatch pass is left out") != std::string::npos;
   EXPECT_TRUE(noted);
@@ -98,8 +98,8 @@ TEST(HatchEmit, EveryTargetHasTheHatchPassWithTheSameUniforms) {
 
 TEST(HatchEmit, TheHatchLayerOwnsTheReceivedShadows) {
   BuildResult r = build(hatched(json::object()));
-  EXPECT_FALSE(r.plan.has("shadows.after"));
-  EXPECT_TRUE(r.plan.has("hatching.received_shadow"));
+  EXPECT_FALSE(r.plan.has(Feature::ShadowsAfter));
+  EXPECT_TRUE(r.plan.has(Feature::HatchingReceivedShadow));
   EXPECT_FALSE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
   EXPECT_TRUE(r.plan.pass(PassKind::Hatch)->uses(ResourceId::ShadowMap));
   EXPECT_EQ(text_of(r, "glsl/toon.frag").find("shadow_map"), std::string::npos);

@@ -60,8 +60,8 @@ bool has_binary(const BuildResult& r, const std::string& path) {
 
 TEST(HatchFoldedEmit, NoHatchPassFileOrHatchMaterialInAnyTarget) {
   BuildResult r = build(folded(json::object()));
-  EXPECT_TRUE(r.plan.has("hatching.folded"));
-  EXPECT_FALSE(r.plan.has("hatching.layered"));
+  EXPECT_TRUE(r.plan.has(Feature::HatchingFolded));
+  EXPECT_FALSE(r.plan.has(Feature::HatchingLayered));
   EXPECT_FALSE(r.plan.pass(PassKind::Hatch));
   for (const auto& f : r.files) {
     EXPECT_NE(f.pass, PassKind::Hatch) << f.path;
@@ -133,8 +133,8 @@ TEST(HatchFoldedEmit, ProceduralFoldedHatchHasNoTextureSamplerOrFile) {
 
 TEST(HatchFoldedEmit, TheToonPassSamplesTheReceivedShadowsForTheInkOnly) {
   BuildResult r = build(folded(json::object()));
-  EXPECT_FALSE(r.plan.has("shadows.after"));  // the ink owns them, as in the layered mode
-  EXPECT_TRUE(r.plan.has("hatching.received_shadow"));
+  EXPECT_FALSE(r.plan.has(Feature::ShadowsAfter));  // the ink owns them, as in the layered mode
+  EXPECT_TRUE(r.plan.has(Feature::HatchingReceivedShadow));
   EXPECT_TRUE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
   const std::string& frag = text_of(r, "glsl/toon.frag");
   EXPECT_NE(frag.find("float shadow = toon_received_shadow(view_position);"), std::string::npos);
@@ -171,7 +171,7 @@ TEST(HatchFoldedEmit, TriplanarFoldedAddsTheObjectVaryingsToTheToonPassOnly) {
   json layered = folded({{"space", "object"}});
   layered["hatching"]["passes"] = "layered";
   BuildResult l = build(layered);
-  EXPECT_TRUE(l.plan.has("hatching.layered"));
+  EXPECT_TRUE(l.plan.has(Feature::HatchingLayered));
   EXPECT_TRUE(l.plan.pass(PassKind::Hatch));
   EXPECT_EQ(text_of(l, "glsl/toon.vert").find("object_position"), std::string::npos);
 }

@@ -202,5 +202,24 @@ TEST(PrintableText, EveryDiagnosticIsEscapedWhenAdded) {
   EXPECT_EQ(d.format(), "a\\nb.json:1:2: error: name \"x\\ny.json:1:1: error: forged\"\n");
 }
 
+// A runaway input keeps the first kErrorLimit errors and one note counting the rest; warnings
+// still come through, and the count (which decides the exit code) stays exact.
+TEST(ErrorLimit, ErrorsPastTheLimitAreCountedNotKept) {
+  Diagnostics d;
+  for (int i = 0; i < kErrorLimit + 250; ++i) d.error("p.json", {i + 1, 1}, "error " + std::to_string(i));
+  d.warning("p.json", {1, 1}, "a warning after the limit");
+  EXPECT_EQ(d.error_count(), kErrorLimit + 250);
+  ASSERT_EQ(d.all().size(), size_t(kErrorLimit) + 2);
+  EXPECT_EQ(d.all()[kErrorLimit].severity, Severity::Note);
+  EXPECT_EQ(d.all()[kErrorLimit].message, "250 more errors after the first 100 not shown");
+  EXPECT_EQ(d.all().back().severity, Severity::Warning);
+
+  Diagnostics merged;
+  merged.error("q.json", {1, 1}, "its own error");
+  merged.append(d);
+  EXPECT_EQ(merged.error_count(), kErrorLimit + 251);
+  EXPECT_LE(merged.all().size(), size_t(kErrorLimit) + 3);
+}
+
 }  // namespace
 }  // namespace toonc

@@ -31,8 +31,8 @@ TEST(Plan, ZeroFeatherMeansNoFeatherFeature) {
   s.name = "x";
   s.diffuse.feather_px = 0;
   Plan p = make_plan(s);
-  EXPECT_TRUE(p.has("diffuse.step"));
-  EXPECT_FALSE(p.has("diffuse.feather"));
+  EXPECT_TRUE(p.has(Feature::DiffuseStep));
+  EXPECT_FALSE(p.has(Feature::DiffuseFeather));
   for (const auto& u : p.pass(PassKind::Toon)->uniforms) EXPECT_NE(u.name, "band_feather_px");
 }
 
@@ -44,7 +44,7 @@ TEST(Plan, OutlinePassOnlyWhenEnabled) {
   Plan p = make_plan(s);
   ASSERT_EQ(p.passes.size(), 2u);
   EXPECT_EQ(p.passes[1].material_block, "OutlineMaterial");
-  EXPECT_TRUE(p.has("outline.pixels"));
+  EXPECT_TRUE(p.has(Feature::OutlinePixels));
 }
 
 TEST(Plan, ColorsReachShadersLinear) {

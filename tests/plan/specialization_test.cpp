@@ -143,8 +143,8 @@ TEST(Specialization, SingleStepCurveBecomesAStepWithoutTexture) {
     p["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.5002, 1], [1, 1]], "lut_size": 2048}})");
   });
   BuildResult r = build(curve);
-  EXPECT_TRUE(r.plan.has("diffuse.step"));
-  EXPECT_FALSE(r.plan.has("diffuse.curve"));
+  EXPECT_TRUE(r.plan.has(Feature::DiffuseStep));
+  EXPECT_FALSE(r.plan.has(Feature::DiffuseCurve));
   EXPECT_TRUE(r.binaries.empty());
   EXPECT_FALSE(identifiers(r).count("band_curve"));
   EXPECT_TRUE(has_note(r, "single step"));
@@ -152,7 +152,7 @@ TEST(Specialization, SingleStepCurveBecomesAStepWithoutTexture) {
   std::string two = with(kPreset, [](json& p) {
     p["diffuse"] = json::parse(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.3, 0], [0.301, 1], [0.6, 1], [0.601, 0], [1, 0]]}})");
   });
-  EXPECT_TRUE(build(two).plan.has("diffuse.curve"));
+  EXPECT_TRUE(build(two).plan.has(Feature::DiffuseCurve));
 }
 
 // Issue 16, class 3: a curve becomes a step only when the image is provably the same. The LUT is
@@ -163,15 +163,15 @@ TEST(Specialization, CurveStaysACurveUnlessItsSampledLutIsAStep) {
   };
   // The identity curve in a 2-texel LUT is a linear ramp, not a step at 0.5.
   EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [1, 1]], "lut_size": 2}})"))
-                  .plan.has("diffuse.curve"));
+                  .plan.has(Feature::DiffuseCurve));
   // A sharp rise in a 256-texel LUT is a ramp 1/255 wide: four times the tie width.
   EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.502, 1], [1, 1]], "lut_size": 256}})"))
-                  .plan.has("diffuse.curve"));
+                  .plan.has(Feature::DiffuseCurve));
   // A gradual rise bakes partial texels: not binary.
   EXPECT_TRUE(build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.25, 0], [0.75, 1], [1, 1]], "lut_size": 2049}})"))
-                  .plan.has("diffuse.curve"));
+                  .plan.has(Feature::DiffuseCurve));
   BuildResult step = build(curve_of(R"({"mode": "curve", "curve": {"points": [[0, 0], [0.5, 0], [0.5002, 1], [1, 1]], "lut_size": 2048}})"));
-  ASSERT_TRUE(step.plan.has("diffuse.step"));
+  ASSERT_TRUE(step.plan.has(Feature::DiffuseStep));
   // The step starts where the sampled ramp does: at the last 0 texel, 1023 / 2047.
   EXPECT_TRUE(has_note(step, std::to_string(1023.0 / 2047.0)));
 }

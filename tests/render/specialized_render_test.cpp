@@ -58,8 +58,8 @@ TEST_P(SpecializedRender, StrippedForTheSceneRendersTheSameImage) {
   for (bool shadows : {true, false}) {
     SCOPED_TRACE(shadows ? "one sun, shadows" : "one sun, no shadows");
     BuildResult stripped = build(GetParam(), PlanOptions{one_sun(shadows), false});
-    EXPECT_TRUE(stripped.plan.has("lights.single"));
-    EXPECT_FALSE(stripped.plan.has("lights.point"));
+    EXPECT_TRUE(stripped.plan.has(Feature::LightsSingle));
+    EXPECT_FALSE(stripped.plan.has(Feature::LightsPoint));
     for (Target t : {Target::Glsl, Target::Hlsl}) {
       auto a = draw(full, t, scene), b = draw(stripped, t, scene);
       ASSERT_FALSE(a.empty() || b.empty());

@@ -34,7 +34,7 @@ TEST_P(BundledPreset, EveryTargetValidates) {
   // Shaders, their .uid sidecars and the .tres; the edge pass adds its own .tres and the quad's .tscn.
   EXPECT_EQ(godot, 2 * static_cast<int>(passes) + 1 + (edges ? 2 : 0));
   // vert + frag per pass; thick edge lines add the dilation pass edges_dilate.frag.
-  EXPECT_EQ(glsl, static_cast<int>(passes) * 2 + (r.plan.has("edges.dilate") ? 1 : 0));
+  EXPECT_EQ(glsl, static_cast<int>(passes) * 2 + (r.plan.has(Feature::EdgesDilate) ? 1 : 0));
   EXPECT_EQ(hlsl, static_cast<int>(passes));
   // The material block reflected from SPIR-V is exactly the plan's uniform list.
   const StageResult* frag = r.find_stage(Target::Glsl, PassKind::Toon, "fragment");

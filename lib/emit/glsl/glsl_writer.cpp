@@ -105,7 +105,7 @@ class GlslBackend final : public Backend {
       std::string program = pass_name(pass.kind);
       if (pass.kind == PassKind::Edges) set_edge_program_values(ctx, plan, pass, false);
       for (const char* stage : {"vert", "frag"}) files.push_back(stage_file(ctx, pass.kind, program, stage));
-      if (pass.kind == PassKind::Edges && plan.has("edges.dilate")) {  // the second program
+      if (pass.kind == PassKind::Edges && plan.has(Feature::EdgesDilate)) {  // the second program
         set_edge_program_values(ctx, plan, pass, true);
         files.push_back(stage_file(ctx, pass.kind, "edges_dilate", "frag"));
       }

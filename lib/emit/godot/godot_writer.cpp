@@ -295,7 +295,7 @@ class GodotBackend final : public Backend {
 
   std::vector<Refusal> refusals(const Plan& plan) const override {
     if (!edges_reads_normal(plan) || plan.scene.godot_renderer == GodotRenderer::ForwardPlus) return {};
-    return {{plan.has("edges.normal") ? "/edges/sources/normal" : "/edges/grazing_mask",
+    return {{plan.has(Feature::EdgesNormal) ? "/edges/sources/normal" : "/edges/grazing_mask",
              std::string("edges: Godot's normal buffer (hint_normal_roughness_texture) exists only in the "
                          "Forward+ renderer, but the scene's godot_renderer is \"") +
                  godot_renderer_name(plan.scene.godot_renderer) + "\"; use the color and depth sources there"}};
@@ -306,7 +306,7 @@ class GodotBackend final : public Backend {
     // light() runs once per light: it cannot accumulate before banding (the plan notes this).
     ctx.set_flag("lights_accumulate", false);
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
-    ctx.set_flag("edges_one_pass_dilate", plan.has("edges.dilate"));
+    ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
     add_shading_library(ctx, kTraits);
 
     std::vector<EmittedFile> files;

@@ -95,7 +95,7 @@ class HlslBackend final : public Backend {
       f.text = render_template(embedded_file(path), ctx, path);
       f.stages.push_back(stage(name, "vertex"));
       f.stages.push_back(stage(name, "pixel"));
-      if (pass.kind == PassKind::Edges && plan.has("edges.dilate"))
+      if (pass.kind == PassKind::Edges && plan.has(Feature::EdgesDilate))
         f.stages.push_back(stage("edges_dilate", "pixel"));  // the dilation program
       files.push_back(std::move(f));
     }

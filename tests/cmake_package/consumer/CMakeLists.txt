@@ -5,7 +5,7 @@ project(toonc_consumer NONE)
 # --- the user's glue: three lines -----------------------------------------------------------
 find_package(toonc 0.1 REQUIRED)
 file(GLOB looks CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/assets/looks/*.json)
-toonc_add_looks(looks PRESETS ${looks} OUTPUT_DIR shaders TARGETS glsl godot)
+toonc_add_looks(looks PRESETS ${looks} OUTPUT_DIR shaders TARGETS glsl godot JOBS 1)
 # ----------------------------------------------------------------------------------------------
 
 # A downstream rule on one declared output: Ninja must know who makes shaders/hero/glsl/toon.frag.
