@@ -80,7 +80,11 @@ TEST_F(CiCommands, OutputsListsExactlyTheFilesBuildWrites) {
     std::set<std::string> listed;
     std::istringstream in(out);
     for (std::string line; std::getline(in, line);) listed.insert(line);
-    EXPECT_EQ(listed, files_under(dir_ / "o")) << preset;
+    std::set<std::string> written = files_under(dir_ / "o");
+    // The output root's lock (docs/cli.md) belongs to no preset and stays: deleting a flock file
+    // while another build waits on it would let two builds in at once.
+    EXPECT_EQ(written.erase(d("o/.toonc.lock")), 1u);
+    EXPECT_EQ(listed, written) << preset;
   }
 }
 
