@@ -6,6 +6,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "plan/plan_maps.h"
+
 namespace toonc {
 
 std::string format_float(double v) {
@@ -44,7 +46,9 @@ std::string band_mix_lines(const Plan& plan) {
   for (int i = 1; i <= bands; ++i) {
     std::string n = "band_" + std::to_string(i);
     std::string step = feather ? "toon_feathered_step(" + n + "_threshold, w, d)" : "toon_hard_step(" + n + "_threshold, d)";
-    out += "\ttone = mix(tone, " + n + "_color, " + step + ");\n";
+    // The shade map tints every band below the top one (docs/shading-model.md, "Maps").
+    std::string tint = plan.has("maps.shade") && i < bands ? " * shade_tint" : "";
+    out += "\ttone = mix(tone, " + n + "_color" + tint + ", " + step + ");\n";
   }
   if (!out.empty()) out.pop_back();  // the template line supplies the last newline
   return out;
@@ -63,7 +67,10 @@ TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target
       "hatching", "hatching.layered", "hatching.folded", "hatching.screen", "hatching.triplanar", "hatching.rgb_texture",
       "hatching.threshold_texture", "hatching.procedural.lines", "hatching.procedural.cross_hatch",
       "hatching.procedural.dots", "hatching.banded", "hatching.continuous", "hatching.rotation", "hatching.soft",
-      "hatching.received_shadow"};
+      "hatching.received_shadow",
+      // The texture maps and controls (lib/plan/plan_maps.cpp).
+      "maps.uv", "maps.surface", "maps.lighting", "maps.vertex_color", "maps.alpha.cutout", "controls.shading_shift",
+      "controls.specular_mask", "controls.rim_mask"};
   for (const char* f : kAllFeatures) {
     std::string flag = f;
     for (char& c : flag)
@@ -90,7 +97,62 @@ TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target
                          "`. Rebuild with `toonc build`; the math is in docs/shading-model.md.";
   ctx.values["band_mix_lines"] = plan.has("diffuse.bands") ? band_mix_lines(plan) : "";
   add_hatch_flags(plan, ctx);
+  add_map_values(plan, ctx);
   return ctx;
+}
+
+namespace {
+
+// The shader expression a control reads: a channel of the control map's texel or of the vertex color.
+std::string control_expression(ControlSource source) {
+  static const char* kChannels[] = {"r", "g", "b", "a"};
+  int channel = control_channel(source);
+  if (channel < 0) return "1.0";
+  return std::string(reads_vertex_color(source) ? "vertex_color." : "control.") + kChannels[channel];
+}
+
+}  // namespace
+
+void add_map_values(const Plan& plan, TemplateContext& ctx) {
+  for (ResourceId id : kMapResources) {
+    std::string map = std::string("maps_") + map_prefix(id);
+    ctx.set_flag(map, plan.has("maps." + std::string(map_prefix(id))));
+    ctx.set_flag(map + "_uv", plan.has("maps." + std::string(map_prefix(id)) + ".uv"));
+  }
+  const MapsStyle& m = plan.maps;
+  ctx.values["shading_shift_source"] = control_expression(m.shading_shift);
+  ctx.values["specular_mask_source"] = control_expression(m.specular_mask);
+  ctx.values["rim_mask_source"] = control_expression(m.rim_mask);
+  std::string params = plan.has("maps.uv") ? "vec2 uv" : "";
+  if (plan.has("maps.vertex_color")) params += std::string(params.empty() ? "" : ", ") + "vec4 vertex_color";
+  ctx.values["surface_parameters"] = params;
+}
+
+void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target) {
+  add_map_values(plan, ctx);
+  bool toon = pass.kind == PassKind::Toon;
+  for (ResourceId id : kMapResources) {
+    std::string map = std::string("maps_") + map_prefix(id);
+    if (!pass.uses(id)) ctx.set_flag(map, false), ctx.set_flag(map + "_uv", false);
+  }
+  // Only the toon pass shades; the outline reads the base map's alpha alone (maps.alpha "cutout").
+  for (const char* flag : {"maps_surface", "maps_lighting", "maps_vertex_color", "controls_shading_shift",
+                           "controls_specular_mask", "controls_rim_mask"})
+    if (!toon) ctx.set_flag(flag, false);
+  bool cutout = plan.has("maps.alpha.cutout") && pass.uses(ResourceId::BaseMap);
+  ctx.set_flag("maps_alpha_cutout", cutout);
+  bool any_map = false;
+  for (ResourceId id : kMapResources) any_map = any_map || pass.uses(id);
+  ctx.set_flag("maps_uv", any_map);
+  ctx.set_flag("pass_maps", any_map || ctx.flags.count("maps_surface"));
+  bool library = any_map || ctx.flags.count("maps_surface");
+  ctx.values["surface"] = library ? target.write_library(render_common("toon_surface.glsl", ctx), "templates/common/toon_surface.glsl") : "";
+  ctx.values["map_texels"] = any_map ? render_target_piece(target, "map_texels", ctx) : "";
+  // The skeletons' call of toon_surface (GLSL and HLSL; Godot passes UV and COLOR itself).
+  std::string prefix = target.target == Target::Hlsl ? "input." : "";
+  std::string args = ctx.flags.count("maps_uv") ? prefix + "uv" : "";
+  if (ctx.flags.count("maps_vertex_color")) args += (args.empty() ? "" : ", ") + prefix + "vertex_color";
+  ctx.values["surface_arguments"] = args;
 }
 
 std::string render_common(const std::string& file, const TemplateContext& ctx) {

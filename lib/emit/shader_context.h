@@ -38,6 +38,15 @@ std::string render_target_piece(const TargetTraits& target, const std::string& n
 // the target's language), `band_curve_sampler` and `received_shadow`.
 void add_shading_library(TemplateContext& ctx, const TargetTraits& target);
 
+// The map flags (`maps_base`, `maps_base_uv`, ...) and the control expressions for the whole plan.
+void add_map_values(const Plan& plan, TemplateContext& ctx);
+
+// The map flags narrowed to what `pass` binds (the outline binds the base map only, for an alpha
+// cutout), and the pass's `surface` (templates/common/toon_surface.glsl in the target's
+// language) and `map_texels` (templates/<target>/map_texels.<ext>) values; `pass_maps` is on when
+// the pass reads any map or vertex-color control.
+void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target);
+
 // A float as shader source: shortest round-trip, fixed notation, always with a '.'.
 std::string format_float(double v);
 // Three floats as "vec3(r, g, b)" (GLSL/Godot spelling).

@@ -88,13 +88,15 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
             if (!write_png(png.string(), curve_texture_image(r->style), &error)) return png.string() + ": " + error;
             job.params.emplace_back("band_curve", "@" + png.string());
           }
-          // Hatching folded into the toon shader: its pattern, so the screenshot shows the ink.
-          for (const auto& b : r->binaries)
-            if (pass->uses(ResourceId::HatchPattern) && b.path == kHatchTexturePath) {
-              fs::path png = fs::path(work) / name / "hatch_pattern_godot.png";
-              if (!write_text(png, std::string(b.bytes.begin(), b.bytes.end()))) return "cannot write " + png.string();
-              job.params.emplace_back("hatch_pattern", "@" + png.string());
-            }
+          // The toon pass's texture files (the folded hatch pattern, the preset's maps), bound by
+          // the names the plan gives them, so the screenshot shows the ink and the maps.
+          for (const ResourceSpec& res : pass->resources)
+            for (const auto& b : r->binaries)
+              if ((res.id == ResourceId::HatchPattern || is_map(res.id)) && b.path == res.file) {
+                fs::path png = fs::path(work) / name / (res.name + "_godot.png");
+                if (!write_text(png, std::string(b.bytes.begin(), b.bytes.end()))) return "cannot write " + png.string();
+                job.params.emplace_back(res.name, "@" + png.string());
+              }
         }
       }
       out->jobs.push_back(std::move(job));

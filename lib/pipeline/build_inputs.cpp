@@ -68,20 +68,32 @@ std::string options_key(const BuildOptions& o) {
 
 std::string content_hash(std::string_view bytes) { return hex(hash_bytes(bytes, 0x9E3779B97F4A7C15ull)); }
 
+namespace {
+
+// Every file the preset names, with the bytes the preset reader checked (never a second read).
+std::vector<std::pair<std::string, const std::vector<uint8_t>*>> referenced(const StyleModel& style) {
+  std::vector<std::pair<std::string, const std::vector<uint8_t>*>> out;
+  if (style.hatching.enabled && !style.hatching.source.generated && !style.hatching.source.resolved_path.empty())
+    out.emplace_back(style.hatching.source.resolved_path, &style.hatching.source.png);
+  for (const TextureMap* m : {&style.maps.base, &style.maps.shade, &style.maps.normal, &style.maps.control,
+                              &style.maps.emission})
+    if (m->present) out.emplace_back(m->resolved_path, &m->png);
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::string> preset_referenced_files(const StyleModel& style) {
   std::vector<std::string> out;
-  if (style.hatching.enabled && !style.hatching.source.generated && !style.hatching.source.resolved_path.empty())
-    out.push_back(style.hatching.source.resolved_path);
+  for (const auto& [path, bytes] : referenced(style)) out.push_back(path);
   return out;
 }
 
 std::string inputs_fingerprint(const std::string& preset_bytes, const StyleModel& style, const BuildOptions& options) {
   uint64_t h = toonc_part();
   mix(h, "preset", preset_bytes);
-  for (const auto& path : preset_referenced_files(style)) {
-    // The hatch PNG's bytes as the preset reader checked them (HatchSource::png), not a second read.
-    const std::vector<uint8_t>& checked = style.hatching.source.png;
-    std::string bytes(checked.begin(), checked.end());
+  for (const auto& [path, checked] : referenced(style)) {
+    std::string bytes(checked->begin(), checked->end());
     if (bytes.empty() && !read_file_text(path, &bytes)) bytes = std::string("\0missing", 8);
     mix(h, "file", bytes);
   }

@@ -1,5 +1,7 @@
 #include "pipeline/manifest.h"
 
+#include "plan/plan_maps.h"
+
 #include "pipeline/build_inputs.h"
 
 #include <filesystem>
@@ -157,6 +159,26 @@ void add_hatch_texture_entries(const BuildResult& result, ordered_json& out) {
   if (const ResourceSpec* shadow = hatch->resource(ResourceId::ShadowMap)) out.push_back(shadow_entry(*shadow, pass));
 }
 
+// The preset's texture maps (plan/plan_maps.cpp), one entry per pass that binds one: the toon
+// pass, and the outline for an alpha cutout.
+void add_map_texture_entries(const BuildResult& result, ordered_json& out) {
+  for (const PassPlan& pass : result.plan.passes)
+    for (const ResourceSpec& r : pass.resources) {
+      if (!is_map(r.id)) continue;
+      ordered_json t = texture_entry(r, pass_name(pass.kind));
+      const TextureMap& map = style_map(result.style, r.id);
+      t["width"] = map.width;
+      t["height"] = map.height;
+      t["color"] = r.srgb ? "sRGB (decoded before filtering)" : "data (not sRGB)";
+      t["filter"] = filter_name(r.filter);
+      t["address"] = address_name(r.address);
+      t["source"] = source_name(r.source);
+      if (const BinaryFile* b = written(result, r)) t["file"] = b->path;
+      if (result.find_file(Target::Godot, pass.kind)) t["godot"] = "ext_resource Texture2D in godot/toon_material.tres";
+      out.push_back(t);
+    }
+}
+
 ordered_json texture_entries(const BuildResult& result) {
   ordered_json out = ordered_json::array();
   const PassPlan* toon = result.plan.pass(PassKind::Toon);
@@ -175,6 +197,7 @@ ordered_json texture_entries(const BuildResult& result) {
     out.push_back(shadow_entry(*shadow, "toon"));
   add_edge_texture_entries(result, out);  // pipeline/manifest_edges.cpp
   add_hatch_texture_entries(result, out);
+  add_map_texture_entries(result, out);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/pipeline.h"
 
+#include "plan/plan_maps.h"
+
 #include <filesystem>
 #include <regex>
 
@@ -79,6 +81,13 @@ bool texture_bytes(const ResourceSpec& texture, const BuildResult& r, std::vecto
       return true;
     case ResourceId::HatchPattern:
       return hatch_texture_png(r.style.hatching, bytes, why);
+    case ResourceId::BaseMap:
+    case ResourceId::ShadeMap:
+    case ResourceId::NormalMap:
+    case ResourceId::ControlMap:
+    case ResourceId::EmissionMap:
+      *bytes = style_map(r.style, texture.id).png;  // the preset's PNG as the reader checked it
+      return true;
     case ResourceId::Frame:
     case ResourceId::Material:
     case ResourceId::ShadowMap:

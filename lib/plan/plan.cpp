@@ -6,6 +6,7 @@
 #include "plan/field_uniforms.h"
 #include "plan/plan_edges.h"
 #include "plan/plan_hatch.h"
+#include "plan/plan_maps.h"
 
 namespace toonc {
 
@@ -229,6 +230,7 @@ StyleModel specialize(const StyleModel& style, const SceneModel& scene, std::vec
     s.outline.enabled = false;
     notes.push_back("outline: width is 0, so the outline pass is left out");
   }
+  s.maps = specialize_maps(s, notes);
   if (s.diffuse.mode == BandMode::Curve) {  // log2(1 + c) keeps 0 and 1, so the remap changes nothing here
     double threshold = curve_as_step(s.diffuse);
     if (threshold >= 0) {
@@ -248,11 +250,13 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   plan.baked = options.bake;
   StyleModel style = specialize(input, options.scene, plan.notes);
   plan.preset_name = style.name;
+  plan.maps = style.maps;
   if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert("lights.point");
   if (options.scene.total_lights() == 1) plan.features.insert("lights.single");
   plan.passes.push_back(plan_toon_pass(toon_style_under_hatching(style, plan.notes), plan));
   plan_hatching(style, style.shadows, plan);
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
+  plan_maps(style, plan);   // after the passes it adds to (plan/plan_maps.cpp)
   plan_edges(style, plan);  // the screen pass comes last (plan/plan_edges.cpp)
   for (PassPlan& pass : plan.passes) add_blocks_and_bindings(pass, plan.baked);
   return plan;

@@ -58,6 +58,7 @@ struct Plan {
   std::vector<float> band_lut;        // curve mode: the baked LUT, lut_size texels
   bool baked = false;                 // uniforms folded into constants (--bake)
   SceneModel scene;                   // the scene it was specialized for
+  MapsStyle maps;                     // the style's maps as specialized (control sources, for the emitters)
 
   bool has(const std::string& feature) const { return features.count(feature) != 0; }
   const PassPlan* pass(PassKind kind) const;

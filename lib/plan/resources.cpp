@@ -21,6 +21,8 @@ struct ResourceRow {
   const char* file;
   const char* comment;
   const char* godot_comment;
+  bool srgb = false;
+  const char* godot_hint = "";
 };
 
 // The one table of resources, in set-0 layout order (see ResourceId).
@@ -40,6 +42,28 @@ const ResourceRow kResources[] = {
      TextureFilter::LinearMipmaps, TextureAddress::Repeat, ResourceSource::Generated, kHatchTexturePath,
      "The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.",
      "The hatch pattern (textures/hatch_pattern.png): data, not color, tiled with mipmaps."},
+    {ResourceId::BaseMap, Layout::Geometry, "base_map", "base_map_sampler", nullptr, TextureFilter::LinearMipmaps,
+     TextureAddress::Repeat, ResourceSource::PresetFile, "textures/base_map.png",
+     "maps.base: the albedo texture (sRGB), times base_color; alpha for maps.alpha.",
+     "maps.base: the albedo texture, times base_color; alpha for maps.alpha.", true, "source_color, hint_default_white"},
+    {ResourceId::ShadeMap, Layout::Geometry, "shade_map", "shade_map_sampler", nullptr, TextureFilter::LinearMipmaps,
+     TextureAddress::Repeat, ResourceSource::PresetFile, "textures/shade_map.png",
+     "maps.shade: the shade texture (sRGB), times shade_color and the band colors below the top band.",
+     "maps.shade: the shade texture, times shade_color and the band colors below the top band.", true,
+     "source_color, hint_default_white"},
+    {ResourceId::NormalMap, Layout::Geometry, "normal_map", "normal_map_sampler", nullptr, TextureFilter::LinearMipmaps,
+     TextureAddress::Repeat, ResourceSource::PresetFile, "textures/normal_map.png",
+     "maps.normal: the tangent-space normal map (data; MikkTSpace, +Y = bitangent).",
+     "maps.normal: the tangent-space normal map (MikkTSpace, +Y = bitangent), through NORMAL_MAP.", false,
+     "hint_normal"},
+    {ResourceId::ControlMap, Layout::Geometry, "control_map", "control_map_sampler", nullptr,
+     TextureFilter::LinearMipmaps, TextureAddress::Repeat, ResourceSource::PresetFile, "textures/control_map.png",
+     "maps.control: the control texture (data), one channel per control.",
+     "maps.control: the control texture (data), one channel per control.", false, "hint_default_white"},
+    {ResourceId::EmissionMap, Layout::Geometry, "emission_map", "emission_map_sampler", nullptr,
+     TextureFilter::LinearMipmaps, TextureAddress::Repeat, ResourceSource::PresetFile, "textures/emission_map.png",
+     "maps.emission: the emission texture (sRGB), added after lighting.",
+     "maps.emission: the emission texture, added after lighting.", true, "source_color, hint_default_black"},
     {ResourceId::SceneColor, Layout::Screen, "scene_color", nullptr, nullptr, TextureFilter::Nearest,
      TextureAddress::ClampToEdge, ResourceSource::Host, "", "linear RGB, HDR allowed", ""},
     {ResourceId::SceneNormal, Layout::Screen, "scene_normal", nullptr, nullptr, TextureFilter::Nearest,
@@ -83,6 +107,8 @@ ResourceSpec make_resource(ResourceId id) {
   s.file = r.file;
   s.comment = r.comment;
   s.godot_comment = r.godot_comment;
+  s.srgb = r.srgb;
+  s.godot_hint = r.godot_hint;
   return s;
 }
 
@@ -101,11 +127,29 @@ void allocate_bindings(std::vector<ResourceSpec>& resources) {
   }
 }
 
+bool is_map(ResourceId id) {
+  for (ResourceId m : kMapResources)
+    if (m == id) return true;
+  return false;
+}
+
+bool resource_for_name(const std::string& name, ResourceSpec* out) {
+  for (const auto& r : kResources) {
+    bool named = (r.name == name && r.id != ResourceId::Material) || (r.sampler && name == r.sampler) ||
+                 (r.block && name == r.block);
+    if (!named) continue;
+    *out = make_resource(r.id);
+    return true;
+  }
+  return false;
+}
+
 const char* filter_name(TextureFilter f) {
   switch (f) {
     case TextureFilter::Linear: return "linear";
     case TextureFilter::LinearMipmaps: return "linear, mipmaps linear";
     case TextureFilter::Nearest: return "nearest";
+    case TextureFilter::NearestMipmaps: return "nearest, mipmaps linear";
   }
   return "?";
 }

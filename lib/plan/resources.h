@@ -19,6 +19,13 @@ enum class ResourceId {
   BandCurve,     // texture + sampler: the baked band curve LUT (generated)
   ShadowMap,     // texture + sampler + block: the received-shadow depth map (host)
   HatchPattern,  // texture + sampler: the hatch pattern (generated, or the preset's PNG)
+  // The preset's texture maps (preset section `maps`), each a texture + sampler whose sampler
+  // state is the preset's (plan/plan_maps.cpp), copied from the preset's PNG.
+  BaseMap,
+  ShadeMap,
+  NormalMap,
+  ControlMap,
+  EmissionMap,
   // The edge pass's screen textures, read texel by texel (no sampler), all supplied by the host.
   SceneColor,
   SceneNormal,
@@ -27,7 +34,7 @@ enum class ResourceId {
 };
 
 enum class ResourceSource { Generated, PresetFile, Host };
-enum class TextureFilter { Linear, LinearMipmaps, Nearest };
+enum class TextureFilter { Linear, LinearMipmaps, Nearest, NearestMipmaps };
 enum class TextureAddress { ClampToEdge, Repeat };
 
 struct BlockMemberSpec {
@@ -49,6 +56,8 @@ struct ResourceSpec {
   std::string file;            // generated or copied textures: where the build writes it
   std::string comment;         // the line above its declaration
   std::string godot_comment;   // the same for Godot, where the engine supplies it differently
+  bool srgb = false;           // color texels: decoded from sRGB before filtering (an _SRGB format)
+  std::string godot_hint;      // the sampler2D hints besides filter and repeat ("source_color, ...")
   // Set by allocate_bindings (set 0); -1 where the resource has no such part.
   int binding = -1;
   int sampler_binding = -1;
@@ -65,7 +74,16 @@ ResourceSpec make_resource(ResourceId id);
 // Numbers every resource of `resources` along the set-0 layout (the ResourceId order).
 void allocate_bindings(std::vector<ResourceSpec>& resources);
 
-const char* filter_name(TextureFilter f);    // "linear", "linear, mipmaps linear", "nearest"
+// The texture maps, in ResourceId order (BaseMap ... EmissionMap).
+inline constexpr ResourceId kMapResources[] = {ResourceId::BaseMap, ResourceId::ShadeMap, ResourceId::NormalMap,
+                                               ResourceId::ControlMap, ResourceId::EmissionMap};
+bool is_map(ResourceId id);
+
+// The resource whose texture, sampler or block is called `name` in the one table; false when none.
+// For shaders that come without a plan (hand-written test shaders), bound by reflection alone.
+bool resource_for_name(const std::string& name, ResourceSpec* out);
+
+const char* filter_name(TextureFilter f);    // "linear", "linear, mipmaps linear", "nearest", ...
 const char* address_name(TextureAddress a);  // "clamp_to_edge", "repeat"
 const char* source_name(ResourceSource s);   // "generated", "preset file", "host"
 

@@ -9,6 +9,7 @@
 
 #include "io/file_io.h"
 #include "preset/edges_section.h"
+#include "preset/maps_section.h"
 #include "preset/field_reader.h"
 #include "preset/preset_field_reader.h"
 #include "preset/json_document.h"
@@ -52,6 +53,7 @@ class PresetReader : PresetFieldReader {
     read_outline(root, m.outline);
     read_edges_section(doc_, diags_, root, m.edges);
     read_hatching_section(doc_, root, options_, diags_, m.hatching);
+    read_maps_section(doc_, root, options_, diags_, m.maps);
     if (diags_.has_errors()) return std::nullopt;
     return m;
   }

@@ -4,6 +4,7 @@
 #include "reference/reference.h"
 
 #include "reference/hatch_reference.h"
+#include "reference/map_reference.h"
 #include "texture/hatch_texture.h"
 
 #include <algorithm>
@@ -48,6 +49,7 @@ struct LightView {
 // The per-light quantities that are stepped, before stepping: what fwidth() is taken of.
 struct Raw {
   bool hit = false;
+  SurfaceSample surface;  // what the maps give the point (docs/shading-model.md, "Maps")
   Vec3 n, v;
   std::vector<double> ndotl, d, s, rim;  // per light
   std::vector<Vec3> radiance;            // per light: color x attenuation
@@ -66,6 +68,17 @@ struct Context {
   Vec3 base, shade, ambient, spec_color, rim_color, outline_color, background;
   std::vector<Vec3> band_colors;
   std::vector<std::array<double, 3>> silhouette;  // pixel x, pixel y, view depth
+  // Maps: the decoded images, and view -> object directions (the inverse of model_view's rotation).
+  bool maps = false;
+  MapImages images;
+  render::Mat4 model_view;
+};
+
+// Where a ray meets the sphere, with what the maps need there.
+struct Geometry {
+  bool hit = false;
+  Vec3 dir, p, n, n_object, t_view;
+  double u = 0, v = 0;
 };
 
 Vec3 ray_direction(const Context& c, double px, double py) {
@@ -88,16 +101,36 @@ std::optional<double> intersect(const Vec3& dir, const Vec3& center, double radi
 // approach, whose normal is perpendicular to the ray. That stands in for what a GPU does at an
 // MSAA edge pixel whose center lies off the mesh: it shades there with interpolated attributes
 // extrapolated past the silhouette (no `centroid` qualifier), so N.V <= 0 and the rim is full.
-Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
+Geometry geometry(const Context& c, double px, double py, bool extend) {
+  Geometry g;
+  g.dir = ray_direction(c, px, py);
+  auto t = intersect(g.dir, c.center, c.radius);
+  if (!t && !extend) return g;
+  g.hit = true;
+  g.p = t ? g.dir * *t : g.dir * dot(g.dir, c.center);
+  g.n = normalize(g.p - c.center);
+  if (c.maps) {
+    // model_view's upper 3x3 is scale x rotation: its transpose takes view directions to object ones.
+    g.n_object = normalize(transform_direction(transpose(c.model_view), g.n));
+    auto uv = sphere_uv(g.n_object);
+    g.u = uv[0], g.v = uv[1];
+    g.t_view = normalize(transform_direction(c.model_view, sphere_tangent(g.n_object)));
+  }
+  return g;
+}
+
+Raw raw_terms(const Context& c, const Geometry& g, double footprint) {
   Raw r;
-  Vec3 dir = ray_direction(c, px, py);
-  auto t = intersect(dir, c.center, c.radius);
-  if (!t && !extend) return r;
+  if (!g.hit) return r;
   const StyleModel& s = *c.style;
   r.hit = true;
-  Vec3 p = t ? dir * *t : dir * dot(dir, c.center);
-  r.n = normalize(p - c.center);
-  r.v = -dir;
+  Vec3 p = g.p;
+  r.n = g.n;
+  if (c.maps) {
+    r.surface = sample_surface(s, c.images, g.n, g.t_view, g.n_object, g.u, g.v, footprint);
+    r.n = r.surface.normal;
+  }
+  r.v = -g.dir;
   double r0 = clamp01(1 - clamp01(dot(r.v, r.n)) + s.rim.lift);
   double rim_power = std::max(1 - s.rim.spread, 1e-3);
   double exponent = std::max(s.specular.gloss * s.specular.gloss, 1e-3);
@@ -113,7 +146,7 @@ Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
       L = safe_normalize(to);
       attenuation = std::pow(clamp01(1 - (dist / l.range) * (dist / l.range)), 2);
     }
-    double ndotl = dot(r.n, L);
+    double ndotl = dot(r.n, L) + r.surface.shading_shift;  // "Maps": the shift moves N.L before banding
     double d = clamp01(ndotl);
     Vec3 h = safe_normalize(r.v + L);
     double ndoth = clamp01(dot(r.n, h));
@@ -138,13 +171,15 @@ struct Widths {
   double d_sum = 0, rim_sum = 0;
 };
 
-// "Band tone": the tone color for diffuse intensity x with feather width w.
-Vec3 band_tone(const Context& c, double x, double w) {
+// "Band tone": the tone color for diffuse intensity x with feather width w; the shade map's
+// tint multiplies every tone below the top band ("Maps").
+Vec3 band_tone(const Context& c, double x, double w, const Vec3& tint) {
   const DiffuseStyle& ds = c.style->diffuse;
   if (ds.mode == BandMode::Bands) {
-    Vec3 tone = c.shade;
+    Vec3 tone = mul(c.shade, tint);
     for (size_t i = 0; i < ds.bands.size(); ++i)
-      tone = lerp(tone, c.band_colors[i], feathered_step(ds.bands[i].threshold, w, x));
+      tone = lerp(tone, i + 1 < ds.bands.size() ? mul(c.band_colors[i], tint) : c.band_colors[i],
+                  feathered_step(ds.bands[i].threshold, w, x));
     return tone;
   }
   double b;
@@ -155,7 +190,7 @@ Vec3 band_tone(const Context& c, double x, double w) {
     b = ds.log2_remap ? clamp01(std::log2(1 + v)) : clamp01(v);
   }
   if (ds.shape == BandShape::Graded) b *= x;
-  return lerp(c.shade, Vec3{1, 1, 1}, b);
+  return lerp(mul(c.shade, tint), Vec3{1, 1, 1}, b);
 }
 
 Vec3 rim_term(const Context& c, double rim, double w) {
@@ -176,13 +211,15 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
   const StyleModel& s = *c.style;
   const double fd = s.diffuse.feather_px, fs = s.specular.feather_px, fr = s.rim.feather_px;
   Vec3 diffuse_sum, specular_sum;
+  const SurfaceSample& surf = r.surface;
   for (size_t i = 0; i < r.d.size(); ++i) {
     double sf = spec_factor(c, r.s[i], feather_width(fs, w.s[i]));
-    Vec3 specular = mul(r.radiance[i], c.spec_color * (sf * s.specular.strength));
+    Vec3 specular = mul(r.radiance[i], c.spec_color * (sf * s.specular.strength * surf.specular_mask));
     if (s.clamp_light) specular = clamp01(specular);
     specular_sum = specular_sum + specular;
     if (s.multi_light == MultiLightPolicy::PerLight) {
-      Vec3 diffuse = mul(r.radiance[i], band_tone(c, r.d[i], feather_width(fd, w.d[i])) + rim_term(c, r.rim[i], feather_width(fr, w.rim[i])));
+      Vec3 diffuse = mul(r.radiance[i], band_tone(c, r.d[i], feather_width(fd, w.d[i]), surf.shade_tint) +
+                                            rim_term(c, r.rim[i], feather_width(fr, w.rim[i])) * surf.rim_mask);
       if (s.clamp_light) diffuse = clamp01(diffuse);
       diffuse_sum = diffuse_sum + diffuse;
     }
@@ -200,14 +237,39 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
       hue_den += luminance(r.radiance[i]) * r.d[i];
     }
     Vec3 hue = clamp01(hue_num * (1.0 / std::max(hue_den, 1e-4)));
-    Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, feather_width(fd, w.d_sum)) + rim_term(c, r.rim_sum, feather_width(fr, w.rim_sum)));
+    Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, feather_width(fd, w.d_sum), surf.shade_tint) +
+                                rim_term(c, r.rim_sum, feather_width(fr, w.rim_sum)) * surf.rim_mask);
     if (s.clamp_light) diffuse = clamp01(diffuse);
     diffuse_sum = diffuse;
     if (info) info->d = r.d_sum;
   }
-  return mul(c.base, c.ambient + diffuse_sum) + specular_sum;
+  Vec3 albedo = c.maps ? surf.albedo : c.base;
+  return mul(albedo, c.ambient + diffuse_sum) + specular_sum + surf.emission;
 }
 
+
+// The texture-coordinate footprint of pixel (x, y) in uv units, max(|d uv / dx|, |d uv / dy|),
+// by the 2x2-quad rule below; u differences wrap (the mesh's seam has no jump within a triangle).
+double uv_footprint(const std::vector<Geometry>& geo, int w, int h, int x, int y) {
+  auto at = [&](int px, int py) -> const Geometry* {
+    if (px < 0 || py < 0 || px >= w || py >= h) return nullptr;
+    const Geometry& g = geo[size_t(py) * w + px];
+    return g.hit ? &g : nullptr;
+  };
+  const Geometry* self = at(x, y);
+  if (!self) return 0;
+  auto along = [&](bool along_x) {
+    int c = along_x ? x : y;
+    int partner = (c % 2 == 0) ? c + 1 : c - 1, other = (c % 2 == 0) ? c - 1 : c + 1;
+    const Geometry* p = along_x ? at(partner, y) : at(x, partner);
+    if (!p) p = along_x ? at(other, y) : at(x, other);
+    if (!p) return 0.0;
+    double du = p->u - self->u;
+    du -= std::round(du);
+    return std::hypot(du, p->v - self->v);
+  };
+  return std::max(along(true), along(false));
+}
 
 // dFdx / dFdy by the 2x2-quad rule: the difference to the other pixel of the same quad column/row,
 // or to the neighbour on the other side when that pixel misses the sphere.
@@ -431,6 +493,11 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   for (auto& b : style.diffuse.bands) c.band_colors.push_back(lin(b.color));
   if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
   build_silhouette(c);
+  c.model_view = view * scene.model(scene.objects[0]);
+  c.maps = style.maps.base.present || style.maps.shade.present || style.maps.normal.present ||
+           style.maps.control.present || style.maps.emission.present || style.maps.shading_shift != ControlSource::None ||
+           style.maps.specular_mask != ControlSource::None || style.maps.rim_mask != ControlSource::None;
+  if (c.maps && !load_map_images(style.maps, &c.images, error)) return false;
 
   // The hatch layer, blended over the toon color where the sphere covers a sample.
   HatchReference hatch;
@@ -453,9 +520,15 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   };
 
   const int W = scene.width, H = scene.height;
+  std::vector<Geometry> geo(size_t(W) * H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) geo[size_t(y) * W + x] = geometry(c, x + 0.5, y + 0.5, false);
   std::vector<Raw> grid(size_t(W) * H);
   for (int y = 0; y < H; ++y)
-    for (int x = 0; x < W; ++x) grid[size_t(y) * W + x] = raw_terms(c, x + 0.5, y + 0.5);
+    for (int x = 0; x < W; ++x) grid[size_t(y) * W + x] = raw_terms(c, geo[size_t(y) * W + x], uv_footprint(geo, W, H, x, y));
+  if (c.maps && style.maps.alpha == AlphaMode::Cutout)  // "Maps": a cut pixel shows what is behind it
+    for (Raw& r : grid)
+      if (r.hit && r.surface.alpha < style.maps.alpha_threshold) r = Raw{};
 
   out->width = W;
   out->height = H;
@@ -484,7 +557,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
         bool on_sphere = samples.size() == 1 ? center.hit : intersect(ray_direction(c, px, py), c.center, c.radius).has_value();
         if (on_sphere) {
           // shading runs once per pixel (at its center) and covers every sample it owns
-          if (!center_color) center_color = shade(c, raw_terms(c, x + 0.5, y + 0.5, true), no_width, nullptr);
+          if (!center_color) center_color = shade(c, raw_terms(c, geometry(c, x + 0.5, y + 0.5, true), 0), no_width, nullptr);
           sum = sum + hatched(*center_color, idx);
         } else if (samples.size() == 1 ? info.region == Region::Outline : in_outline(c, px, py)) {
           sum = sum + c.outline_color;

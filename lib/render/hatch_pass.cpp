@@ -28,16 +28,17 @@ bool check_pass_hatch_pattern(const PassInput& in, bool declared, RenderError* e
   return true;
 }
 
-bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pattern, HatchPatternResources* out,
-                        RenderError* error) {
-  std::vector<ImageRGBA8> chain = box_mip_chain(pattern);
+bool make_sampled_texture(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pixels, bool srgb,
+                          TextureFilter filter, TextureAddress address, SampledTexture* out, RenderError* error) {
+  bool mipmaps = filter == TextureFilter::LinearMipmaps || filter == TextureFilter::NearestMipmaps;
+  std::vector<ImageRGBA8> chain = mipmaps ? box_mip_chain(pixels) : std::vector<ImageRGBA8>{pixels};
   out->levels = uint32_t(chain.size());
   VkDeviceSize total = 0;
   for (const auto& level : chain) total += level.pixels.size();
-  // UNORM, not sRGB: the texels are thresholds and stroke masks, data rather than color.
-  if (!make_image(vk, cleanup, uint32_t(pattern.width), uint32_t(pattern.height), VK_FORMAT_R8G8B8A8_UNORM,
-                  VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                  VK_IMAGE_ASPECT_COLOR_BIT, &out->image, error, out->levels) ||
+  if (!make_image(vk, cleanup, uint32_t(pixels.width), uint32_t(pixels.height),
+                  srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, VK_SAMPLE_COUNT_1_BIT,
+                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT, &out->image,
+                  error, out->levels) ||
       !make_buffer(vk, cleanup, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, &out->staging, error))
     return false;
   VkDeviceSize offset = 0;
@@ -50,14 +51,16 @@ bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& 
     out->copies.push_back(copy);
     offset += chain[i].pixels.size();
   }
+  bool nearest = filter == TextureFilter::Nearest || filter == TextureFilter::NearestMipmaps;
   VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+  si.magFilter = si.minFilter = nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
   si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;  // the pattern tiles
+  si.addressModeU = si.addressModeV = si.addressModeW =
+      address == TextureAddress::Repeat ? VK_SAMPLER_ADDRESS_MODE_REPEAT : VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
   si.maxLod = float(out->levels - 1);
   VkResult r = vkCreateSampler(vk.device, &si, nullptr, &out->sampler);
   if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateSampler (hatch)", r)};
+    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateSampler", r)};
     return false;
   }
   VkDevice dev = vk.device;
@@ -66,7 +69,14 @@ bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& 
   return true;
 }
 
-void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h) {
+// UNORM, not sRGB: the texels are thresholds and stroke masks, data rather than color; tiled.
+bool make_hatch_pattern(Renderer::Impl& vk, Cleanup& cleanup, const ImageRGBA8& pattern, HatchPatternResources* out,
+                        RenderError* error) {
+  return make_sampled_texture(vk, cleanup, pattern, false, TextureFilter::LinearMipmaps, TextureAddress::Repeat, out,
+                              error);
+}
+
+void record_texture_upload(VkCommandBuffer cmd, const SampledTexture& h) {
   image_barrier(cmd, h.image.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                 VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, h.levels);
@@ -76,5 +86,7 @@ void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h) {
                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
                 VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, h.levels);
 }
+
+void record_hatch_upload(VkCommandBuffer cmd, const HatchPatternResources& h) { record_texture_upload(cmd, h); }
 
 }  // namespace toonc::render

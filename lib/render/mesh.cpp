@@ -11,10 +11,33 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The spherical layout (the uv sphere's): u = longitude / 2 pi, counter-clockwise from +X seen
+// from +Y, v = colatitude / pi from +Y; the tangent points along +u.
+void spherical_uv(double x, double y, double z, float uv[2], float tangent[4]) {
+  double l = std::sqrt(x * x + y * y + z * z);
+  double phi = std::atan2(-z, x);
+  if (phi < 0) phi += 2 * kPi;
+  uv[0] = float(phi / (2 * kPi));
+  uv[1] = float(std::acos(std::clamp(l > 0 ? y / l : 1.0, -1.0, 1.0)) / kPi);
+  tangent[0] = float(-std::sin(phi)), tangent[1] = 0, tangent[2] = float(-std::cos(phi)), tangent[3] = 1;
+}
+
 void push_vertex(Mesh& m, double px, double py, double pz, double nx, double ny, double nz) {
   double l = std::sqrt(nx * nx + ny * ny + nz * nz);
   if (l > 0) { nx /= l; ny /= l; nz /= l; }
-  m.vertices.push_back({{float(px), float(py), float(pz)}, {float(nx), float(ny), float(nz)}});
+  Vertex v{{float(px), float(py), float(pz)}, {float(nx), float(ny), float(nz)}};
+  spherical_uv(px, py, pz, v.uv, v.tangent);
+  v.color[0] = float(nx * 0.5 + 0.5), v.color[1] = float(ny * 0.5 + 0.5), v.color[2] = float(nz * 0.5 + 0.5);
+  m.vertices.push_back(v);
+}
+
+// Sets the last vertex's uv and tangent (w = the bitangent's sign).
+void set_uv(Mesh& m, double u, double v, double tx, double ty, double tz, double w) {
+  Vertex& vert = m.vertices.back();
+  double l = std::sqrt(tx * tx + ty * ty + tz * tz);
+  if (l > 0) { tx /= l; ty /= l; tz /= l; }
+  vert.uv[0] = float(u), vert.uv[1] = float(v);
+  vert.tangent[0] = float(tx), vert.tangent[1] = float(ty), vert.tangent[2] = float(tz), vert.tangent[3] = float(w);
 }
 
 // Adds the two triangles of quad (a, b, c, d), given counter-clockwise seen from outside.
@@ -80,6 +103,8 @@ Mesh make_uv_sphere(double radius, int segments, int rings) {
       double phi = 2 * kPi * s / segments;
       double nx = std::sin(theta) * std::cos(phi), ny = std::cos(theta), nz = -std::sin(theta) * std::sin(phi);
       push_vertex(m, radius * nx, radius * ny, radius * nz, nx, ny, nz);
+      // Exact at the seam (u = 1 beside u = 0) and per segment at the poles.
+      set_uv(m, double(s) / segments, double(r) / rings, -std::sin(phi), 0, -std::cos(phi), 1);
     }
   }
   uint32_t row = segments + 1;
@@ -143,6 +168,8 @@ Mesh make_torus(double R, int segments, double r, int sides) {
       double nx = std::cos(v) * std::cos(u), ny = std::sin(v), nz = -std::cos(v) * std::sin(u);
       double cx = R * std::cos(u), cz = -R * std::sin(u);
       push_vertex(m, cx + r * nx, r * ny, cz + r * nz, nx, ny, nz);
+      // u around the ring, v around the tube; the tube's +v is image down, so w = -1.
+      set_uv(m, double(i) / segments, double(j) / sides, -std::sin(u), 0, -std::cos(u), -1);
     }
   }
   uint32_t row = sides + 1;
@@ -164,6 +191,8 @@ static void push_grid(Mesh& m, const double origin[3], const double u[3], const 
       double s = -1 + 2.0 * i / n, t = -1 + 2.0 * j / n;
       push_vertex(m, origin[0] + s * u[0] + t * v[0], origin[1] + s * u[1] + t * v[1],
                   origin[2] + s * u[2] + t * v[2], nrm[0], nrm[1], nrm[2]);
+      // One image per face: +u to the right, +v (the face's up) to the image's top.
+      set_uv(m, (s + 1) / 2, (1 - t) / 2, u[0], u[1], u[2], 1);
     }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -203,7 +232,10 @@ Mesh smooth_normals_for_hull(const Mesh& mesh) {
   out.vertices.clear();
   for (auto& v : mesh.vertices) {
     auto& s = sums[{v.position[0], v.position[1], v.position[2]}];
-    push_vertex(out, v.position[0], v.position[1], v.position[2], s[0], s[1], s[2]);
+    double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    Vertex smooth = v;  // uv, tangent and color stay the vertex's own
+    for (int k = 0; k < 3; ++k) smooth.normal[k] = float(l > 0 ? s[k] / l : 0);
+    out.vertices.push_back(smooth);
   }
   return out;
 }

@@ -14,15 +14,23 @@
 
 namespace toonc::render {
 
+// The vertex inputs of docs/shader-interface.md ("Vertex inputs"), one interleaved buffer: a
+// shader declares the ones it reads (location 0 position, 1 normal, 2 uv, 3 tangent, 4 color).
 struct Vertex {
   float position[3];
   float normal[3];
+  float uv[2] = {0, 0};                // origin at the image's top-left texel (glTF, Vulkan)
+  float tangent[4] = {1, 0, 0, 1};     // MikkTSpace: xyz along +u, w: bitangent = cross(N, T) * w points to -v (image up)
+  float color[4] = {1, 1, 1, 1};       // linear RGBA
 };
 
 struct Mesh {
   std::string name;
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;  // triangle list
+  // Whether `color` holds the mesh's own vertex colors. The procedural meshes paint theirs as
+  // the object-space normal * 0.5 + 0.5 (docs/rendering.md); a loaded model may have none.
+  bool has_colors = true;
 };
 
 enum class MeshKind { UvSphere, IcoSphere, Torus, Cube, Plane };

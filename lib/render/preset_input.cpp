@@ -1,5 +1,6 @@
 #include "render/preset_input.h"
 
+#include "plan/plan_maps.h"
 #include "texture/hatch_texture.h"
 
 namespace toonc::render {
@@ -45,6 +46,31 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
   pass->band_curve_texture = plan->uses(ResourceId::BandCurve);
   pass->shadow_map = plan->uses(ResourceId::ShadowMap);
   pass->hatch_texture = plan->uses(ResourceId::HatchPattern);
+  pass->resources = plan->resources;
+  pass->reads_vertex_colors = kind == PassKind::Toon && build.plan.has("maps.vertex_color");
+  return true;
+}
+
+// The texture maps the passes bind, decoded from the bytes the preset reader checked, with the
+// sampler state of the first pass that binds each (every pass binds a map the same way).
+bool add_map_textures(const BuildResult& build, RenderInput* input, std::string* error) {
+  for (ResourceId id : kMapResources) {
+    const ResourceSpec* spec = nullptr;
+    for (const PassPlan& pass : build.plan.passes)
+      if (!spec) spec = pass.resource(id);
+    if (!spec) continue;
+    TextureInput t;
+    t.id = id;
+    t.srgb = spec->srgb;
+    t.filter = spec->filter;
+    t.address = spec->address;
+    std::string why;
+    if (!decode_png(style_map(build.style, id).png, &t.image, &why)) {
+      *error = "the " + spec->name + " texture does not decode: " + why;
+      return false;
+    }
+    input->maps.push_back(std::move(t));
+  }
   return true;
 }
 
@@ -69,7 +95,7 @@ bool make_render_input(const BuildResult& build, Target target, RenderInput* inp
     return false;
   }
   input->band_lut = build.plan.band_lut;
-  return true;
+  return add_map_textures(build, input, error);
 }
 
 }  // namespace toonc::render

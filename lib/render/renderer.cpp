@@ -20,6 +20,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 
 namespace toonc::render {
 
@@ -136,6 +137,7 @@ VkDescriptorType descriptor_type(const std::string& kind) {
 struct BindingUse {
   ResourceBinding resource;
   VkShaderStageFlags stages = 0;
+  ResourceSpec spec;  // what it stands for (bound_resource)
 };
 
 bool collect_bindings(const PassInput& pass, std::map<uint32_t, BindingUse>* out, RenderError* error) {
@@ -191,13 +193,17 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
   stages[1].pName = d.fs_entry.c_str();
 
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription attrs[2] = {
+  // Every vertex input of docs/shader-interface.md; a shader reads the ones it declares.
+  VkVertexInputAttributeDescription attrs[5] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)}};
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+      {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)}};
   VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vin.vertexBindingDescriptionCount = 1;
   vin.pVertexBindingDescriptions = &binding;
-  vin.vertexAttributeDescriptionCount = 2;
+  vin.vertexAttributeDescriptionCount = 5;
   vin.pVertexAttributeDescriptions = attrs;
 
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -262,6 +268,38 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
   VkPipeline p = *out;
   cleanup.add([dev, p] { vkDestroyPipeline(dev, p, nullptr); });
   return true;
+}
+
+// The resource a reflected binding stands for: the pass plan's entry with that binding number
+// (its name must match), or, for shaders that come without a plan, the table's by name.
+bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpec* out, RenderError* error) {
+  if (!in.plan_known) {
+    if (res.kind == "uniform_buffer" && res.name == in.material_block) {
+      *out = make_resource(ResourceId::Material);
+      return true;
+    }
+    if (resource_for_name(res.name, out)) return true;
+    *error = {RenderErrorKind::BadInput, "unknown " + res.kind + " `" + res.name + "` at binding " +
+                                             std::to_string(res.binding) + " (docs/shader-interface.md lists them)"};
+    return false;
+  }
+  for (const ResourceSpec& spec : in.resources) {
+    int b = int(res.binding);
+    bool at = spec.binding == b || spec.sampler_binding == b || spec.block_binding == b;
+    if (!at) continue;
+    const std::string& expected = spec.binding == b ? spec.name : spec.sampler_binding == b ? spec.sampler : spec.block;
+    if (expected != res.name) {
+      *error = {RenderErrorKind::BadInput, "binding " + std::to_string(b) + " is `" + res.name + "` in the shader but `" +
+                                               expected + "` in the " + in.material_block + " pass plan"};
+      return false;
+    }
+    *out = spec;
+    return true;
+  }
+  *error = {RenderErrorKind::BadInput, "the shader declares `" + res.name + "` at binding " +
+                                           std::to_string(res.binding) + ", which the " + in.material_block +
+                                           " pass plan does not list"};
+  return false;
 }
 
 VkSampleCountFlagBits sample_bits(int n) {
@@ -513,6 +551,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& obj = scene.objects[i];
     Mesh mesh = make_mesh(obj.mesh, obj.tess);
+    if (!check_vertex_colors(input.toon, mesh, error)) return false;
     Mesh hull = obj.smooth_hull ? smooth_normals_for_hull(mesh) : mesh;
     MeshBuffers& mb = meshes[i];
     size_t vbytes = mesh.vertices.size() * sizeof(Vertex), ibytes = mesh.indices.size() * 4;
@@ -533,17 +572,21 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   if (input.outline.enabled) passes.push_back({&input.outline});
   auto is_outline = [&](const PassObjects& p) { return p.input == &input.outline; };
   bool need_lut = false, need_shadow = false, need_hatch = false;
+  std::set<ResourceId> need_maps;
   uint32_t frame_size = 0, shadow_block_size = 0;
   for (PassObjects& p : passes) {
     if (!collect_bindings(*p.input, &p.bindings, error)) return false;
     bool pass_lut = false, pass_shadow = false, pass_hatch = false;
     for (auto& [b, use] : p.bindings) {
-      const std::string& n = use.resource.name;
-      if (n == "band_curve" || n == "band_curve_sampler") pass_lut = true;
-      if (n == "shadow_map" || n == "shadow_sampler" || n == "Shadow") pass_shadow = true;
-      if (n == "Frame") frame_size = std::max(frame_size, use.resource.size);
-      if (n == "Shadow") shadow_block_size = std::max(shadow_block_size, use.resource.size);
-      if (n == "hatch_pattern" || n == "hatch_pattern_sampler") pass_hatch = true;
+      if (!bound_resource(*p.input, use.resource, &use.spec, error)) return false;
+      ResourceId id = use.spec.id;
+      bool block = use.resource.kind == "uniform_buffer";
+      if (id == ResourceId::BandCurve) pass_lut = true;
+      if (id == ResourceId::ShadowMap) pass_shadow = true, need_shadow = need_shadow || !block;
+      if (id == ResourceId::Frame) frame_size = std::max(frame_size, use.resource.size);
+      if (id == ResourceId::ShadowMap && block) shadow_block_size = std::max(shadow_block_size, use.resource.size);
+      if (id == ResourceId::HatchPattern) pass_hatch = true;
+      if (is_map(id)) need_maps.insert(id);
     }
     // The hatch pass, or the toon pass with hatching folded in (render/hatch_pass.inc).
     if (!check_pass_hatch_pattern(*p.input, pass_hatch, error)) return false;
@@ -559,9 +602,6 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
       return false;
     }
     need_lut = need_lut || pass_lut;
-    need_shadow = need_shadow || (pass_shadow && p.bindings.end() != std::find_if(p.bindings.begin(), p.bindings.end(), [](auto& kv) {
-                                     return kv.second.resource.name == "shadow_map" || kv.second.resource.name == "shadow_sampler";
-                                   }));
   }
   if (!check_hatch_pattern(input, need_hatch, error)) return false;
   if (need_lut && input.band_lut.size() < 2) {
@@ -614,6 +654,18 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   }
   HatchPatternResources hatch;
   if (need_hatch && !make_hatch_pattern(vk, cleanup, input.hatch_pattern, &hatch, error)) return false;
+  // The texture maps a pass binds, each once, with the plan's sampler state.
+  std::map<ResourceId, SampledTexture> maps;
+  for (ResourceId id : need_maps) {
+    const TextureInput* t = nullptr;
+    for (const TextureInput& m : input.maps)
+      if (m.id == id) t = &m;
+    if (!t || t->image.empty()) {
+      *error = {RenderErrorKind::BadInput, "the shader samples `" + make_resource(id).name + "` but no image was given"};
+      return false;
+    }
+    if (!make_sampled_texture(vk, cleanup, t->image, t->srgb, t->filter, t->address, &maps[id], error)) return false;
+  }
   if (shadow_block_size > 0) {
     if (!make_buffer(vk, cleanup, shadow_block_size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &shadow_block, error))
       return false;
@@ -714,15 +766,16 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
         w.dstBinding = b;
         w.descriptorCount = 1;
         w.descriptorType = descriptor_type(res.kind);
+        const ResourceId id = use.spec.id;
         if (res.kind == "uniform_buffer") {
           const Buffer* buf = nullptr;
-          if (res.name == "Frame") {
+          if (id == ResourceId::Frame) {
             buf = &frames[oi];
             if (!fill_frame(static_cast<uint8_t*>(frames[oi].mapped), res, scene, scene.objects[oi], error))
               return false;
-          } else if (res.name == in.material_block) {
+          } else if (id == ResourceId::Material) {
             buf = &p.material;
-          } else if (res.name == "Shadow") {
+          } else if (id == ResourceId::ShadowMap) {
             buf = &shadow_block;
             auto id = mat_floats(Mat4::identity());
             uint8_t* base = static_cast<uint8_t*>(shadow_block.mapped);
@@ -738,10 +791,13 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
           w.pBufferInfo = &buffer_infos.back();
         } else {
           VkDescriptorImageInfo ii{};
-          bool is_lut = res.name.rfind("band_curve", 0) == 0, is_shadow = res.name.rfind("shadow", 0) == 0;
-          if (res.name.rfind("hatch_pattern", 0) == 0) {
-            if (res.kind != "sampler") ii.imageView = hatch.image.view, ii.imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-            if (res.kind != "texture") ii.sampler = hatch.sampler;
+          bool is_lut = id == ResourceId::BandCurve, is_shadow = id == ResourceId::ShadowMap;
+          const SampledTexture* sampled = id == ResourceId::HatchPattern ? &hatch
+                                          : maps.count(id)               ? &maps.at(id)
+                                                                         : nullptr;
+          if (sampled) {
+            if (res.kind != "sampler") ii.imageView = sampled->image.view, ii.imageLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+            if (res.kind != "texture") ii.sampler = sampled->sampler;
             image_infos.push_back(ii);
             w.pImageInfo = &image_infos.back();
             writes.push_back(w);
@@ -821,6 +877,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   }
 
   if (need_hatch) record_hatch_upload(cmd, hatch);
+  for (const auto& [id, texture] : maps) record_texture_upload(cmd, texture);
 
   VkClearValue clears[2]{};
   clears[0].color = {{float(scene.background.x), float(scene.background.y), float(scene.background.z),
@@ -900,6 +957,13 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   }
   output->total_ms = ms_since(start);
   return true;
+}
+
+bool check_vertex_colors(const PassInput& pass, const Mesh& mesh, RenderError* error) {
+  if (!pass.enabled || !pass.reads_vertex_colors || mesh.has_colors) return true;
+  *error = {RenderErrorKind::BadInput, "the preset's controls read vertex colors (maps.control: \"vertex.*\"), but the mesh `" +
+                                           mesh.name + "` has none; paint vertex colors or read the control map instead"};
+  return false;
 }
 
 std::string spirv_entry_point(const std::vector<uint32_t>& spirv) {

@@ -2,12 +2,12 @@
 // with a toon pass, the hatch pass when there is one (alpha-blended over it, docs/hatching.md)
 // and an outline pass (inverted hull, front faces culled) into an offscreen
 // R8G8B8A8_SRGB (or RGBA32F) color target with a D32 depth buffer, optional MSAA, and reads the
-// picture back. Resources are bound by the names the shaders' reflection declares, so the
-// renderer follows the interface in docs/shader-interface.md rather than a member list of its own.
+// picture back. Each binding the shaders' reflection declares is matched to the pass plan's
+// resource list by its number (plan/resources.h: the one table of resources and bindings), and
+// bound by that resource's id; shaders without a plan are matched by the table's names.
 //
 // What it does not do: cast shadows (a shadow-receiving shader gets a 1x1 depth map cleared to
-// 1.0 and an identity view_to_shadow, so nothing is shadowed), textures other than the band LUT
-// and the hatch pattern, or windows. It never reports success without a real device: when the Vulkan loader finds no
+// 1.0 and an identity view_to_shadow, so nothing is shadowed), or windows. It never reports success without a real device: when the Vulkan loader finds no
 // instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "image/image.h"
+#include "plan/resources.h"
 #include "render/scene.h"
 #include "validate/reflection.h"
 
@@ -59,6 +60,17 @@ struct PassInput {
   bool band_curve_texture = false;
   bool shadow_map = false;
   bool hatch_texture = false;
+  std::vector<ResourceSpec> resources;  // the pass plan's, bindings allocated (when plan_known)
+  bool reads_vertex_colors = false;     // a control reads vertex colors: every mesh must have them
+};
+
+// A texture map (plan/resources.h: BaseMap ... EmissionMap) with its pixels and sampler state.
+struct TextureInput {
+  ResourceId id = ResourceId::BaseMap;
+  ImageRGBA8 image;
+  bool srgb = false;
+  TextureFilter filter = TextureFilter::Linear;
+  TextureAddress address = TextureAddress::Repeat;
 };
 
 struct RenderInput {
@@ -67,7 +79,12 @@ struct RenderInput {
   PassInput hatch;              // drawn over the toon pass, alpha-blended (before the outline)
   std::vector<float> band_lut;  // bound at `band_curve` when a shader declares it
   ImageRGBA8 hatch_pattern;     // bound at `hatch_pattern` (mip chain built here, repeat sampler)
+  std::vector<TextureInput> maps;  // bound where a pass's resources name them
 };
+
+// Refuses a pass that reads vertex colors on a mesh without them (docs/shader-interface.md: the
+// shaders then read white, which would hide the mistake).
+bool check_vertex_colors(const PassInput& pass, const Mesh& mesh, RenderError* error);
 
 struct RenderOptions {
   int samples = 1;            // MSAA sample count: 1, 2, 4 or 8

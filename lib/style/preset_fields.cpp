@@ -24,7 +24,57 @@ constexpr std::string_view kWeightComment =
 constexpr std::string_view kToleranceComment = "per-axis {} response below which an axis counts as no edge";
 constexpr std::string_view kMinMagnitudeComment = "edge magnitude ({}) from which a line is drawn";
 constexpr std::string_view kWeightZero = "`weight` 0 draws nothing; set `enabled` to false to leave the source out";
+constexpr std::string_view kMapTexture =
+    "Path of a PNG, relative to the preset's file and inside its folder (unless `--allow-outside-paths`); it must "
+    "exist and decode, sides 1 to 4096. The bytes are copied to `DIR/<name>/textures/`.";
+constexpr std::string_view kMapScale = "Texture-coordinate scale: `uv * scale + offset` (2 tiles the map twice).";
+constexpr std::string_view kMapOffset = "Texture-coordinate offset, added after the scale.";
+constexpr std::string_view kMapFilter = "`\"linear\"` (bilinear) or `\"nearest\"` (pixel art) texel filtering.";
+constexpr std::string_view kMapMipmaps =
+    "Sample a mip chain (trilinear), so the map does not shimmer far away. The renderer builds the chain by 2x2 "
+    "box filtering; Godot builds its own on import.";
+constexpr std::string_view kMapRepeat = "`true`: the map tiles (repeat addressing); `false`: clamped to its edge texels.";
+constexpr std::string_view kControlSource =
+    "Where this control reads its value: `\"none\"` (off: no code, no uniform), a channel of the control map "
+    "(`\"r\"`, `\"g\"`, `\"b\"`, `\"a\"`, needs `texture`), or a channel of the mesh's vertex colors "
+    "(`\"vertex.r\"` ... `\"vertex.a\"`; a mesh without colors reads white, docs/shader-interface.md).";
+constexpr std::string_view kControlChoices = "none|r|g|b|a|vertex.r|vertex.g|vertex.b|vertex.a";
 }  // namespace preset_field_docs
+
+// The rows every map shares: its texture and its sampler state. `P` is the map's path, `N` the
+// prefix of its resource and uniform names ("base" gives `base_map`, `base_map_scale_u`).
+#define TOONC_MAP_SAMPLER_ROWS(P, N)                                                                              \
+  {.path = P "/scale_u", .type = FieldType::Number, .doc = preset_field_docs::kMapScale, .min = -1000, .max = 1000, \
+   .number = 1,                                                                                                    \
+   .uniform = {.name = N "_map_scale_u", .feature = "maps." N ".uv", .comment = "u scale of " N "_map's texture coordinates", \
+               .own_hint = true, .hint_min = 0, .hint_max = 16, .hint_grows = true}},                              \
+  {.path = P "/scale_v", .type = FieldType::Number, .doc = preset_field_docs::kMapScale, .min = -1000, .max = 1000, \
+   .number = 1,                                                                                                    \
+   .uniform = {.name = N "_map_scale_v", .feature = "maps." N ".uv", .comment = "v scale of " N "_map's texture coordinates", \
+               .own_hint = true, .hint_min = 0, .hint_max = 16, .hint_grows = true}},                              \
+  {.path = P "/offset_u", .type = FieldType::Number, .doc = preset_field_docs::kMapOffset, .min = -1000, .max = 1000, \
+   .number = 0,                                                                                                    \
+   .uniform = {.name = N "_map_offset_u", .feature = "maps." N ".uv", .comment = "u offset of " N "_map's texture coordinates", \
+               .own_hint = true, .hint_min = -1, .hint_max = 1}},                                                  \
+  {.path = P "/offset_v", .type = FieldType::Number, .doc = preset_field_docs::kMapOffset, .min = -1000, .max = 1000, \
+   .number = 0,                                                                                                    \
+   .uniform = {.name = N "_map_offset_v", .feature = "maps." N ".uv", .comment = "v offset of " N "_map's texture coordinates", \
+               .own_hint = true, .hint_min = -1, .hint_max = 1}},                                                  \
+  {.path = P "/filter", .type = FieldType::Choice, .doc = preset_field_docs::kMapFilter, .text = "linear",          \
+   .choices = "linear|nearest", .doc_becomes = "sampler state"},                                                    \
+  {.path = P "/mipmaps", .type = FieldType::Boolean, .doc = preset_field_docs::kMapMipmaps, .number = 1,             \
+   .doc_becomes = "sampler state"},                                                                                 \
+  {.path = P "/repeat", .type = FieldType::Boolean, .doc = preset_field_docs::kMapRepeat, .number = 1,               \
+   .doc_becomes = "sampler state"}
+
+#define TOONC_MAP_TEXTURE_ROW(P, N)                                                                               \
+  {.path = P "/texture", .type = FieldType::Text, .doc = preset_field_docs::kMapTexture, .required = true,          \
+   .required_message = "a map needs `texture`: the path of a PNG beside the preset", .doc_default = "— (required)",  \
+   .doc_becomes = "texture `" N "_map`"}
+
+#define TOONC_CONTROL_ROW(KEY, FEATURE, WHAT)                                                                     \
+  {.path = "/maps/control/" KEY, .type = FieldType::Choice, .doc = WHAT, .text = "none",                           \
+   .choices = preset_field_docs::kControlChoices, .doc_becomes = "feature `" FEATURE "`"}
 
 // Designated initializers leave the other members at their defaults, which is the point.
 #pragma GCC diagnostic push
@@ -427,9 +477,83 @@ constexpr FieldDef kPresetFields[] = {
      .number = 0.04,
      .uniform = {.name = "hatch_edge_softness", .feature = "hatching.soft",
                  .comment = "width of a stroke's soft edge (0 = hard, aliased strokes)"}},
+
+    {.path = "/maps", .type = FieldType::Section,
+     .doc = "Texture maps and vertex-color controls (docs/preset.md#maps, the math in docs/shading-model.md#maps). "
+            "Every map is optional; an absent map leaves no sampler, no uniform and no code. Meshes supply texture "
+            "coordinates, tangents and vertex colors (docs/shader-interface.md).",
+     .doc_table = true, .doc_default = "absent = flat colors"},
+    {.path = "/maps/base", .type = FieldType::Section,
+     .doc = "Albedo texture (sRGB), multiplied by `base_color`; its alpha is what `alpha` cuts.", .doc_table = true,
+     .doc_default = "absent = `base_color` alone", .doc_becomes = "feature `maps.base`"},
+    TOONC_MAP_TEXTURE_ROW("/maps/base", "base"),
+    TOONC_MAP_SAMPLER_ROWS("/maps/base", "base"),
+    {.path = "/maps/shade", .type = FieldType::Section,
+     .doc = "Shade texture (sRGB), multiplied into `shade_color` and every band color below the top band (UTS3's "
+            "shade maps): painted shadows follow the texture while the lit band keeps the base map.",
+     .doc_table = true, .doc_default = "absent = flat shade colors", .doc_becomes = "feature `maps.shade`"},
+    TOONC_MAP_TEXTURE_ROW("/maps/shade", "shade"),
+    TOONC_MAP_SAMPLER_ROWS("/maps/shade", "shade"),
+    {.path = "/maps/normal", .type = FieldType::Section,
+     .doc = "Tangent-space normal map, MikkTSpace tangents with the OpenGL / glTF / Godot convention (green = +Y = "
+            "toward the bitangent `cross(N, T) * tangent.w`). Red and green are read; blue is rebuilt as "
+            "`sqrt(1 - x^2 - y^2)` as Godot does. An image without color channels (gray, gray + alpha) is refused.",
+     .doc_table = true, .doc_default = "absent = mesh normals", .doc_becomes = "feature `maps.normal`"},
+    TOONC_MAP_TEXTURE_ROW("/maps/normal", "normal"),
+    {.path = "/maps/normal/strength", .type = FieldType::Number,
+     .doc = "0 = the mesh normal, 1 = the map's normal (Godot's `NORMAL_MAP_DEPTH`); above 1 exaggerates.", .min = 0,
+     .max = 4, .number = 1,
+     .uniform = {.name = "normal_map_strength", .feature = "maps.normal",
+                 .comment = "how far the normal map bends the mesh normal (0 = not at all)"}},
+    TOONC_MAP_SAMPLER_ROWS("/maps/normal", "normal"),
+    {.path = "/maps/control", .type = FieldType::Section,
+     .doc = "One RGBA data texture (not sRGB) steering the toon terms, a channel per control (the \"ILM\" / shading "
+            "grade idea); each control may read a vertex-color channel instead.",
+     .doc_table = true, .doc_default = "absent = no controls", .doc_becomes = "feature `maps.control`"},
+    {.path = "/maps/control/texture", .type = FieldType::Text,
+     .doc = "The control texture's PNG, as for the other maps. Needed when a control reads `r`, `g`, `b` or `a`; "
+            "controls that read only vertex colors need none.",
+     .doc_becomes = "texture `control_map`"},
+    TOONC_CONTROL_ROW("shading_shift", "controls.shading_shift",
+                      "Shading shift: `(value * 2 - 1) * shading_shift_strength` is added to N·L before banding, so "
+                      "0.5 changes nothing, darker texels pull the shadow in, lighter ones push it away (UTS3's "
+                      "shading grade map, MToon's shading shift texture)."),
+    {.path = "/maps/control/shading_shift_strength", .type = FieldType::Number,
+     .doc = "How far a shading-shift value of 0 or 1 moves N·L.", .min = 0, .max = 2, .number = 0.5,
+     .when = {.field = "/maps/control/shading_shift", .values = "r|g|b|a|vertex.r|vertex.g|vertex.b|vertex.a",
+              .message = "`shading_shift_strength` applies only when `shading_shift` reads a channel"},
+     .uniform = {.name = "shading_shift_strength", .feature = "controls.shading_shift",
+                 .comment = "how far the painted shading shift moves N.L (value 0.5 = no shift)"}},
+    TOONC_CONTROL_ROW("specular_mask", "controls.specular_mask",
+                      "Specular mask: the highlight is multiplied by the value (0 = no highlight here)."),
+    TOONC_CONTROL_ROW("rim_mask", "controls.rim_mask", "Rim mask: the rim light is multiplied by the value."),
+    TOONC_MAP_SAMPLER_ROWS("/maps/control", "control"),
+    {.path = "/maps/emission", .type = FieldType::Section,
+     .doc = "Emission texture (sRGB), times `strength`, added after lighting and never banded (eyes, lamps, glow).",
+     .doc_table = true, .doc_default = "absent = no emission", .doc_becomes = "feature `maps.emission`"},
+    TOONC_MAP_TEXTURE_ROW("/maps/emission", "emission"),
+    {.path = "/maps/emission/strength", .type = FieldType::Number, .doc = "Brightness multiplier of the emission.",
+     .min = 0, .max = 16, .number = 1,
+     .uniform = {.name = "emission_strength", .feature = "maps.emission", .comment = "brightness of the emission map"}},
+    TOONC_MAP_SAMPLER_ROWS("/maps/emission", "emission"),
+    {.path = "/maps/alpha", .type = FieldType::Section, .doc = "What the base map's alpha does.", .doc_table = true,
+     .doc_default = "opaque"},
+    {.path = "/maps/alpha/mode", .type = FieldType::Choice,
+     .doc = "`\"opaque\"`: alpha is ignored. `\"cutout\"`: fragments whose base-map alpha is below `threshold` are "
+            "discarded, in the toon and the outline pass alike (Godot: `ALPHA_SCISSOR_THRESHOLD`). Needs `maps.base`.",
+     .text = "opaque", .choices = "opaque|cutout", .doc_becomes = "feature `maps.alpha.cutout`"},
+    {.path = "/maps/alpha/threshold", .type = FieldType::Number, .doc = "Alpha below which a fragment is cut.",
+     .min = 0, .max = 1, .number = 0.5,
+     .when = {.field = "/maps/alpha/mode", .values = "cutout",
+              .message = "`threshold` applies only when `mode` is \"cutout\""},
+     .uniform = {.name = "alpha_cutoff", .feature = "maps.alpha.cutout",
+                 .comment = "base-map alpha below which the surface is cut away"}},
 };
 // clang-format on
 #pragma GCC diagnostic pop
+#undef TOONC_MAP_SAMPLER_ROWS
+#undef TOONC_MAP_TEXTURE_ROW
+#undef TOONC_CONTROL_ROW
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 
 #include "diag/diagnostics.h"
 #include "style/hatch_style.h"
+#include "style/map_style.h"
 #include "style/field_defaults.h"
 
 namespace toonc {
@@ -103,6 +104,7 @@ struct StyleModel {
   OutlineStyle outline;
   EdgeStyle edges;          // screen-space edge lines (style/edge_style.h)
   HatchStyle hatching;      // patterned shadows (lib/style/hatch_style.h)
+  MapsStyle maps;           // texture maps and vertex-color controls (lib/style/map_style.h)
 };
 
 // sRGB transfer function, per channel.

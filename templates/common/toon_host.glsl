@@ -21,8 +21,9 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 {{/lights_point}}
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n.
-vec3 toon_shade(vec3 p, vec3 n) {
+// The toon color of a fragment at view-space position p with interpolated normal n{{#maps_surface}}
+// and what the maps give it{{/maps_surface}}.
+vec3 toon_shade(vec3 p, vec3 n{{#maps_surface}}, ToonSurface surface{{/maps_surface}}) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
@@ -42,10 +43,10 @@ vec3 toon_shade(vec3 p, vec3 n) {
 	vec3 radiance;
 	toon_light_at(0, p, L, radiance);
 {{^lights_accumulate}}
-	toon_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+	toon_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}{{#maps_lighting}}, surface{{/maps_lighting}}, diffuse{{#specular}}, specular{{/specular}});
 {{/lights_accumulate}}
 {{#lights_accumulate}}
-	toon_accumulate_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}, sum{{#specular}}, specular{{/specular}});
+	toon_accumulate_light(N, V, L, radiance{{#shadow}}, key_shadow{{/shadow}}{{#maps_lighting}}, surface{{/maps_lighting}}, sum{{#specular}}, specular{{/specular}});
 {{/lights_accumulate}}
 {{/lights_single}}
 {{^lights_single}}
@@ -56,15 +57,15 @@ vec3 toon_shade(vec3 p, vec3 n) {
 		vec3 radiance;
 		toon_light_at(i, p, L, radiance);
 {{^lights_accumulate}}
-		toon_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+		toon_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}{{#maps_lighting}}, surface{{/maps_lighting}}, diffuse{{#specular}}, specular{{/specular}});
 {{/lights_accumulate}}
 {{#lights_accumulate}}
-		toon_accumulate_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}, sum{{#specular}}, specular{{/specular}});
+		toon_accumulate_light(N, V, L, radiance{{#shadow}}, i == 0 ? key_shadow : 1.0{{/shadow}}{{#maps_lighting}}, surface{{/maps_lighting}}, sum{{#specular}}, specular{{/specular}});
 {{/lights_accumulate}}
 	}
 {{/lights_single}}
 {{#lights_accumulate}}
-	diffuse = toon_resolve_accumulated(N, V, sum);
+	diffuse = toon_resolve_accumulated(N, V, sum{{#maps_lighting}}, surface{{/maps_lighting}});
 {{/lights_accumulate}}
-	return base_color * ({{#ambient}}ambient_color + {{/ambient}}diffuse){{#specular}} + specular{{/specular}};
+	return {{#maps_base}}surface.albedo{{/maps_base}}{{^maps_base}}base_color{{/maps_base}} * ({{#ambient}}ambient_color + {{/ambient}}diffuse){{#specular}} + specular{{/specular}}{{#maps_emission}} + surface.emission{{/maps_emission}};
 }

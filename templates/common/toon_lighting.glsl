@@ -3,8 +3,9 @@
 // toward the camera, L toward the light, all unit length.
 
 // Light multiplier for diffuse intensity d = clamp(N.L, 0, 1): shade_color in the unlit band,
-// white (or the band's color) in the lit ones.
-vec3 toon_band_tone(float d) {
+// white (or the band's color) in the lit ones{{#maps_shade}}; the shade map's `shade_tint` multiplies
+// every tone below the top band{{/maps_shade}}.
+vec3 toon_band_tone(float d{{#maps_shade}}, vec3 shade_tint{{/maps_shade}}) {
 {{#diffuse_step}}
 {{#diffuse_feather}}
 	float lit = toon_feathered_step(band_threshold, toon_feather_width(band_feather_px, d), d);
@@ -29,13 +30,13 @@ vec3 toon_band_tone(float d) {
 	lit *= d;
 {{/diffuse_graded}}
 {{^diffuse_bands}}
-	return mix(shade_color, vec3(1.0, 1.0, 1.0), lit);
+	return mix(shade_color{{#maps_shade}} * shade_tint{{/maps_shade}}, vec3(1.0, 1.0, 1.0), lit);
 {{/diffuse_bands}}
 {{#diffuse_bands}}
 {{#diffuse_feather}}
 	float w = toon_feather_width(band_feather_px, d);
 {{/diffuse_feather}}
-	vec3 tone = shade_color;
+	vec3 tone = shade_color{{#maps_shade}} * shade_tint{{/maps_shade}};
 {{band_mix_lines}}
 	return tone;
 {{/diffuse_bands}}
@@ -79,21 +80,28 @@ vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
 {{/rim}}
 {{^lights_accumulate}}
 // Adds one light's toon diffuse and specular. `radiance` is the light's color times its
-// distance attenuation{{#shadow}}; `shadow` is the received-shadow factor (1 = unshadowed){{/shadow}}.
-void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{/shadow}}, inout vec3 diffuse{{#specular}}, inout vec3 specular{{/specular}}) {
+// distance attenuation{{#shadow}}; `shadow` is the received-shadow factor (1 = unshadowed){{/shadow}}{{#maps_lighting}};
+// `surface` what the maps steer (templates/common/toon_surface.glsl){{/maps_lighting}}.
+void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{/shadow}}{{#maps_lighting}}, ToonSurface surface{{/maps_lighting}}, inout vec3 diffuse{{#specular}}, inout vec3 specular{{/specular}}) {
+{{#controls_shading_shift}}
+	// The painted shading shift moves N.L before banding, so everything below follows it.
+	float n_dot_l = dot(N, L) + surface.shading_shift;
+{{/controls_shading_shift}}
+{{^controls_shading_shift}}
 	float n_dot_l = dot(N, L);
+{{/controls_shading_shift}}
 	float d = clamp(n_dot_l, 0.0, 1.0);
 {{#shadows_fold}}
 	// Shadows folded in before banding: shadow edges become cel edges too.
 	d *= shadow;
 {{/shadows_fold}}
-	vec3 tone = toon_band_tone(d);
+	vec3 tone = toon_band_tone(d{{#maps_shade}}, surface.shade_tint{{/maps_shade}});
 {{#rim}}
-	tone += toon_rim(N, V, n_dot_l);
+	tone += toon_rim(N, V, n_dot_l){{#controls_rim_mask}} * surface.rim_mask{{/controls_rim_mask}};
 {{/rim}}
 	vec3 light_diffuse = radiance * tone;
 {{#specular}}
-	vec3 light_specular = radiance * toon_specular(N, V, L, d);
+	vec3 light_specular = radiance * toon_specular(N, V, L, d){{#controls_specular_mask}} * surface.specular_mask{{/controls_specular_mask}};
 {{/specular}}
 {{#shadows_after}}
 	light_diffuse *= shadow;
@@ -118,8 +126,8 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{
 // Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x N.L, a: luminance
 // x N.L){{#specular}} and its highlight to `specular`{{/specular}}. Bands are applied once, to the total, by
 // toon_resolve_accumulated.
-void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{/shadow}}, inout vec4 sum{{#specular}}, inout vec3 specular{{/specular}}) {
-	float d = clamp(dot(N, L), 0.0, 1.0);
+void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{/shadow}}{{#maps_lighting}}, ToonSurface surface{{/maps_lighting}}, inout vec4 sum{{#specular}}, inout vec3 specular{{/specular}}) {
+	float d = clamp(dot(N, L){{#controls_shading_shift}} + surface.shading_shift{{/controls_shading_shift}}, 0.0, 1.0);
 {{#shadows_fold}}
 	d *= shadow;
 {{/shadows_fold}}
@@ -128,7 +136,7 @@ void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, flo
 {{/shadows_after}}
 	sum += vec4(radiance * d, toon_luminance(radiance) * d);
 {{#specular}}
-	vec3 light_specular = radiance * toon_specular(N, V, L, d);
+	vec3 light_specular = radiance * toon_specular(N, V, L, d){{#controls_specular_mask}} * surface.specular_mask{{/controls_specular_mask}};
 {{#lights_clamp}}
 	light_specular = clamp(light_specular, 0.0, 1.0);
 {{/lights_clamp}}
@@ -138,12 +146,12 @@ void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, flo
 
 // Accumulate-then-quantize, step 2: bands the summed intensity once and colors it by the
 // lights' average hue.
-vec3 toon_resolve_accumulated(vec3 N, vec3 V, vec4 sum) {
+vec3 toon_resolve_accumulated(vec3 N, vec3 V, vec4 sum{{#maps_lighting}}, ToonSurface surface{{/maps_lighting}}) {
 	float d = clamp(sum.a, 0.0, 1.0);
 	vec3 hue = clamp(sum.rgb / max(sum.a, 0.0001), 0.0, 1.0);
-	vec3 tone = toon_band_tone(d);
+	vec3 tone = toon_band_tone(d{{#maps_shade}}, surface.shade_tint{{/maps_shade}});
 {{#rim}}
-	tone += toon_rim(N, V, d);
+	tone += toon_rim(N, V, d){{#controls_rim_mask}} * surface.rim_mask{{/controls_rim_mask}};
 {{/rim}}
 	vec3 diffuse = hue * tone;
 {{#lights_clamp}}

@@ -4,6 +4,11 @@
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+{{#maps_alpha_cutout}}
+layout(location = 2) in vec2 texcoord;
+
+layout(location = 4) out vec2 uv;
+{{/maps_alpha_cutout}}
 
 {{frame_block}}
 
@@ -14,6 +19,9 @@ layout(location = 1) in vec3 normal;
 
 {{/outline_pixels}}
 void main() {
+{{#maps_alpha_cutout}}
+	uv = texcoord;
+{{/maps_alpha_cutout}}
 {{#outline_model}}
 	// Width in object units.
 	gl_Position = projection * model_view * vec4(position + normal * outline_width, 1.0);

@@ -11,6 +11,15 @@ layout(location = 2) in vec3 object_position;
 layout(location = 3) in vec3 object_normal;
 {{/hatching_triplanar}}
 {{/hatching_folded}}
+{{#maps_uv}}
+layout(location = 4) in vec2 uv;
+{{/maps_uv}}
+{{#maps_normal}}
+layout(location = 5) in vec4 view_tangent;
+{{/maps_normal}}
+{{#maps_vertex_color}}
+layout(location = 6) in vec4 vertex_color;
+{{/maps_vertex_color}}
 
 layout(location = 0) out vec4 out_color;
 
@@ -31,6 +40,11 @@ layout(location = 0) out vec4 out_color;
 {{received_shadow}}
 
 {{/toon_shadow_map}}
+{{#pass_maps}}
+{{map_texels}}
+{{surface}}
+
+{{/pass_maps}}
 {{lighting}}
 
 {{host}}
@@ -69,13 +83,25 @@ float toon_hatch_alpha() {
 
 {{/hatching_folded}}
 void main() {
+{{#maps_surface}}
+	ToonSurface surface = toon_surface({{surface_arguments}});
+{{/maps_surface}}
+{{#maps_normal}}
+	vec3 N = toon_normal_mapped(view_normal, view_tangent, normal_map_texel(normal_map_uv(uv)));
+{{/maps_normal}}
 {{#hatching_folded}}
 	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
 	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
-	vec3 toon = toon_shade(view_position, view_normal);
+	vec3 toon = toon_shade(view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
 	out_color = vec4(mix(toon, hatch_color, toon_hatch_alpha()), 1.0);
 {{/hatching_folded}}
 {{^hatching_folded}}
-	out_color = vec4(toon_shade(view_position, view_normal), 1.0);
+	out_color = vec4(toon_shade(view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
 {{/hatching_folded}}
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
+	if (toon_alpha(uv) < alpha_cutoff) {
+		discard;
+	}
+{{/maps_alpha_cutout}}
 }

@@ -5,6 +5,13 @@ shader_type spatial;
 render_mode unshaded, cull_front;
 
 {{uniforms}}
+{{#maps_alpha_cutout}}
+
+{{texture_declarations}}
+
+{{map_texels}}
+{{surface}}
+{{/maps_alpha_cutout}}
 
 {{#outline_pixels}}
 {{outline_math}}
@@ -25,4 +32,9 @@ void vertex() {
 
 void fragment() {
 	ALBEDO = outline_color;
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout": the hull is cut where the surface is, so no line outlines a hole.
+	ALPHA = toon_alpha(UV);
+	ALPHA_SCISSOR_THRESHOLD = alpha_cutoff;
+{{/maps_alpha_cutout}}
 }

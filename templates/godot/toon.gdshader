@@ -41,12 +41,33 @@ varying vec3 object_normal;
 
 {{/hatching_triplanar}}
 {{/hatching_folded}}
+{{#maps_lighting}}
+// What the maps steer in light(), read once per fragment in fragment().
+{{#maps_shade}}
+varying vec3 toon_shade_tint;
+{{/maps_shade}}
+{{#controls_shading_shift}}
+varying float toon_shading_shift;
+{{/controls_shading_shift}}
+{{#controls_specular_mask}}
+varying float toon_specular_mask;
+{{/controls_specular_mask}}
+{{#controls_rim_mask}}
+varying float toon_rim_mask;
+{{/controls_rim_mask}}
+
+{{/maps_lighting}}
 {{helpers}}
 
 {{#diffuse_curve}}
 {{band_curve_sampler}}
 
 {{/diffuse_curve}}
+{{#pass_maps}}
+{{map_texels}}
+{{surface}}
+
+{{/pass_maps}}
 {{lighting}}
 
 {{#hatching_folded}}
@@ -72,14 +93,53 @@ void vertex() {
 {{/hatching_triplanar}}
 {{/hatching_folded}}
 void fragment() {
+{{#maps_surface}}
+	ToonSurface surface = toon_surface({{#maps_uv}}UV{{/maps_uv}}{{#maps_uv}}{{#maps_vertex_color}}, {{/maps_vertex_color}}{{/maps_uv}}{{#maps_vertex_color}}COLOR{{/maps_vertex_color}});
+{{/maps_surface}}
+{{#maps_base}}
+	ALBEDO = surface.albedo;
+{{/maps_base}}
+{{^maps_base}}
 	ALBEDO = base_color;
+{{/maps_base}}
+{{#maps_normal}}
+	// The engine applies it to NORMAL before light() (the formula of toon_normal_mapped).
+	NORMAL_MAP = normal_map_texel(normal_map_uv(UV)).rgb;
+	NORMAL_MAP_DEPTH = normal_map_strength;
+{{/maps_normal}}
+{{#maps_alpha_cutout}}
+	ALPHA = toon_alpha(UV);
+	ALPHA_SCISSOR_THRESHOLD = alpha_cutoff;
+{{/maps_alpha_cutout}}
+{{#maps_shade}}
+	toon_shade_tint = surface.shade_tint;
+{{/maps_shade}}
+{{#controls_shading_shift}}
+	toon_shading_shift = surface.shading_shift;
+{{/controls_shading_shift}}
+{{#controls_specular_mask}}
+	toon_specular_mask = surface.specular_mask;
+{{/controls_specular_mask}}
+{{#controls_rim_mask}}
+	toon_rim_mask = surface.rim_mask;
+{{/controls_rim_mask}}
 {{#ambient}}
 {{^baked}}
-	EMISSION = toon_emission_color(toon_linear_color(base_color) * toon_linear_color(ambient_color));
+	EMISSION = toon_emission_color(toon_linear_color({{#maps_base}}surface.albedo{{/maps_base}}{{^maps_base}}base_color{{/maps_base}}) * toon_linear_color(ambient_color){{#maps_emission}} + surface.emission{{/maps_emission}});
 {{/baked}}
 {{#baked}}
-	EMISSION = base_color * ambient_color;
+	EMISSION = {{#maps_base}}surface.albedo{{/maps_base}}{{^maps_base}}base_color{{/maps_base}} * ambient_color{{#maps_emission}} + surface.emission{{/maps_emission}};
 {{/baked}}
+{{/ambient}}
+{{^ambient}}
+{{#maps_emission}}
+{{^baked}}
+	EMISSION = toon_emission_color(surface.emission);
+{{/baked}}
+{{#baked}}
+	EMISSION = surface.emission;
+{{/baked}}
+{{/maps_emission}}
 {{/ambient}}
 }
 
@@ -96,7 +156,22 @@ void light() {
 {{#specular}}
 	vec3 specular = vec3(0.0, 0.0, 0.0);
 {{/specular}}
-	toon_light(NORMAL, VIEW, LIGHT, radiance{{#shadow}}, shadow{{/shadow}}, diffuse{{#specular}}, specular{{/specular}});
+{{#maps_lighting}}
+	ToonSurface surface;
+{{#maps_shade}}
+	surface.shade_tint = toon_shade_tint;
+{{/maps_shade}}
+{{#controls_shading_shift}}
+	surface.shading_shift = toon_shading_shift;
+{{/controls_shading_shift}}
+{{#controls_specular_mask}}
+	surface.specular_mask = toon_specular_mask;
+{{/controls_specular_mask}}
+{{#controls_rim_mask}}
+	surface.rim_mask = toon_rim_mask;
+{{/controls_rim_mask}}
+{{/maps_lighting}}
+	toon_light(NORMAL, VIEW, LIGHT, radiance{{#shadow}}, shadow{{/shadow}}{{#maps_lighting}}, surface{{/maps_lighting}}, diffuse{{#specular}}, specular{{/specular}});
 {{#hatching_folded}}
 	// Folded hatch: the ink's alpha from the key light (the directional light, as the layered
 	// pass uses). The engine sums ALBEDO * DIFFUSE_LIGHT + SPECULAR_LIGHT + EMISSION, so this

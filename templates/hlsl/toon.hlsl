@@ -14,6 +14,15 @@
 struct ToonVertexInput {
 	[[vk::location(0)]] float3 position : POSITION;
 	[[vk::location(1)]] float3 normal : NORMAL;
+{{#maps_uv}}
+	[[vk::location(2)]] float2 texcoord : TEXCOORD0;
+{{/maps_uv}}
+{{#maps_normal}}
+	[[vk::location(3)]] float4 tangent : TANGENT;
+{{/maps_normal}}
+{{#maps_vertex_color}}
+	[[vk::location(4)]] float4 color : COLOR;
+{{/maps_vertex_color}}
 };
 
 struct ToonVaryings {
@@ -26,6 +35,15 @@ struct ToonVaryings {
 	[[vk::location(3)]] float3 object_normal : TEXCOORD3;
 {{/hatching_triplanar}}
 {{/hatching_folded}}
+{{#maps_uv}}
+	[[vk::location(4)]] float2 uv : TEXCOORD4;
+{{/maps_uv}}
+{{#maps_normal}}
+	[[vk::location(5)]] float4 view_tangent : TEXCOORD5;
+{{/maps_normal}}
+{{#maps_vertex_color}}
+	[[vk::location(6)]] float4 vertex_color : TEXCOORD6;
+{{/maps_vertex_color}}
 };
 
 {{helpers}}
@@ -38,6 +56,11 @@ struct ToonVaryings {
 {{received_shadow}}
 
 {{/toon_shadow_map}}
+{{#pass_maps}}
+{{map_texels}}
+{{surface}}
+
+{{/pass_maps}}
 {{lighting}}
 
 {{host}}
@@ -83,6 +106,16 @@ ToonVaryings toon_vs(ToonVertexInput input) {
 	float4 p = mul(model_view, float4(input.position, 1.0));
 	output.view_position = p.xyz;
 	output.view_normal = mul((float3x3)normal_matrix, input.normal);
+{{#maps_uv}}
+	output.uv = input.texcoord;
+{{/maps_uv}}
+{{#maps_normal}}
+	// A tangent is a direction on the surface: it moves with model_view (w: the bitangent's sign).
+	output.view_tangent = float4(mul((float3x3)model_view, input.tangent.xyz), input.tangent.w);
+{{/maps_normal}}
+{{#maps_vertex_color}}
+	output.vertex_color = input.color;
+{{/maps_vertex_color}}
 {{#hatching_folded}}
 {{#hatching_triplanar}}
 	// The folded hatch pattern is projected in object space, so it sticks to the object.
@@ -95,13 +128,31 @@ ToonVaryings toon_vs(ToonVertexInput input) {
 }
 
 float4 toon_ps(ToonVaryings input) : SV_Target0 {
+{{#maps_surface}}
+	ToonSurface surface = toon_surface({{surface_arguments}});
+{{/maps_surface}}
+{{#maps_normal}}
+	float3 N = toon_normal_mapped(input.view_normal, input.view_tangent, normal_map_texel(normal_map_uv(input.uv)));
+{{/maps_normal}}
 {{#hatching_folded}}
 	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
 	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
-	float3 toon = toon_shade(input.view_position, input.view_normal);
+	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
+	clip(toon_alpha(input.uv) - alpha_cutoff);
+{{/maps_alpha_cutout}}
 	return float4(lerp(toon, hatch_color, toon_hatch_alpha(input)), 1.0);
 {{/hatching_folded}}
 {{^hatching_folded}}
-	return float4(toon_shade(input.view_position, input.view_normal), 1.0);
+{{^maps_alpha_cutout}}
+	return float4(toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
+{{/maps_alpha_cutout}}
+{{#maps_alpha_cutout}}
+	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
+	clip(toon_alpha(input.uv) - alpha_cutoff);
+	return float4(toon, 1.0);
+{{/maps_alpha_cutout}}
 {{/hatching_folded}}
 }

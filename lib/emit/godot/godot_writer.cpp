@@ -59,6 +59,7 @@ std::string sampler_hints(const ResourceSpec& r) {
     case TextureFilter::Linear: filter = "filter_linear"; break;
     case TextureFilter::LinearMipmaps: filter = "filter_linear_mipmap"; break;
     case TextureFilter::Nearest: filter = "filter_nearest"; break;
+    case TextureFilter::NearestMipmaps: filter = "filter_nearest_mipmap"; break;
   }
   return std::string(filter) + (r.address == TextureAddress::Repeat ? ", repeat_enable" : ", repeat_disable");
 }
@@ -85,7 +86,8 @@ std::string texture_declarations(const PassPlan& pass) {
   std::string out;
   for (const auto& r : pass.resources)
     if (!r.is_block() && r.source != ResourceSource::Host)
-      out += "// " + r.godot_comment + "\n" + "uniform sampler2D " + r.name + " : " + sampler_hints(r) + ";\n\n";
+      out += "// " + r.godot_comment + "\n" + "uniform sampler2D " + r.name + " : " +
+             (r.godot_hint.empty() ? "" : r.godot_hint + ", ") + sampler_hints(r) + ";\n\n";
   return without_last_newline(out);
 }
 
@@ -221,7 +223,8 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
     if (plan.pass(kind))
       ext.push_back({"Shader", std::string(pass_name(kind)) + ".gdshader", ext_id(static_cast<int>(kind) + 1, pass_name(kind))});
   int slot = static_cast<int>(PassKind::Hatch) + 2;  // textures after the three geometry shaders
-  for (ResourceId id : {ResourceId::HatchPattern}) {
+  for (ResourceId id : {ResourceId::HatchPattern, ResourceId::BaseMap, ResourceId::ShadeMap, ResourceId::NormalMap,
+                        ResourceId::ControlMap, ResourceId::EmissionMap}) {
     for (const PassPlan* p : chain)
       if (const ResourceSpec* r = p->resource(id); r && material_file_texture(*r)) {
         // A path relative to this file (Godot 4 resolves it): textures/ sits beside godot/.
@@ -315,6 +318,7 @@ class GodotBackend final : public Backend {
       ctx.set_flag("texture_declarations", !textures.empty());
       ctx.values["texture_declarations"] = textures;
       ctx.values["uniforms"] = godot_uniforms(pass, plan.baked);
+      set_pass_maps(ctx, plan, pass, kTraits);
       if (pass.kind == PassKind::Edges) {
         set_edges_values(ctx, plan, kTraits, ctx);
         ctx.values["edge_textures"] = edge_textures(pass);

@@ -81,6 +81,8 @@ class HlslBackend final : public Backend {
       std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
       ctx.set_flag("texture_declarations", !textures.empty());
       ctx.values["texture_declarations"] = textures;
+      set_pass_maps(ctx, plan, pass, kTraits);
+      ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : "input.view_normal";
       if (pass.kind == PassKind::Edges) {
         set_edges_values(ctx, plan, kTraits, ctx);
         ctx.values["edge_textures"] = edge_textures(pass);

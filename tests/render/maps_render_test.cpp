@@ -1,0 +1,160 @@
+// Texture maps rendered on lavapipe from the emitted GLSL and HLSL, against the CPU reference
+// (lib/reference/map_reference.cpp, written from docs/shading-model.md "Maps"): every map and
+// control at once on the uv sphere, GLSL and HLSL within 1/255 of each other; an alpha cutout
+// that really cuts the toon and the outline pass; and the renderer's refusal of vertex-color
+// controls on a mesh without colors. 96 px images, as the preset renders.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "compare/render_check.h"
+#include "image/image.h"
+#include "render/preset_input.h"
+#include "render_test_util.h"
+#include "test_support.h"
+
+namespace toonc {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+render::Scene sphere() {
+  render::Scene s = render::make_sphere_scene(96);
+  s.objects[0].tess = 128;
+  s.objects[0].rotate_y_degrees = 30;  // the maps turn with the object; the reference follows
+  return s;
+}
+
+// Every map with linear filtering (nearest texel edges would be a sub-pixel lottery).
+json every_map() {
+  return json::parse(R"({
+    "name": "every_map",
+    "base_color": "#ffffff", "shade_color": "#b8aed0", "ambient_color": "#101018",
+    "diffuse": {"mode": "step", "threshold": 0.4, "feather_px": 1},
+    "specular": {"gloss": 8, "threshold": 0.5, "feather_px": 1},
+    "rim": {"threshold": 0.3, "feather_px": 1},
+    "outline": {"unit": "pixels", "width": 1.5},
+    "maps": {
+      "base": {"texture": "textures/base.png"},
+      "shade": {"texture": "textures/shade.png"},
+      "normal": {"texture": "textures/ridges_normal.png", "strength": 0.6},
+      "control": {"texture": "textures/control.png", "shading_shift": "r", "shading_shift_strength": 0.4,
+                  "specular_mask": "g", "rim_mask": "vertex.g"},
+      "emission": {"texture": "textures/glow_band.png", "strength": 0.4}
+    }
+  })");
+}
+
+BuildResult build(const json& preset, const std::string& path) {
+  BuildOptions o;
+  o.targets = {Target::Glsl, Target::Hlsl};
+  BuildResult r = compile_preset_text(preset.dump(), path, o);
+  EXPECT_TRUE(r.preset_ok && r.shaders_ok) << r.diagnostics.format();
+  return r;
+}
+
+std::string beside_test_textures() { return test::source_path("tests/golden/inputs/every_map.json"); }
+
+TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  BuildResult b = build(every_map(), beside_test_textures());
+  compare::RenderCheck glsl, hlsl;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Glsl, sphere(), {}, {}, compare::kProbeTolerance,
+                                               &glsl, &error))
+      << error.message;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Hlsl, sphere(), {}, {}, compare::kProbeTolerance,
+                                               &hlsl, &error))
+      << error.message;
+  std::string base = testing::test_output_dir() + "/every_map";
+  write_png(base + "-glsl.png", glsl.gpu.image, nullptr);
+  write_png(base + "-reference.png", glsl.reference.srgb, nullptr);
+  write_png(base + "-diff.png", compare::diff_image(glsl.gpu.image, glsl.reference.srgb, {}), nullptr);
+  EXPECT_TRUE(glsl.report.pass) << glsl.report.summary();
+  EXPECT_GT(glsl.report.psnr, 30.0) << glsl.report.summary();
+  EXPECT_TRUE(hlsl.report.pass) << hlsl.report.summary();
+  compare::CompareReport parity = compare::compare_images(hlsl.gpu.image, glsl.gpu.image, {});
+  EXPECT_LE(parity.max_abs, 1) << parity.summary();
+  std::printf("every_map: glsl vs reference %s; glsl vs hlsl max %d\n", glsl.report.summary().c_str(), parity.max_abs);
+
+  // The maps change the picture: the same preset without them is far from it.
+  json flat = every_map();
+  flat.erase("maps");
+  compare::RenderCheck plain;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, build(flat, beside_test_textures()), Target::Glsl, sphere(),
+                                               {}, {}, compare::kProbeTolerance, &plain, &error));
+  EXPECT_GT(compare::compare_images(plain.gpu.image, glsl.gpu.image, {}).max_abs, 40);
+}
+
+TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  fs::path dir = fs::temp_directory_path() / ("toonc-cutout-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Opaque except a transparent cap: v < 0.35 (the sphere's top) has alpha 0.
+  ImageRGBA8 img(32, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      uint8_t* p = img.at(x, y);
+      p[0] = 200, p[1] = 180, p[2] = 160, p[3] = (y + 0.5) / 32 < 0.35 ? 0 : 255;
+    }
+  ASSERT_TRUE(write_png((dir / "holes.png").string(), img, nullptr));
+  json p = json::parse(R"({"name": "cut", "outline": {"unit": "pixels", "width": 3, "color": "#000000"},
+    "maps": {"base": {"texture": "holes.png", "mipmaps": false}, "alpha": {"mode": "cutout"}}})");
+  BuildResult cut = build(p, (dir / "cut.json").string());
+  p["maps"].erase("alpha");
+  BuildResult opaque = build(p, (dir / "cut.json").string());
+  render::Scene scene = sphere();
+  auto draw = [&](const BuildResult& b) {
+    render::RenderInput input;
+    std::string error;
+    EXPECT_TRUE(make_render_input(b, Target::Glsl, &input, &error)) << error;
+    render::RenderOutput out;
+    render::RenderError render_error;
+    EXPECT_TRUE(renderer->render(scene, input, {}, &out, &render_error)) << render_error.message;
+    return out.image;
+  };
+  ImageRGBA8 a = draw(cut), b = draw(opaque);
+  ASSERT_FALSE(a.empty());
+  auto background = [&](const uint8_t* px) {
+    return std::abs(px[0] - int(render::linear_to_srgb8(float(scene.background.x)))) <= 1;
+  };
+  // The sphere's top, in the image's upper middle: drawn when opaque, background when cut.
+  int cut_pixels = 0, opaque_drawn = 0;
+  for (int y = 8; y < 30; ++y) {
+    cut_pixels += background(a.at(48, y)) ? 1 : 0;
+    opaque_drawn += background(b.at(48, y)) ? 0 : 1;
+  }
+  EXPECT_GT(cut_pixels, 5);
+  EXPECT_GT(opaque_drawn, 5);
+  // No ink line is left around the hole: the outline pass cut the same pixels, so no black
+  // pixel lies in the cut region's column above the remaining surface.
+  for (int y = 0; y < 24; ++y) {
+    const uint8_t* px = a.at(48, y);
+    EXPECT_FALSE(px[0] < 10 && px[1] < 10 && px[2] < 10) << "outline pixel at (48, " << y << ")";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(MapsRender, VertexColorControlsNeedMeshColors) {
+  render::PassInput toon;
+  toon.enabled = true;
+  toon.reads_vertex_colors = true;
+  render::Mesh mesh = render::make_mesh(render::MeshKind::Cube, 1);
+  render::RenderError error;
+  EXPECT_TRUE(render::check_vertex_colors(toon, mesh, &error));  // procedural meshes paint theirs
+  mesh.has_colors = false;
+  EXPECT_FALSE(render::check_vertex_colors(toon, mesh, &error));
+  EXPECT_EQ(error.kind, render::RenderErrorKind::BadInput);
+  EXPECT_NE(error.message.find("mesh `cube` has none"), std::string::npos) << error.message;
+  toon.reads_vertex_colors = false;
+  EXPECT_TRUE(render::check_vertex_colors(toon, mesh, &error));
+}
+
+}  // namespace
+}  // namespace toonc
