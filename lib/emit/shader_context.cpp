@@ -145,9 +145,21 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
   for (ResourceId id : kMapResources) any_map = any_map || pass.uses(id);
   ctx.set_flag("maps_uv", any_map);
   ctx.set_flag("pass_maps", any_map || ctx.flags.count("maps_surface"));
+  // Per bound map, in ResourceId order: its filtered read (the target's syntax) and its
+  // coordinates (templates/common/map_uv.glsl).
+  std::string texels, uvs;
+  for (ResourceId id : kMapResources) {
+    if (!pass.uses(id)) continue;
+    TemplateContext one = ctx;
+    one.values["map"] = map_prefix(id);
+    one.set_flag("map_uv", ctx.flags.count("maps_" + std::string(map_prefix(id)) + "_uv") != 0);
+    texels += (texels.empty() ? "" : "\n\n") + render_target_piece(target, "map_texel", one);
+    uvs += (uvs.empty() ? "\n" : "\n\n") + render_common("map_uv.glsl", one);
+  }
+  ctx.values["map_uvs"] = uvs;
   bool library = any_map || ctx.flags.count("maps_surface");
   ctx.values["surface"] = library ? target.write_library(render_common("toon_surface.glsl", ctx), "templates/common/toon_surface.glsl") : "";
-  ctx.values["map_texels"] = any_map ? render_target_piece(target, "map_texels", ctx) : "";
+  ctx.values["map_texels"] = texels;
   // The skeletons' call of toon_surface (GLSL and HLSL; Godot passes UV and COLOR itself).
   std::string prefix = target.target == Target::Hlsl ? "input." : "";
   std::string args = ctx.flags.count("maps_uv") ? prefix + "uv" : "";

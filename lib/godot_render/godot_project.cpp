@@ -42,12 +42,17 @@ json vec3_json(const render::Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 void append_floats(std::string& out, const float* f, size_t n) { out.append(reinterpret_cast<const char*>(f), n * 4); }
 
-// Positions, then normals (float32), then indices (uint32), little-endian (x86 and wasm both are).
-// Godot's front faces wind clockwise, toonc's counter-clockwise: each triangle is reversed.
+// Positions, normals, uvs, tangents and colors (float32), then indices (uint32), little-endian
+// (x86 and wasm both are): the vertex inputs of docs/shader-interface.md, so the maps sample the
+// same texels in Godot. Godot's front faces wind clockwise, toonc's counter-clockwise: each
+// triangle is reversed.
 std::string mesh_bytes(const render::Mesh& mesh) {
   std::string out;
   for (const auto& v : mesh.vertices) append_floats(out, v.position, 3);
   for (const auto& v : mesh.vertices) append_floats(out, v.normal, 3);
+  for (const auto& v : mesh.vertices) append_floats(out, v.uv, 2);
+  for (const auto& v : mesh.vertices) append_floats(out, v.tangent, 4);
+  for (const auto& v : mesh.vertices) append_floats(out, v.color, 4);
   for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     uint32_t tri[3] = {mesh.indices[i], mesh.indices[i + 2], mesh.indices[i + 1]};
     out.append(reinterpret_cast<const char*>(tri), sizeof tri);

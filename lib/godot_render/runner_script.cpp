@@ -38,18 +38,30 @@ func load_mesh(o: Dictionary) -> ArrayMesh:
 	var ni: int = o["index_count"]
 	var pos := f.get_buffer(nv * 12).to_float32_array()
 	var nor := f.get_buffer(nv * 12).to_float32_array()
+	var tex := f.get_buffer(nv * 8).to_float32_array()
+	var tan := f.get_buffer(nv * 16).to_float32_array()
+	var col := f.get_buffer(nv * 16).to_float32_array()
 	var idx := f.get_buffer(ni * 4).to_int32_array()
 	var verts := PackedVector3Array()
 	var norms := PackedVector3Array()
+	var uvs := PackedVector2Array()
+	var colors := PackedColorArray()
 	verts.resize(nv)
 	norms.resize(nv)
+	uvs.resize(nv)
+	colors.resize(nv)
 	for i in nv:
 		verts[i] = Vector3(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])
 		norms[i] = Vector3(nor[3 * i], nor[3 * i + 1], nor[3 * i + 2])
+		uvs[i] = Vector2(tex[2 * i], tex[2 * i + 1])
+		colors[i] = Color(col[4 * i], col[4 * i + 1], col[4 * i + 2], col[4 * i + 3])
 	var arrays := []
 	arrays.resize(Mesh.ARRAY_MAX)
 	arrays[Mesh.ARRAY_VERTEX] = verts
 	arrays[Mesh.ARRAY_NORMAL] = norms
+	arrays[Mesh.ARRAY_TEX_UV] = uvs
+	arrays[Mesh.ARRAY_TANGENT] = tan
+	arrays[Mesh.ARRAY_COLOR] = colors
 	arrays[Mesh.ARRAY_INDEX] = idx
 	var mesh := ArrayMesh.new()
 	mesh.add_surface_from_arrays(Mesh.PRIMITIVE_TRIANGLES, arrays)

@@ -117,17 +117,16 @@ void plan_maps(const StyleModel& style, Plan& plan) {
     plan.features.insert("maps.alpha.cutout");
     UniformSpec cutoff = field_uniform("/maps/alpha/threshold", m.alpha_threshold);
     u.push_back(cutoff);
-    // The outline cuts the same pixels: it reads the base map's alpha through the same uv.
-    if (PassPlan* outline = find_pass(plan, PassKind::Outline)) {
-      std::vector<UniformSpec> o = outline->uniforms;
-      o.push_back(cutoff);
-      add_uv_uniforms(ResourceId::BaseMap, m.base, plan, o);
-      outline->uniforms = order_for_block(std::move(o));
-      outline->resources.push_back(map_resource(ResourceId::BaseMap, m.base));
-    }
-    if (plan.pass(PassKind::Hatch))
-      plan.notes.push_back("maps: the layered hatch pass does not cut by the base map's alpha yet; its ink covers "
-                           "cut-away pixels (fold the hatching, hatching.passes \"folded\", to cut it too)");
+    // The outline and the layered hatch pass cut the same pixels: they read the base map's
+    // alpha through the same uv.
+    for (PassKind kind : {PassKind::Outline, PassKind::Hatch})
+      if (PassPlan* pass = find_pass(plan, kind)) {
+        std::vector<UniformSpec> o = pass->uniforms;
+        o.push_back(cutoff);
+        add_uv_uniforms(ResourceId::BaseMap, m.base, plan, o);
+        pass->uniforms = order_for_block(std::move(o));
+        pass->resources.push_back(map_resource(ResourceId::BaseMap, m.base));
+      }
   }
   for (UniformSpec& spec : u) toon->uniforms.push_back(std::move(spec));
   toon->uniforms = order_for_block(std::move(toon->uniforms));

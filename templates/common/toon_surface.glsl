@@ -2,66 +2,7 @@
 // What the preset's maps and the mesh's vertex colors give one fragment (docs/shading-model.md,
 // "Maps"). Each <name>_map_texel(uv) is the target's filtered read of that texture; the
 // coordinates are the mesh's uv (origin at the image's top-left texel, as glTF and Vulkan).
-{{#maps_base}}
-
-// maps.base's coordinates{{#maps_base_uv}}: uv * scale + offset{{/maps_base_uv}}.
-vec2 base_map_uv(vec2 uv) {
-{{#maps_base_uv}}
-	return uv * vec2(base_map_scale_u, base_map_scale_v) + vec2(base_map_offset_u, base_map_offset_v);
-{{/maps_base_uv}}
-{{^maps_base_uv}}
-	return uv;
-{{/maps_base_uv}}
-}
-{{/maps_base}}
-{{#maps_shade}}
-
-// maps.shade's coordinates{{#maps_shade_uv}}: uv * scale + offset{{/maps_shade_uv}}.
-vec2 shade_map_uv(vec2 uv) {
-{{#maps_shade_uv}}
-	return uv * vec2(shade_map_scale_u, shade_map_scale_v) + vec2(shade_map_offset_u, shade_map_offset_v);
-{{/maps_shade_uv}}
-{{^maps_shade_uv}}
-	return uv;
-{{/maps_shade_uv}}
-}
-{{/maps_shade}}
-{{#maps_normal}}
-
-// maps.normal's coordinates{{#maps_normal_uv}}: uv * scale + offset{{/maps_normal_uv}}.
-vec2 normal_map_uv(vec2 uv) {
-{{#maps_normal_uv}}
-	return uv * vec2(normal_map_scale_u, normal_map_scale_v) + vec2(normal_map_offset_u, normal_map_offset_v);
-{{/maps_normal_uv}}
-{{^maps_normal_uv}}
-	return uv;
-{{/maps_normal_uv}}
-}
-{{/maps_normal}}
-{{#maps_control}}
-
-// maps.control's coordinates{{#maps_control_uv}}: uv * scale + offset{{/maps_control_uv}}.
-vec2 control_map_uv(vec2 uv) {
-{{#maps_control_uv}}
-	return uv * vec2(control_map_scale_u, control_map_scale_v) + vec2(control_map_offset_u, control_map_offset_v);
-{{/maps_control_uv}}
-{{^maps_control_uv}}
-	return uv;
-{{/maps_control_uv}}
-}
-{{/maps_control}}
-{{#maps_emission}}
-
-// maps.emission's coordinates{{#maps_emission_uv}}: uv * scale + offset{{/maps_emission_uv}}.
-vec2 emission_map_uv(vec2 uv) {
-{{#maps_emission_uv}}
-	return uv * vec2(emission_map_scale_u, emission_map_scale_v) + vec2(emission_map_offset_u, emission_map_offset_v);
-{{/maps_emission_uv}}
-{{^maps_emission_uv}}
-	return uv;
-{{/maps_emission_uv}}
-}
-{{/maps_emission}}
+{{map_uvs}}
 {{#maps_alpha_cutout}}
 
 // The base map's alpha, which maps.alpha "cutout" compares with alpha_cutoff (toon and outline

@@ -10,6 +10,9 @@ layout(location = 1) in vec3 view_normal;
 layout(location = 2) in vec3 object_position;
 layout(location = 3) in vec3 object_normal;
 {{/hatching_triplanar}}
+{{#maps_alpha_cutout}}
+layout(location = 4) in vec2 uv;
+{{/maps_alpha_cutout}}
 
 layout(location = 0) out vec4 out_color;
 
@@ -43,6 +46,12 @@ vec4 hatch_texel(vec2 uv, float lod) {
 {{/hatch_texture}}
 {{hatch_math}}
 
+{{#maps_alpha_cutout}}
+{{map_texels}}
+
+{{surface}}
+
+{{/maps_alpha_cutout}}
 void main() {
 {{#hatching_received_shadow}}
 	float shadow = toon_received_shadow(view_position);
@@ -58,4 +67,10 @@ void main() {
 	float coverage = hatch_coverage(object_position, object_normal, depth);
 {{/hatching_triplanar}}
 	out_color = vec4(hatch_color, hatch_alpha(coverage, depth));
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout": no ink where the toon pass cut the surface away.
+	if (toon_alpha(uv) < alpha_cutoff) {
+		discard;
+	}
+{{/maps_alpha_cutout}}
 }

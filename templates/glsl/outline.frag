@@ -13,6 +13,7 @@ layout(location = 0) out vec4 out_color;
 {{#maps_alpha_cutout}}
 {{texture_declarations}}
 {{map_texels}}
+
 {{surface}}
 
 {{/maps_alpha_cutout}}

@@ -42,6 +42,7 @@ layout(location = 0) out vec4 out_color;
 {{/toon_shadow_map}}
 {{#pass_maps}}
 {{map_texels}}
+
 {{surface}}
 
 {{/pass_maps}}

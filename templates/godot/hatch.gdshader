@@ -36,6 +36,12 @@ vec4 hatch_texel(vec2 uv, float lod) {
 {{/hatch_texture}}
 {{hatch_math}}
 
+{{#maps_alpha_cutout}}
+{{map_texels}}
+
+{{surface}}
+
+{{/maps_alpha_cutout}}
 {{#hatching_triplanar}}
 void vertex() {
 	object_position = VERTEX;
@@ -48,6 +54,12 @@ void fragment() {
 	ALBEDO = vec3(0.0, 0.0, 0.0);
 	EMISSION = hatch_color;
 	ALPHA = 0.0;
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout": no ink where the toon pass cut the surface away.
+	if (toon_alpha(UV) < alpha_cutoff) {
+		discard;
+	}
+{{/maps_alpha_cutout}}
 }
 
 void light() {

@@ -10,6 +10,7 @@ render_mode unshaded, cull_front;
 {{texture_declarations}}
 
 {{map_texels}}
+
 {{surface}}
 {{/maps_alpha_cutout}}
 

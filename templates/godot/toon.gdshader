@@ -65,6 +65,7 @@ varying float toon_rim_mask;
 {{/diffuse_curve}}
 {{#pass_maps}}
 {{map_texels}}
+
 {{surface}}
 
 {{/pass_maps}}

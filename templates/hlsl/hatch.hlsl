@@ -14,6 +14,9 @@
 struct HatchVertexInput {
 	[[vk::location(0)]] float3 position : POSITION;
 	[[vk::location(1)]] float3 normal : NORMAL;
+{{#maps_alpha_cutout}}
+	[[vk::location(2)]] float2 texcoord : TEXCOORD0;
+{{/maps_alpha_cutout}}
 };
 
 struct HatchVaryings {
@@ -24,6 +27,9 @@ struct HatchVaryings {
 	[[vk::location(2)]] float3 object_position : TEXCOORD2;
 	[[vk::location(3)]] float3 object_normal : TEXCOORD3;
 {{/hatching_triplanar}}
+{{#maps_alpha_cutout}}
+	[[vk::location(4)]] float2 uv : TEXCOORD4;
+{{/maps_alpha_cutout}}
 };
 
 {{helpers}}
@@ -50,12 +56,21 @@ float4 hatch_texel(float2 uv, float lod) {
 
 {{/hatch_texture}}
 {{hatch_math}}
+{{#maps_alpha_cutout}}
+
+{{map_texels}}
+
+{{surface}}
+{{/maps_alpha_cutout}}
 
 HatchVaryings hatch_vs(HatchVertexInput input) {
 	HatchVaryings output;
 	float4 p = mul(model_view, float4(input.position, 1.0));
 	output.view_position = p.xyz;
 	output.view_normal = mul((float3x3)normal_matrix, input.normal);
+{{#maps_alpha_cutout}}
+	output.uv = input.texcoord;
+{{/maps_alpha_cutout}}
 {{#hatching_triplanar}}
 	// The pattern is projected in object space, so it sticks to the object as it moves.
 	output.object_position = input.position;
@@ -80,5 +95,9 @@ float4 hatch_ps(HatchVaryings input) : SV_Target0 {
 {{#hatching_triplanar}}
 	float coverage = hatch_coverage(input.object_position, input.object_normal, depth);
 {{/hatching_triplanar}}
+{{#maps_alpha_cutout}}
+	// maps.alpha "cutout": no ink where the toon pass cut the surface away.
+	clip(toon_alpha(input.uv) - alpha_cutoff);
+{{/maps_alpha_cutout}}
 	return float4(hatch_color, hatch_alpha(coverage, depth));
 }

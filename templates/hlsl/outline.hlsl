@@ -22,6 +22,7 @@ struct OutlineVaryings {
 
 {{texture_declarations}}
 {{map_texels}}
+
 {{surface}}
 {{/maps_alpha_cutout}}
 

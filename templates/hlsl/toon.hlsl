@@ -58,6 +58,7 @@ struct ToonVaryings {
 {{/toon_shadow_map}}
 {{#pass_maps}}
 {{map_texels}}
+
 {{surface}}
 
 {{/pass_maps}}

@@ -110,7 +110,7 @@ TEST(GodotPack, ProjectHoldsThePresetFilesTheSceneAndTheRunner) {
   render::Mesh mesh = render::make_mesh(render::MeshKind::UvSphere, 64);
   EXPECT_EQ(jobs[0]["objects"][0]["vertex_count"], mesh.vertices.size());
   EXPECT_EQ(by_path[jobs[0]["objects"][0]["mesh"].get<std::string>().substr(6)].size(),
-            mesh.vertices.size() * 24 + mesh.indices.size() * 4);
+            mesh.vertices.size() * 64 + mesh.indices.size() * 4);
   // A point light cannot be mirrored (Godot's omni falloff differs): refused with the reason.
   render::Scene lit = render::make_sphere_scene(64);
   lit.lights[0].directional = false;

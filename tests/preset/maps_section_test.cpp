@@ -72,16 +72,16 @@ TEST_F(MapsSection, BadMapsArePositionedErrors) {
     std::string maps;
     std::string message;  // with its position
   } cases[] = {
-      {R"({"base": {"texture": "tex/missing.png"}})", "look.json:1:82: error: texture \"tex/missing.png\" does not exist"},
-      {R"({"base": {"texture": "tex/broken.png"}})", "look.json:1:82: error: texture \"tex/broken.png\" does not decode as PNG"},
-      {R"({"base": {}})", "look.json:1:71: error: a map needs `texture`"},
+      {R"({"base": {"texture": "tex/missing.png"}})", "look.json:1:71: error: texture \"tex/missing.png\" does not exist"},
+      {R"({"base": {"texture": "tex/broken.png"}})", "look.json:1:71: error: texture \"tex/broken.png\" does not decode as PNG"},
+      {R"({"base": {}})", "look.json:1:59: error: a map needs `texture`"},
       {R"({"control": {"texture": "tex/albedo.png", "shading_shift": "red"}})",
-       "look.json:1:124: error: `shading_shift` is `red`; expected one of `none`, `r`, `g`, `b`, `a`, `vertex.r`"},
+       "look.json:1:109: error: `shading_shift` is `red`; expected one of `none`, `r`, `g`, `b`, `a`, `vertex.r`"},
       {R"({"normal": {"texture": "tex/gray_alpha.png"}})",
-       "look.json:1:84: error: normal map \"tex/gray_alpha.png\" has no color channels"},
-      {R"({"control": {"rim_mask": "b"}})", "look.json:1:96: error: `rim_mask` reads the control map, but `control` has no `texture`"},
-      {R"({"alpha": {"mode": "cutout"}})", "look.json:1:82: error: `mode` \"cutout\" cuts by the base map's alpha"},
-      {R"({"base": {"texture": "../x.png"}})", "look.json:1:82: error: texture path \"../x.png\" leaves the preset's folder"},
+       "look.json:1:73: error: normal map \"tex/gray_alpha.png\" has no color channels"},
+      {R"({"control": {"rim_mask": "b"}})", "look.json:1:75: error: `rim_mask` reads the control map, but `control` has no `texture`"},
+      {R"({"alpha": {"mode": "cutout"}})", "look.json:1:69: error: `mode` \"cutout\" cuts by the base map's alpha"},
+      {R"({"base": {"texture": "../x.png"}})", "look.json:1:71: error: texture path \"../x.png\" leaves the preset's folder"},
       {R"({"emission": {"texture": "tex/albedo.png", "strength": 20}})", "`strength` is 20, outside its range [0, 16]"},
   };
   for (const auto& c : cases) {
@@ -96,7 +96,7 @@ TEST_F(MapsSection, BadMapWritesNothing) {
   fs::path out = root_ / "out";
   std::string err;
   EXPECT_EQ(test::run_cli("build " + preset_path() + " -o " + out.string(), nullptr, &err), 3);
-  EXPECT_NE(err.find("look.json:1:84: error: normal map"), std::string::npos) << err;
+  EXPECT_NE(err.find("look.json:1:73: error: normal map"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "m"));
 }
 

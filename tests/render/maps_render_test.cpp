@@ -11,6 +11,7 @@
 #include "compare/render_check.h"
 #include "image/image.h"
 #include "render/preset_input.h"
+#include "reference/map_reference.h"
 #include "render_test_util.h"
 #include "test_support.h"
 
@@ -139,6 +140,43 @@ TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
     EXPECT_FALSE(px[0] < 10 && px[1] < 10 && px[2] < 10) << "outline pixel at (48, " << y << ")";
   }
   fs::remove_all(dir);
+}
+
+// The reference's texture filtering, pinned to docs/shading-model.md "Maps": sRGB decoded per
+// texel before the bilinear weights, repeat wrapping, and the uv sphere's layout.
+TEST(MapsReference, FiltersLikeVulkan) {
+  TextureMap map;
+  map.present = true;
+  map.mipmaps = false;
+  ImageRGBA8 img(2, 1);
+  uint8_t texels[8] = {0, 0, 0, 255, 255, 255, 255, 255};
+  std::copy(texels, texels + 8, img.pixels.begin());
+  reference::MapImage m{true, true, &map, {img}};
+  // Halfway between the two texel centres: the mean of the decoded values, not of the bytes.
+  auto mid = reference::sample_map(m, 0.5, 0.5, 0);
+  EXPECT_NEAR(mid[0], 0.5, 1e-12);
+  // At u = 0 (a texel edge) repeat addressing blends texel 0 with texel 1 across the seam.
+  EXPECT_NEAR(reference::sample_map(m, 0.0, 0.5, 0)[0], 0.5, 1e-12);
+  map.repeat = false;
+  EXPECT_NEAR(reference::sample_map(m, 0.0, 0.5, 0)[0], 0.0, 1e-12);
+  m.srgb = false;
+  map.repeat = true;
+  EXPECT_NEAR(reference::sample_map(m, 0.25, 0.5, 0)[0], 0.0, 1e-12);  // a texel centre
+  // The uv sphere: +X at u = 0, -Z (a quarter turn counter-clockwise seen from +Y) at u = 0.25.
+  auto a = reference::sphere_uv({1, 0, 0}), b = reference::sphere_uv({0, 0, -1}), top = reference::sphere_uv({0, 1, 0});
+  EXPECT_NEAR(a[0], 0.0, 1e-12);
+  EXPECT_NEAR(a[1], 0.5, 1e-12);
+  EXPECT_NEAR(b[0], 0.25, 1e-12);
+  EXPECT_NEAR(top[1], 0.0, 1e-12);
+  // ... and the procedural mesh agrees with it at a vertex.
+  render::Mesh mesh = render::make_uv_sphere(1.0, 8, 4);
+  const render::Vertex& v = mesh.vertices[size_t(1 * 9 + 2)];  // ring 1, segment 2
+  auto uv = reference::sphere_uv({v.normal[0], v.normal[1], v.normal[2]});
+  EXPECT_NEAR(uv[0], v.uv[0], 1e-6);
+  EXPECT_NEAR(uv[1], v.uv[1], 1e-6);
+  render::Vec3 t = reference::sphere_tangent({v.normal[0], v.normal[1], v.normal[2]});
+  EXPECT_NEAR(t.x, v.tangent[0], 1e-6);
+  EXPECT_NEAR(t.z, v.tangent[2], 1e-6);
 }
 
 TEST(MapsRender, VertexColorControlsNeedMeshColors) {

@@ -1,0 +1,3 @@
+vec4 {{map}}_map_texel(vec2 uv) {
+	return texture({{map}}_map, uv);
+}
