@@ -48,12 +48,14 @@ SIZE = 64
 
 
 def base(x, y):
-    """A peach surface with a soft rust belt below the equator and faint vertical stripes."""
+    """A peach surface with a soft rust belt below the equator, a little warmer on one side.
+    No fine detail along u: near the sphere's poles a pixel covers every longitude, and how a
+    GPU picks the mip level there is its own approximation (docs/shading-model.md, "Maps")."""
     u, v = uv(x, y, SIZE)
-    belt = math.exp(-(((v - 0.62) / 0.07) ** 2))
-    stripes = 0.92 + 0.08 * math.cos(2 * math.pi * 4 * u)
+    belt = math.exp(-(((v - 0.62) / 0.12) ** 2))
+    warm = 0.96 + 0.04 * math.cos(2 * math.pi * u)
     c = lerp((0.95, 0.79, 0.69), (0.78, 0.35, 0.27), belt)
-    return tuple(ch * stripes for ch in c)
+    return tuple(ch * warm for ch in c)
 
 
 def shade(x, y):

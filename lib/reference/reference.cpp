@@ -258,6 +258,17 @@ double uv_footprint(const std::vector<Geometry>& geo, int w, int h, int x, int y
   };
   const Geometry* self = at(x, y);
   if (!self) return 0;
+  // The larger of |du| and |dv|: Vulkan lets rho be approximated so, and lavapipe does.
+  auto step = [](const Geometry& a, const Geometry& b) {
+    double du = b.u - a.u;
+    du -= std::round(du);
+    return std::max(std::fabs(du), std::fabs(b.v - a.v));
+  };
+  // GPUs take the level of detail per 2x2 quad from its first pixel's row and column (coarse
+  // derivatives, as lavapipe does); the same when the whole quad is on the sphere.
+  int qx = x & ~1, qy = y & ~1;
+  const Geometry *q0 = at(qx, qy), *qx1 = at(qx + 1, qy), *qy1 = at(qx, qy + 1);
+  if (q0 && qx1 && qy1) return std::max(step(*q0, *qx1), step(*q0, *qy1));
   auto along = [&](bool along_x) {
     int c = along_x ? x : y;
     int partner = (c % 2 == 0) ? c + 1 : c - 1, other = (c % 2 == 0) ? c - 1 : c + 1;
@@ -269,6 +280,17 @@ double uv_footprint(const std::vector<Geometry>& geo, int w, int h, int x, int y
     return std::hypot(du, p->v - self->v);
   };
   return std::max(along(true), along(false));
+}
+
+// The same for a pixel whose centre misses the sphere (an MSAA edge pixel): its quad's
+// attributes extrapolated past the silhouette, as the GPU's helper pixels have them.
+double extended_footprint(const Context& c, int x, int y) {
+  if (!c.maps) return 0;
+  int qx = x & ~1, qy = y & ~1;
+  Geometry q0 = geometry(c, qx + 0.5, qy + 0.5, true), q1 = geometry(c, qx + 1.5, qy + 0.5, true),
+           q2 = geometry(c, qx + 0.5, qy + 1.5, true);
+  std::vector<Geometry> quad = {q0, q1, q2, q2};
+  return uv_footprint(quad, 2, 2, 0, 0);
 }
 
 // dFdx / dFdy by the 2x2-quad rule: the difference to the other pixel of the same quad column/row,
@@ -557,7 +579,9 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
         bool on_sphere = samples.size() == 1 ? center.hit : intersect(ray_direction(c, px, py), c.center, c.radius).has_value();
         if (on_sphere) {
           // shading runs once per pixel (at its center) and covers every sample it owns
-          if (!center_color) center_color = shade(c, raw_terms(c, geometry(c, x + 0.5, y + 0.5, true), 0), no_width, nullptr);
+          if (!center_color)
+            center_color = shade(c, raw_terms(c, geometry(c, x + 0.5, y + 0.5, true), extended_footprint(c, x, y)),
+                                 no_width, nullptr);
           sum = sum + hatched(*center_color, idx);
         } else if (samples.size() == 1 ? info.region == Region::Outline : in_outline(c, px, py)) {
           sum = sum + c.outline_color;

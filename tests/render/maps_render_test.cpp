@@ -28,7 +28,9 @@ render::Scene sphere() {
   return s;
 }
 
-// Every map with linear filtering (nearest texel edges would be a sub-pixel lottery).
+// Every map with linear filtering (nearest texel edges would be a sub-pixel lottery) and no
+// mipmaps: how lavapipe picks a mip level (near the sphere's poles above all) is not what the
+// reference models within the tolerance (docs/shading-model.md, "Maps").
 json every_map() {
   return json::parse(R"({
     "name": "every_map",
@@ -38,12 +40,12 @@ json every_map() {
     "rim": {"threshold": 0.3, "feather_px": 1},
     "outline": {"unit": "pixels", "width": 1.5},
     "maps": {
-      "base": {"texture": "textures/base.png"},
-      "shade": {"texture": "textures/shade.png"},
-      "normal": {"texture": "textures/ridges_normal.png", "strength": 0.6},
+      "base": {"texture": "textures/base.png", "mipmaps": false},
+      "shade": {"texture": "textures/shade.png", "mipmaps": false},
+      "normal": {"texture": "textures/ridges_normal.png", "strength": 0.6, "mipmaps": false},
       "control": {"texture": "textures/control.png", "shading_shift": "r", "shading_shift_strength": 0.4,
-                  "specular_mask": "g", "rim_mask": "vertex.g"},
-      "emission": {"texture": "textures/glow_band.png", "strength": 0.4}
+                  "specular_mask": "g", "rim_mask": "vertex.g", "mipmaps": false},
+      "emission": {"texture": "textures/glow_band.png", "strength": 0.4, "mipmaps": false}
     }
   })");
 }
