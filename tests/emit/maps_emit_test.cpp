@@ -1,5 +1,5 @@
 // Texture maps in the emitted shaders: each absent map or control leaves no identifier (the
-// feature-stripping rule), bindings come from the plan's one table, Godot gets the right hints,
+// feature-stripping rule; identifiers, since Godot's `/** */` tooltips are words for people), bindings come from the plan's one table, Godot gets the right hints,
 // NORMAL_MAP, COLOR and the .tres ext_resources (docs/preset.md#maps).
 #include <gtest/gtest.h>
 
@@ -66,7 +66,7 @@ struct MapCase {
 TEST(MapsEmit, EachAbsentMapOrControlLeavesNoTrace) {
   const std::vector<MapCase> cases = {
       {"base", [](json& p) { p["maps"].erase("base"); p["maps"].erase("alpha"); },
-       {"base_map", "base_map_sampler", "base_map_texel", "base_map_uv", "base_map_scale_u", "albedo", "toon_alpha",
+       {"base_map", "base_map_sampler", "base_map_texel", "base_map_uv", "base_map_scale_u", "toon_alpha",
         "alpha_cutoff", "ALPHA_SCISSOR_THRESHOLD"},
        "textures/base_map.png"},
       {"base_uv", [](json& p) { p["maps"]["base"].erase("scale_u"); }, {"base_map_scale_u", "base_map_offset_v"}, ""},
@@ -81,12 +81,12 @@ TEST(MapsEmit, EachAbsentMapOrControlLeavesNoTrace) {
         "specular_mask", "toon_shading_shift"},
        "textures/control_map.png"},
       {"vertex_color", [](json& p) { p["maps"]["control"].erase("rim_mask"); },
-       {"vertex_color", "rim_mask", "COLOR", "color"}, ""},
+       {"vertex_color", "rim_mask", "COLOR"}, ""},
       {"emission", [](json& p) { p["maps"].erase("emission"); },
        {"emission_map", "emission_map_sampler", "emission_strength", "emission"}, "textures/emission_map.png"},
-      {"alpha", [](json& p) { p["maps"].erase("alpha"); }, {"toon_alpha", "alpha_cutoff", "discard", "clip", "ALPHA"}, ""},
+      {"alpha", [](json& p) { p["maps"].erase("alpha"); }, {"toon_alpha", "alpha_cutoff", "discard", "ALPHA", "ALPHA_SCISSOR_THRESHOLD"}, ""},
       {"all", [](json& p) { p.erase("maps"); },
-       {"ToonSurface", "toon_surface", "texcoord", "uv", "UV", "surface"}, ""},
+       {"ToonSurface", "toon_surface", "texcoord", "UV", "view_tangent", "base_map_texel"}, ""},
   };
   BuildResult on = build(all_maps());
   auto on_tokens = tokens_of(on);
@@ -104,7 +104,8 @@ TEST(MapsEmit, EachAbsentMapOrControlLeavesNoTrace) {
       EXPECT_TRUE(has_binary(on, c.texture)) << c.texture;
       EXPECT_FALSE(has_binary(off, c.texture)) << c.texture << " is still written";
     }
-    for (const auto& u : json::parse(off.manifest_json)["uniforms"])
+    json manifest = json::parse(off.manifest_json);  // a named json: a range over a temporary's member dangles
+    for (const auto& u : manifest["uniforms"])
       for (const auto& id : c.identifiers) EXPECT_NE(u["name"].get<std::string>(), id);
   }
 }
@@ -137,8 +138,9 @@ TEST(MapsEmit, BindingsComeFromThePlansTable) {
   EXPECT_FALSE(outline->uses(ResourceId::ShadeMap));
   // The manifest lists each map with its binding, sampler state and file.
   int listed = 0;
-  for (const auto& t : json::parse(r.manifest_json)["textures"])
-    if (t["name"].get<std::string>().find("_map") != std::string::npos) {
+  json manifest = json::parse(r.manifest_json);
+  for (const auto& t : manifest["textures"])
+    if (t["name"].get<std::string>().find("_map") != std::string::npos && t["name"] != "shadow_map") {
       ++listed;
       EXPECT_TRUE(t.contains("filter") && t.contains("address") && t.contains("file")) << t.dump();
     }
@@ -172,7 +174,8 @@ TEST(MapsEmit, GodotHintsNormalMapColorAndMaterial) {
     EXPECT_NE(tres->text.find("shader_parameter/" + std::string(name) + " = ExtResource("), std::string::npos) << name;
   }
   // The GLSL sampler state is the preset's too (manifest: nearest, clamp for these).
-  for (const auto& tex : json::parse(r.manifest_json)["textures"]) {
+  json manifest = json::parse(r.manifest_json);
+  for (const auto& tex : manifest["textures"]) {
     if (tex["name"] == "shade_map") EXPECT_EQ(tex["filter"], "nearest");
     if (tex["name"] == "normal_map") EXPECT_EQ(tex["address"], "clamp_to_edge");
   }

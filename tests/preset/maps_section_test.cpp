@@ -111,7 +111,7 @@ TEST_F(MapsSection, BuildShipsTheCheckedBytes) {
   EXPECT_EQ(original, copy);
   // No preset string reaches shader code: the path appears in no emitted shader.
   for (const auto& e : fs::recursive_directory_iterator(out / "m")) {
-    if (e.path().extension() == ".png") continue;
+    if (!e.is_regular_file() || e.path().extension() == ".png") continue;
     std::ifstream f(e.path().string(), std::ios::binary);
     std::string text((std::istreambuf_iterator<char>(f)), {});
     if (e.path().filename() != "manifest.json") EXPECT_EQ(text.find("albedo.png"), std::string::npos) << e.path();
