@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <stdexcept>
 
 namespace toonc {
 
@@ -58,6 +59,24 @@ const std::vector<FeatureInfo>& all_features() {
       {Feature::EdgesDepthScaled, "edges.depth_scaled", false, ""},
       {Feature::EdgesGrazingMask, "edges.grazing_mask", false, ""},
       {Feature::EdgesDilate, "edges.dilate", false, ""},
+      {Feature::MapsBase, "maps.base", false, ""},
+      {Feature::MapsShade, "maps.shade", false, ""},
+      {Feature::MapsNormal, "maps.normal", false, ""},
+      {Feature::MapsControl, "maps.control", false, ""},
+      {Feature::MapsEmission, "maps.emission", false, ""},
+      {Feature::MapsBaseUv, "maps.base.uv", false, ""},
+      {Feature::MapsShadeUv, "maps.shade.uv", false, ""},
+      {Feature::MapsNormalUv, "maps.normal.uv", false, ""},
+      {Feature::MapsControlUv, "maps.control.uv", false, ""},
+      {Feature::MapsEmissionUv, "maps.emission.uv", false, ""},
+      {Feature::MapsUv, "maps.uv", false, ""},
+      {Feature::MapsSurface, "maps.surface", false, ""},
+      {Feature::MapsLighting, "maps.lighting", false, ""},
+      {Feature::MapsVertexColor, "maps.vertex_color", false, ""},
+      {Feature::MapsAlphaCutout, "maps.alpha.cutout", false, ""},
+      {Feature::ControlsShadingShift, "controls.shading_shift", false, ""},
+      {Feature::ControlsSpecularMask, "controls.specular_mask", false, ""},
+      {Feature::ControlsRimMask, "controls.rim_mask", false, ""},
       {Feature::AnyFeather, "any_feather", true, "some diffuse, specular or rim step is feathered (the shared feather helper)"},
       {Feature::AnyHardStep, "any_hard_step", true, "some step is hard (the tie-stable hard-step helper): a diffuse step or band, specular or rim without feather, or a banded hatch mask without a curve"},
       {Feature::ReceivedShadows, "shadow", true, "received shadows fold into the bands or attenuate after them"},
@@ -75,6 +94,12 @@ const FeatureInfo& feature_info(Feature feature) {
   const FeatureInfo& info = all_features()[static_cast<size_t>(feature)];
   assert(info.feature == feature && "the table's rows follow the enum's order");
   return info;
+}
+
+Feature feature_named(std::string_view name) {
+  for (const FeatureInfo& info : all_features())
+    if (info.name == name) return info.feature;
+  throw std::logic_error("no feature is named `" + std::string(name) + "` (lib/plan/features.cpp)");
 }
 
 std::string feature_flag(Feature feature) {

@@ -65,6 +65,25 @@ enum class Feature {
   EdgesDepthScaled,
   EdgesGrazingMask,
   EdgesDilate,
+  // The texture maps and controls (lib/plan/plan_maps.cpp).
+  MapsBase,
+  MapsShade,
+  MapsNormal,
+  MapsControl,
+  MapsEmission,
+  MapsBaseUv,
+  MapsShadeUv,
+  MapsNormalUv,
+  MapsControlUv,
+  MapsEmissionUv,
+  MapsUv,
+  MapsSurface,
+  MapsLighting,
+  MapsVertexColor,
+  MapsAlphaCutout,
+  ControlsShadingShift,
+  ControlsSpecularMask,
+  ControlsRimMask,
   // Derived from the ones above by the plan (derive_combined_features), for the templates only.
   AnyFeather,
   AnyHardStep,
@@ -86,6 +105,9 @@ struct FeatureInfo {
 };
 
 const std::vector<FeatureInfo>& all_features();  // in enum order
+// The row named `name`; a name that is no row is a programming error (std::logic_error), so a
+// misspelt feature fails the first test that reaches it instead of switching nothing.
+Feature feature_named(std::string_view name);
 const FeatureInfo& feature_info(Feature feature);
 // The template flag: the name with '.' as '_' ("diffuse_curve").
 std::string feature_flag(Feature feature);
@@ -94,6 +116,9 @@ class FeatureSet {
  public:
   void insert(Feature f) { bits_.set(static_cast<size_t>(f)); }
   bool has(Feature f) const { return bits_.test(static_cast<size_t>(f)); }
+  // By name, for names composed at run time ("maps." + a map's prefix): must be a row.
+  void insert(std::string_view name) { insert(feature_named(name)); }
+  bool has(std::string_view name) const { return has(feature_named(name)); }
   // The names of the features that are on and not derived, sorted: the manifest's list.
   std::vector<std::string> listed_names() const;
 

@@ -59,8 +59,10 @@ struct Plan {
   std::vector<float> band_lut;        // curve mode: the baked LUT, lut_size texels
   bool baked = false;                 // uniforms folded into constants (--bake)
   SceneModel scene;                   // the scene it was specialized for
+  MapsStyle maps;                     // the style's maps as specialized (control sources, for the emitters)
 
   bool has(Feature feature) const { return features.has(feature); }
+  bool has(std::string_view feature) const { return features.has(feature); }  // a row's name
   const PassPlan* pass(PassKind kind) const;
 };
 
