@@ -48,6 +48,9 @@ TEST(FeatureTable, EveryRowIsTestedByATemplate) {
   const std::set<std::string> selected_in_code = {
       "outline", "hatching_layered", "edges",  // a pass of the plan: its own files (PassPlan)
       "hatching",                              // the hatch library is pasted in (add_shading_library)
+      // a map's UV scale/offset: its four uniforms (field table) and its map_uv.glsl instance
+      // (set_pass_maps in emit/shader_context.cpp)
+      "maps_base_uv", "maps_shade_uv", "maps_normal_uv", "maps_control_uv", "maps_emission_uv",
   };
   for (const FeatureInfo& info : all_features()) {
     std::string flag = feature_flag(info.feature);
