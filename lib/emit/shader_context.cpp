@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <set>
 
 namespace toonc {
 
@@ -93,11 +94,59 @@ TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target
   return ctx;
 }
 
-std::string render_common(const std::string& file, const TemplateContext& ctx) {
-  std::string path = "templates/common/" + file;
-  std::string text = render_template(embedded_file(path), ctx, path);
-  while (!text.empty() && text.back() == '\n') text.pop_back();  // the skeleton places the spacing
-  return text;
+std::vector<shading::Global> library_globals(const Plan& plan) {
+  std::vector<shading::Global> out;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& name, const std::string& glsl_type, int array) {
+    shading::Type t = shading::type_from_name(glsl_type);
+    if (t.size == 0 || !seen.insert(name).second) return;  // matrices: the skeletons' part
+    t.array = array;
+    out.push_back({name, t});
+  };
+  for (const auto& pass : plan.passes) {
+    for (const auto& u : pass.uniforms) add(u.name, u.type == UniformType::Color ? "vec3" : "float", 0);
+    for (const auto& r : pass.resources)
+      for (const auto& m : r.block_members) add(m.name, m.type, m.array_size);
+  }
+  return out;
+}
+
+shading::Library parse_common(const std::string& file, const TemplateContext& ctx, const Plan& plan,
+                              const std::vector<const shading::Library*>& earlier) {
+  shading::LibrarySource source;
+  source.file = "templates/common/" + file;
+  source.original = std::string(embedded_file(source.file));
+  source.text = render_template(source.original, ctx, source.file, &source.origin);
+  while (!source.text.empty() && source.text.back() == '\n') {  // the skeleton places the spacing
+    source.text.pop_back();
+    source.origin.pop_back();
+  }
+  return shading::parse_library(source, library_globals(plan), earlier);
+}
+
+namespace {
+
+struct Spelling {
+  const TargetTraits& target;
+  const Plan& plan;
+};
+
+std::string spell_uniform(const std::string& name, const void* user) {
+  const auto* s = static_cast<const Spelling*>(user);
+  return s->target.uniform_spelling(name, s->plan);
+}
+
+}  // namespace
+
+std::string write_common(const TargetTraits& target, const Plan& plan, const shading::Library& piece) {
+  Spelling spelling{target, plan};
+  shading::WriterOptions options;
+  options.language = target.library_language;
+  if (target.uniform_spelling) {
+    options.global_spelling = spell_uniform;
+    options.user = &spelling;
+  }
+  return shading::write_library(piece, options);
 }
 
 // A resource lookup written once per target (it reads target-specific texture syntax, so it is not
@@ -109,15 +158,17 @@ std::string render_target_piece(const TargetTraits& target, const std::string& n
   return text;
 }
 
-void add_shading_library(TemplateContext& ctx, const TargetTraits& target) {
-  auto piece = [&](const std::string& file) {
-    return target.write_library(render_common(file, ctx), "templates/common/" + file);
-  };
-  ctx.values["helpers"] = piece("toon_helpers.glsl");
-  ctx.values["lighting"] = piece("toon_lighting.glsl");
-  ctx.values["host"] = target.engine_lights ? "" : piece("toon_host.glsl");
-  ctx.values["outline_math"] = piece("outline_math.glsl");
-  ctx.values["hatch_math"] = ctx.flags.count("hatching") ? piece("hatch_math.glsl") : "";
+void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan) {
+  // In the order the skeletons print them: each piece may call the functions of those above it.
+  shading::Library helpers = parse_common("toon_helpers.glsl", ctx, plan);
+  shading::Library lighting = parse_common("toon_lighting.glsl", ctx, plan, {&helpers});
+  ctx.values["helpers"] = write_common(target, plan, helpers);
+  ctx.values["lighting"] = write_common(target, plan, lighting);
+  ctx.values["host"] =
+      target.engine_lights ? "" : write_common(target, plan, parse_common("toon_host.glsl", ctx, plan, {&helpers, &lighting}));
+  ctx.values["outline_math"] = write_common(target, plan, parse_common("outline_math.glsl", ctx, plan));
+  ctx.values["hatch_math"] =
+      ctx.flags.count("hatching") ? write_common(target, plan, parse_common("hatch_math.glsl", ctx, plan, {&helpers})) : "";
   ctx.values["band_curve_sampler"] = render_target_piece(target, "band_curve_sampler", ctx);
   ctx.values["received_shadow"] = target.engine_lights ? "" : render_target_piece(target, "received_shadow", ctx);
 }

@@ -49,7 +49,7 @@ void cross_check_reflection(BuildResult& r, const std::string& display_root) {
       for (const StageResult& sa : a.stages) {
         for (const StageResult& sb : b.stages) {
           if (sa.program != sb.program || stage_from_name(sa.stage) != stage_from_name(sb.stage)) continue;
-          if (!sa.valid || !sb.valid) continue;
+          if (!sa.valid || !sb.valid || sa.spirv.empty() || sb.spirv.empty()) continue;  // WGSL: no SPIR-V
           for (const auto& d : compare_reflections(sa.reflection, target_name(a.language), sb.reflection,
                                                    target_name(b.language))) {
             r.diagnostics.error(display_root + b.path, {}, std::string(pass_name(b.pass)) + " " + sb.entry +
