@@ -166,7 +166,9 @@ void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const
   ctx.values["lighting"] = write_common(target, plan, lighting);
   ctx.values["host"] =
       target.engine_lights ? "" : write_common(target, plan, parse_common("toon_host.glsl", ctx, plan, {&helpers, &lighting}));
-  ctx.values["outline_math"] = write_common(target, plan, parse_common("outline_math.glsl", ctx, plan));
+  // Each piece only where a skeleton prints it: its uniforms exist only then.
+  ctx.values["outline_math"] =
+      ctx.flags.count("outline_pixels") ? write_common(target, plan, parse_common("outline_math.glsl", ctx, plan)) : "";
   ctx.values["hatch_math"] =
       ctx.flags.count("hatching") ? write_common(target, plan, parse_common("hatch_math.glsl", ctx, plan, {&helpers})) : "";
   ctx.values["band_curve_sampler"] = render_target_piece(target, "band_curve_sampler", ctx);

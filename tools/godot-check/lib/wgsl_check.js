@@ -24,7 +24,7 @@ const WEBGPU_ARGS = [
 
 // The render pipelines of one module: every fragment entry with the module's vertex entry.
 function pipelinesOf(code) {
-  const vertex = [...code.matchAll(/@vertex\s+fn\s+(\w+)\s*\(([^)]*)\)/g)];
+  const vertex = [...code.matchAll(/@vertex\s+fn\s+(\w+)\s*\(([\s\S]*?)\)\s*->/g)];  // name, parameters
   const fragments = [...code.matchAll(/@fragment\s+fn\s+(\w+)\s*\(/g)].map((m) => m[1]);
   if (vertex.length !== 1) return [];
   const vertexInputs = (vertex[0][2].match(/@location\(/g) || []).length;
