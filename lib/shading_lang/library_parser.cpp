@@ -314,6 +314,8 @@ class Parser {
     const Token& first = peek();
     check_word(first);
     if (first.kind == Token::Kind::Comment) {
+      if (first.lead.find('\n') == std::string::npos)
+        fail(first, "a comment after code on the same line is outside the subset: put it on its own line above");
       s->kind = Stmt::Kind::Comment;
       s->comment = next().text;
     } else if (is("{")) {

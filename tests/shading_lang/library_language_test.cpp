@@ -126,7 +126,8 @@ TEST(LibraryLanguage, ConstructsOutsideTheSubsetArePositionedErrors) {
   EXPECT_EQ(error_of("vec2 f(vec2 v) {\n\tv.xy = v;\n\treturn v;\n}"),
             "templates/common/test.glsl:2:2: error: assigning to a multi-component swizzle is outside the subset (WGSL has none)");
   EXPECT_EQ(error_of("float f(float x) {\n\treturn x; // trailing\n}"),
-            "templates/common/test.glsl:2:12: error: expected `}`, found `// trailing`");
+            "templates/common/test.glsl:2:12: error: a comment after code on the same line is outside the subset: put it on "
+            "its own line above");
 }
 
 TEST(LibraryLanguage, HooksAreDeclaredInOneTable) {
