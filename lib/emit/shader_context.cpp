@@ -58,7 +58,7 @@ TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target
       "diffuse.step", "diffuse.bands", "diffuse.curve", "diffuse.curve.log2_remap", "diffuse.graded",
       "diffuse.feather", "specular", "specular.feather", "rim", "rim.graded", "rim.feather", "shadows.fold",
       "shadows.after", "lights.accumulate", "lights.clamp", "outline", "outline.pixels", "outline.model",
-      "outline.fade", "ambient", "lights.point", "lights.single",
+      "outline.fade", "ambient", "lights.point", "lights.spot", "lights.single",
       // The hatching layer (lib/plan/plan_hatch.cpp).
       "hatching", "hatching.layered", "hatching.folded", "hatching.screen", "hatching.triplanar", "hatching.rgb_texture",
       "hatching.threshold_texture", "hatching.procedural.lines", "hatching.procedural.cross_hatch",

@@ -94,6 +94,9 @@ Rendered render_style(const StyleModel& style, const render::Scene& scene, Targe
 std::vector<double> gpu_alpha(const StyleModel& hatched, const render::Scene& scene, Target target) {
   StyleModel plain = hatched;
   plain.hatching.enabled = false;
+  // The toon under the ink has no received shadows (the hatch layer owns them), so neither has
+  // the plain render: the two toon colors are the same and their ratio is the ink's.
+  plain.shadows = ShadowMode::None;
   Rendered with = render_style(hatched, scene, target), without = render_style(plain, scene, target);
   EXPECT_TRUE(with.ok) << with.error;
   EXPECT_TRUE(without.ok) << without.error;
