@@ -280,7 +280,7 @@ CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& globa
       ->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_flag("--compare", a->compare,
-                "Compare against the CPU reference (lone-sphere scene; the edge pass on any scene); exit 6 on mismatch");
+                "Compare against the CPU reference (spheres, cubes, planes; several objects without outlines at 1 sample; the edge pass on any scene); exit 6 on mismatch");
   cmd->add_option("--diff", a->diff, "With --compare: write a diff image here");
   cmd->add_option("--reference-out", a->reference_out, "With --compare: write the reference image here");
   cmd->add_option("--probe-tolerance", a->probe_tolerance, "With --compare: probe tolerance in 8-bit levels")

@@ -190,7 +190,9 @@ bool make_shadow_map(Renderer::Impl& vk, Cleanup& cleanup, const Scene& scene, c
   if (!make_shader(vk, cleanup, shadow_vertex(), &vs, error)) return false;
   PipelineDesc desc{rp, layout, vs, VK_NULL_HANDLE, "main", "", VK_CULL_MODE_BACK_BIT, VK_SAMPLE_COUNT_1_BIT,
                     size, size};
-  desc.depth_bias_slope = float(options.slope_bias);
+  // PCF's outer taps lie r texels away, where a sloped surface's own stored depth is r slopes
+  // nearer the light: the slope bias grows by r so that they do not shadow the surface itself.
+  desc.depth_bias_slope = float(options.slope_bias + options.pcf_radius);
   return make_pipeline(vk, cleanup, desc, &out->pipeline, error);
 }
 

@@ -11,7 +11,8 @@
 // - Bias: ShadowOptions::bias scene units along the light's axis, converted to the map's depth
 //   (shadow_params.x), plus the rasterizer's slope-scaled bias in the depth pass.
 // - Filtering: shadow_params.y = PCF radius r: the shader averages (2r+1)^2 nearest-texel
-//   comparisons (r = 0: one tap, a hard edge).
+//   comparisons (r = 0: one tap, a hard edge); the slope bias grows by r texels' slope, so the
+//   outer taps of a sloped lit surface do not find the surface itself nearer the light.
 #pragma once
 
 #include <string>

@@ -52,7 +52,7 @@ TEST(CliRender, UsageErrors) {
                               out_path("x.png") + " --mesh teapot",
                           &out, &err),
             2);
-  // The reference renders only the lone sphere.
+  // The reference has no exact torus: the objects scene cannot be compared.
   EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " + out_path("x.png") +
                               " --scene objects --size 32 --compare",
                           &out, &err),

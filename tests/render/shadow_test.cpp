@@ -5,8 +5,10 @@
 // an all-lit 1x1 map, so every one of these differed from the reference where shadows fall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "compare/render_check.h"
 #include "reference/scene_trace.h"
@@ -27,10 +29,15 @@ render::Renderer& renderer() {
   return *r;
 }
 
-// The edges scene without outlines (the reference draws hulls around a lone sphere only).
+// The edges scene without outlines (the reference draws hulls around a lone sphere only), its
+// spheres at 128 segments: at the scene's 32-48 the faceted silhouettes alone put anime_cel's
+// feathered rim over the tolerance (0.63 % of pixels), shadows or not.
 render::Scene shadow_scene() {
   render::Scene s = render::make_edges_scene(kSize);
-  for (auto& o : s.objects) o.outline = false;
+  for (auto& o : s.objects) {
+    o.outline = false;
+    if (o.mesh == render::MeshKind::UvSphere) o.tess = 128;
+  }
   return s;
 }
 
@@ -59,31 +66,37 @@ compare::RenderCheck check(const BuildResult& build, Target target, const render
   return c;
 }
 
-// The floor point straight "below" a caster along light 0, and one far from every shadow.
-struct FloorPoints {
-  int shadowed_x = 0, shadowed_y = 0, lit_x = 0, lit_y = 0;
-};
-
-// Projects a world point to the pixel it lands in.
-void to_pixel(const render::Scene& s, const render::Vec3& world, int* x, int* y) {
-  auto clip = render::transform4(s.projection() * s.view(), {world.x, world.y, world.z, 1});
-  *x = int((clip[0] / clip[3] * 0.5 + 0.5) * s.width);
-  *y = int((clip[1] / clip[3] * 0.5 + 0.5) * s.height);
-}
-
-FloorPoints floor_points(const render::Scene& s) {
-  // The big sphere's center, moved down to the floor (y = -0.6) against the light direction.
-  render::Vec3 l = render::normalize(s.lights[0].direction), c = s.objects[1].translate;
-  double t = (c.y + 0.6) / l.y;
-  FloorPoints p;
-  to_pixel(s, c - l * t, &p.shadowed_x, &p.shadowed_y);
-  to_pixel(s, {-1.8, -0.6, 1.6}, &p.lit_x, &p.lit_y);  // front left of the floor, nothing between it and the light
-  return p;
-}
-
 int luma(const ImageRGBA8& img, int x, int y) {
   const uint8_t* p = img.at(x, y);
   return (p[0] * 2126 + p[1] * 7152 + p[2] * 722) / 10000;
+}
+
+// Pixels that received shadows darken (by more than 20 luma levels) and brighten (by more than 3)
+// against the same style without them.
+struct ShadowEffect {
+  int darker = 0, brighter = 0;
+};
+
+ShadowEffect shadow_effect(const ImageRGBA8& shadowed, const ImageRGBA8& unshadowed) {
+  ShadowEffect e;
+  for (int y = 0; y < shadowed.height; ++y)
+    for (int x = 0; x < shadowed.width; ++x) {
+      int d = luma(unshadowed, x, y) - luma(shadowed, x, y);
+      e.darker += d > 20 ? 1 : 0;
+      e.brighter += d < -3 ? 1 : 0;
+    }
+  return e;
+}
+
+render::RenderOutput render_gpu(const BuildResult& build, Target target, const render::Scene& scene,
+                                const render::RenderOptions& options = {}) {
+  render::RenderInput input;
+  std::string why;
+  EXPECT_TRUE(render::make_render_input(build, target, &input, &why)) << why;
+  render::RenderOutput out;
+  render::RenderError error;
+  EXPECT_TRUE(renderer().render(scene, input, options, &out, &error)) << error.message;
+  return out;
 }
 
 void expect_matches(const compare::RenderCheck& c, const std::string& what) {
@@ -91,20 +104,23 @@ void expect_matches(const compare::RenderCheck& c, const std::string& what) {
   EXPECT_GT(c.report.psnr, 28.0) << what << ": " << c.report.summary();
 }
 
-// A shadow mode of a preset on the edges scene, both targets, and the cast shadow is really there.
+// A shadow mode of a preset on the edges scene, both targets, and the cast shadows are really
+// there: the floor and the objects darken where the reference's shadow rays say, never brighten.
 void expect_cast_shadow_matches(const StyleModel& style, const std::string& what) {
   BuildResult build = build_style(style);
   ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  StyleModel plain = style;
+  plain.shadows = ShadowMode::None;
+  plain.name = style.name + "_unshadowed";
+  BuildResult unshadowed = build_style(plain);
   render::Scene scene = shadow_scene();
-  FloorPoints fp = floor_points(scene);
   for (Target t : {Target::Glsl, Target::Hlsl}) {
     compare::RenderCheck c = check(build, t, scene);
     expect_matches(c, what + " " + target_name(t));
     if (c.gpu.image.empty()) continue;
-    // The floor under the big sphere is darker than the open floor, as in the reference.
-    EXPECT_LT(luma(c.gpu.image, fp.shadowed_x, fp.shadowed_y) + 20, luma(c.gpu.image, fp.lit_x, fp.lit_y))
-        << what << " " << target_name(t) << ": no cast shadow at (" << fp.shadowed_x << "," << fp.shadowed_y << ")";
-    EXPECT_LT(luma(c.reference.srgb, fp.shadowed_x, fp.shadowed_y) + 20, luma(c.reference.srgb, fp.lit_x, fp.lit_y));
+    ShadowEffect gpu = shadow_effect(c.gpu.image, render_gpu(unshadowed, t, scene).image);
+    EXPECT_GT(gpu.darker, 250) << what << " " << target_name(t) << ": too few shadowed pixels";
+    EXPECT_EQ(gpu.brighter, 0) << what << " " << target_name(t);
   }
 }
 
@@ -139,49 +155,43 @@ TEST(CastShadow, HatchingInsideTheCastShadowMatchesTheReference) {
   }
 }
 
-// Without received shadows nothing changes on the floor: the depth pass is not even drawn.
+// Without received shadows there is no depth pass and no shadow term: the plan's shaders do not
+// declare the map, and the picture matches the reference, which casts none either.
 TEST(CastShadow, NoShadowModeDrawsNoShadow) {
   StyleModel s = with_shadows(preset_style("study_step"), ShadowMode::None, "shadow_none");
   BuildResult build = build_style(s);
-  render::Scene scene = shadow_scene();
-  FloorPoints fp = floor_points(scene);
-  compare::RenderCheck c = check(build, Target::Glsl, scene);
+  EXPECT_FALSE(build.plan.has("shadows.after") || build.plan.has("shadows.fold"));
+  compare::RenderCheck c = check(build, Target::Glsl, shadow_scene());
   expect_matches(c, "none");
-  EXPECT_NEAR(luma(c.gpu.image, fp.shadowed_x, fp.shadowed_y), luma(c.gpu.image, fp.lit_x, fp.lit_y), 3);
 }
 
-// PCF: the same picture away from shadow edges, intermediate values on them.
+// PCF: the same picture away from shadow edges, intermediate values on them, and no acne on the
+// sloped floor from the outer taps (the slope bias grows with the radius).
 TEST(CastShadow, PcfSoftensOnlyTheShadowEdge) {
   StyleModel s = with_shadows(preset_style("study_step"), ShadowMode::After, "shadow_pcf");
   BuildResult build = build_style(s);
   render::Scene scene = shadow_scene();
-  render::RenderInput input;
-  std::string why;
-  ASSERT_TRUE(render::make_render_input(build, Target::Glsl, &input, &why)) << why;
   render::RenderOptions hard, soft;
   soft.shadow.pcf_radius = 3;
-  soft.shadow.map_size = 256;  // coarse, so the 7x7 kernel spans a few pixels on the floor
-  hard.shadow.map_size = 256;
-  render::RenderOutput a, b;
-  render::RenderError error;
-  ASSERT_TRUE(renderer().render(scene, input, hard, &a, &error)) << error.message;
-  ASSERT_TRUE(renderer().render(scene, input, soft, &b, &error)) << error.message;
-  FloorPoints fp = floor_points(scene);
-  EXPECT_NEAR(luma(a.image, fp.shadowed_x, fp.shadowed_y), luma(b.image, fp.shadowed_x, fp.shadowed_y), 2);
-  EXPECT_NEAR(luma(a.image, fp.lit_x, fp.lit_y), luma(b.image, fp.lit_x, fp.lit_y), 2);
-  // On the floor's shadow edges PCF gives values strictly between the hard picture's two.
-  int lit = luma(a.image, fp.lit_x, fp.lit_y), dark = luma(a.image, fp.shadowed_x, fp.shadowed_y);
+  soft.shadow.map_size = hard.shadow.map_size = 512;  // coarse, so the 7x7 kernel spans pixels on the floor
+  ImageRGBA8 a = render_gpu(build, Target::Glsl, scene, hard).image, b = render_gpu(build, Target::Glsl, scene, soft).image;
+  ASSERT_FALSE(a.empty() || b.empty());
   int between = 0, differ = 0;
-  for (int y = 0; y < scene.height; ++y)
-    for (int x = 0; x < scene.width; ++x) {
-      int h = luma(a.image, x, y), p = luma(b.image, x, y);
-      if (h != p) ++differ;
-      if ((h == lit || h == dark) && p > dark + 8 && p < lit - 8) ++between;
+  for (int y = 1; y + 1 < scene.height; ++y)
+    for (int x = 1; x + 1 < scene.width; ++x) {
+      int h = luma(a, x, y), p = luma(b, x, y);
+      if (std::abs(h - p) <= 2) continue;
+      ++differ;
+      // Strictly between the darkest and brightest of the hard picture's 3x3 neighbourhood.
+      int lo = 255, hi = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) lo = std::min(lo, luma(a, x + dx, y + dy)), hi = std::max(hi, luma(a, x + dx, y + dy));
+      between += (hi - lo > 20 && p > lo + 2 && p < hi - 2) ? 1 : 0;
     }
-  EXPECT_GT(between, 20) << "PCF left no soft shadow edge";
-  EXPECT_LT(differ, scene.width * scene.height / 10) << "PCF changed more than the shadow edges";
-  write_png(testing::test_output_dir() + "/shadow-pcf-hard.png", a.image, nullptr);
-  write_png(testing::test_output_dir() + "/shadow-pcf-soft.png", b.image, nullptr);
+  EXPECT_GT(between, 40) << "PCF left no soft shadow edge";
+  EXPECT_LT(differ, scene.width * scene.height / 12) << "PCF changed more than the shadow edges (acne?)";
+  write_png(testing::test_output_dir() + "/shadow-pcf-hard.png", a, nullptr);
+  write_png(testing::test_output_dir() + "/shadow-pcf-soft.png", b, nullptr);
 }
 
 // The lone sphere shadows its own dark side ("after" turns it to ambient), the reference too.
