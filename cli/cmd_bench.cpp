@@ -51,7 +51,7 @@ int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   options.target = parse_render_target(a.target);
   options.runs = a.runs;
   if (a.quick) {  // a smoke-sized sweep for tests and CI
-    options.tess = {16, 64};
+    options.tess = {16, 64, 128};  // 128 passes at 64 px: the front has a row to pick
     options.sizes = {64};
     options.lut_sizes = {16};
     options.segments_per_radius = {1};
