@@ -95,7 +95,7 @@ struct ShadowOptions {
   // plus the rasterizer's slope-scaled bias in the depth pass: together they keep lit surfaces
   // from shadowing themselves (acne) at the cost of a shadow that starts this much late.
   double bias = 0.01;
-  double slope_bias = 2.0;    // vkCmdSetDepthBias slope factor
+  double slope_bias = 2.0;    // the depth pass's rasterizer slope factor (pcf_radius is added)
   int pcf_radius = 0;         // percentage-closer filtering: (2r+1)^2 taps, 0 = one tap (hard), at most 3
 };
 
