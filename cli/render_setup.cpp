@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "exit_codes.h"
+#include "model/model.h"
 
 namespace toonc::cli {
 
@@ -27,6 +28,24 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--light-dir", a.light_dir, "Key light direction x y z (toward the light, world space)")->expected(3);
   cmd->add_option("--light-color", a.light_color, "Key light color r g b (linear; HDR allowed)")->expected(3);
   cmd->add_option("--point-light", a.point_lights, "Extra point light x,y,z,r,g,b,range (repeatable)");
+  cmd->add_option("--model", a.model,
+                  "Model file (glTF, OBJ, Collada, FBX, .blend, ...: what assimp reads) drawn instead of the sphere "
+                  "scene's sphere, fitted into the unit sphere (docs/models.md)");
+}
+
+bool use_model(const std::string& path, render::SceneObject* object, int* exit_code, bool quiet) {
+  auto m = std::make_shared<model::Model>();
+  std::string error;
+  if (!model::load_model(path, m.get(), &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    *exit_code = kBadPreset;
+    return false;
+  }
+  if (!quiet) std::cerr << "model: " << model::describe(*m) << "\n";
+  // The mesh shares the Model's lifetime (its base texture stays reachable for the maps).
+  object->model = std::shared_ptr<const render::Mesh>(m, &m->mesh);
+  object->model_path = path;
+  return true;
 }
 
 namespace {
@@ -47,6 +66,10 @@ std::string flag_for(const std::string& pointer) {
 
 bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error, bool* bad_file) {
   *bad_file = false;
+  if (!a.model.empty() && (a.scene != "sphere" || a.mesh_or_tess_given)) {
+    *error = "--model replaces the built-in sphere scene's sphere; it does not combine with --scene, --mesh or --tess";
+    return false;
+  }
   if (a.mesh_or_tess_given && a.scene != "sphere") {
     *error = "--mesh and --tess shape the built-in sphere scene; set `mesh` and `tess` per object in a scene file";
     return false;

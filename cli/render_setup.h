@@ -26,6 +26,7 @@ struct SceneArgs {
   std::vector<double> light_dir;    // x y z, toward the light
   std::vector<double> light_color;  // r g b (linear, may exceed 1)
   std::vector<std::string> point_lights;  // "x,y,z,r,g,b,range"
+  std::string model;                // --model FILE: the sphere scene's object becomes this model
 };
 
 void add_scene_options(CLI::App* cmd, SceneArgs& args);
@@ -34,6 +35,11 @@ void add_scene_options(CLI::App* cmd, SceneArgs& args);
 // bad scene file (*bad_file; *error holds its positioned diagnostics) or a bad flag (*error names
 // the flag: a usage error).
 bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error, bool* bad_file);
+
+// Loads a model file (lib/model) as the object of `scene`'s first object, fitted into the unit
+// sphere. On failure prints `toonc: error: FILE: cannot load model: ...` and sets *exit_code
+// (kBadPreset: an input file that does not read). Prints what was loaded on stderr unless quiet.
+bool use_model(const std::string& path, render::SceneObject* object, int* exit_code, bool quiet = false);
 
 // Opens the Vulkan device. On failure prints `toonc: error: ...` and sets *exit_code
 // (kEnvironmentMissing when there is no device).

@@ -137,6 +137,7 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   pass.material_block = "OutlineMaterial";
   plan.features.insert("outline");
   plan.features.insert(o.unit == OutlineUnit::Pixels ? "outline.pixels" : "outline.model");
+  if (o.normals == OutlineNormals::Smoothed) plan.features.insert("outline.smoothed");
   std::vector<UniformSpec> u;
   u.push_back(field_uniform("/outline/color", o.color));
   bool pixels = o.unit == OutlineUnit::Pixels;

@@ -88,16 +88,24 @@ std::optional<double> intersect(const Vec3& dir, const Vec3& center, double radi
 // approach, whose normal is perpendicular to the ray. That stands in for what a GPU does at an
 // MSAA edge pixel whose center lies off the mesh: it shades there with interpolated attributes
 // extrapolated past the silhouette (no `centroid` qualifier), so N.V <= 0 and the rim is full.
+Raw raw_at(const Context& c, const Vec3& p, const Vec3& n);
+
 Raw raw_terms(const Context& c, double px, double py, bool extend = false) {
-  Raw r;
   Vec3 dir = ray_direction(c, px, py);
   auto t = intersect(dir, c.center, c.radius);
-  if (!t && !extend) return r;
+  if (!t && !extend) return Raw{};
+  Vec3 p = t ? dir * *t : dir * dot(dir, c.center);
+  return raw_at(c, p, normalize(p - c.center));
+}
+
+// The unstepped terms at view-space point p with unit normal n (the sphere's, or a triangle's
+// interpolated and renormalized normal).
+Raw raw_at(const Context& c, const Vec3& p, const Vec3& n) {
+  Raw r;
   const StyleModel& s = *c.style;
   r.hit = true;
-  Vec3 p = t ? dir * *t : dir * dot(dir, c.center);
-  r.n = normalize(p - c.center);
-  r.v = -dir;
+  r.n = n;
+  r.v = safe_normalize(-p);
   double r0 = clamp01(1 - clamp01(dot(r.v, r.n)) + s.rim.lift);
   double rim_power = std::max(1 - s.rim.spread, 1e-3);
   double exponent = std::max(s.specular.gloss * s.specular.gloss, 1e-3);
@@ -313,6 +321,19 @@ double encode_srgb(double v) {
   return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
 }
 
+// The linear color and its sRGB encoding, as an R8G8B8A8_SRGB target stores it.
+void store_pixel(ReferenceImage* out, int x, int y, const Vec3& color) {
+  size_t idx = size_t(y) * out->width + x;
+  out->linear[idx * 3] = color.x;
+  out->linear[idx * 3 + 1] = color.y;
+  out->linear[idx * 3 + 2] = color.z;
+  uint8_t* px = out->srgb.at(x, y);
+  px[0] = uint8_t(std::lround(encode_srgb(color.x) * 255));
+  px[1] = uint8_t(std::lround(encode_srgb(color.y) * 255));
+  px[2] = uint8_t(std::lround(encode_srgb(color.z) * 255));
+  px[3] = 255;
+}
+
 int band_index(const StyleModel& s, double d) {
   switch (s.diffuse.mode) {
     case BandMode::Step: return d > s.diffuse.threshold ? 1 : 0;
@@ -350,6 +371,205 @@ bool within_depth_range(const StyleModel& style, const render::Scene& scene, con
              text(scene.camera.far_z) + "), where the GPU clips it; the CPU reference does not clip: raise `far`";
     return false;
   }
+  return true;
+}
+
+// What every scene shares: image size, camera, lights in view space, the preset's colors.
+void setup_context(const StyleModel& style, const render::Scene& scene, Context* c) {
+  c->style = &style;
+  c->width = scene.width;
+  c->height = scene.height;
+  c->tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
+  c->aspect = double(scene.width) / double(scene.height);
+  render::Mat4 view = scene.view();
+  for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
+    const render::Light& l = scene.lights[i];
+    LightView lv;
+    lv.directional = l.directional;
+    lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
+    lv.color = l.color;
+    lv.range = l.range;
+    c->lights.push_back(lv);
+  }
+  c->base = lin(style.base_color);
+  c->shade = lin(style.shade_color);
+  c->ambient = lin(style.ambient_color);
+  c->spec_color = lin(style.specular.color);
+  c->rim_color = lin(style.rim.color);
+  c->outline_color = lin(style.outline.color);
+  c->background = scene.background;
+  for (auto& b : style.diffuse.bands) c->band_colors.push_back(lin(b.color));
+  if (style.diffuse.mode == BandMode::Curve) c->lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
+}
+
+// ---- Triangle meshes (docs/rendering.md, "The mesh reference") --------------------------------
+// The object's own triangles rasterized in double precision, one sample at each pixel center:
+// the toon pass (back faces culled) and the outline hull (front faces culled, drawn where it is
+// not behind the toon surface), with the pipeline state of docs/shader-interface.md. Attributes
+// are interpolated perspective-correctly (barycentrics weighted by 1/w), the normal renormalized,
+// and shaded with the same per-pixel model as the sphere.
+
+// A vertex after the vertex stage: framebuffer x, y, 1/w, and the view-space varyings.
+struct ScreenVertex {
+  double x = 0, y = 0, inv_w = 0;
+  Vec3 view_position, view_normal;
+};
+
+// The nearest fragment at one pixel center so far.
+struct MeshFragment {
+  double inv_w = -1;  // 1/w of the nearest toon fragment; -1: none
+  Vec3 p, n;
+  double hull_inv_w = -1;  // the nearest hull (outline) fragment
+};
+
+double edge_function(const ScreenVertex& a, const ScreenVertex& b, double px, double py) {
+  return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+}
+
+// Rasterizes triangle (a, b, c) at pixel centers. Front-facing, as the GPU decides it with
+// counter-clockwise front faces and a y-down framebuffer, is a negative signed area here.
+// `visit(x, y, inv_w, w0, w1, w2)` gets the perspective-correct barycentrics.
+template <typename Visit>
+void rasterize(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, bool want_front, int width,
+               int height, Visit visit) {
+  double area = edge_function(a, b, c.x, c.y);
+  if (area == 0 || (area < 0) != want_front) return;
+  int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
+  int x1 = std::min(width - 1, int(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
+  int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
+  int y1 = std::min(height - 1, int(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      double px = x + 0.5, py = y + 0.5;
+      double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area;
+      double l2 = 1 - l0 - l1;
+      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
+      visit(x, y, inv_w, l0 * a.inv_w / inv_w, l1 * b.inv_w / inv_w, l2 * c.inv_w / inv_w);
+    }
+}
+
+Vec3 vec3_of(const float* f) { return {f[0], f[1], f[2]}; }
+
+// The vertex stage of the toon pass (toon.vert) or of the outline hull (outline.vert,
+// docs/shading-model.md "Outline"), evaluated in double precision.
+struct VertexStage {
+  const render::Scene* scene;
+  render::Mat4 model_view, projection, normal_matrix;
+  bool project(const Vec3& view_position, const Vec3& view_normal, double dx_px, double dy_px, ScreenVertex* out,
+               std::string* error) const {
+    auto clip = transform4(projection, {view_position.x, view_position.y, view_position.z, 1});
+    const render::Camera& cam = scene->camera;
+    if (-view_position.z < cam.near_z || -view_position.z > cam.far_z) {
+      *error = "the mesh reaches outside the camera's near and far planes, where the GPU clips it; the CPU reference "
+               "does not clip: move the eye or change `near` / `far`";
+      return false;
+    }
+    double w = clip[3];
+    out->x = (clip[0] / w + 1) * scene->width / 2 + dx_px;
+    out->y = (clip[1] / w + 1) * scene->height / 2 + dy_px;
+    out->inv_w = 1 / w;
+    out->view_position = view_position;
+    out->view_normal = view_normal;
+    return true;
+  }
+  bool toon(const render::Vertex& v, ScreenVertex* out, std::string* error) const {
+    return project(transform_point(model_view, vec3_of(v.position)),
+                   transform_direction(normal_matrix, vec3_of(v.normal)), 0, 0, out, error);
+  }
+  // `n` is the normal the hull moves along (the mesh's own or the smoothed one).
+  bool hull(const render::Vertex& v, const Vec3& n, const OutlineStyle& o, ScreenVertex* out,
+            std::string* error) const {
+    if (o.unit == OutlineUnit::Model)
+      return project(transform_point(model_view, vec3_of(v.position) + n * o.width), {}, 0, 0, out, error);
+    Vec3 p = transform_point(model_view, vec3_of(v.position));
+    auto clip = transform4(projection, {p.x, p.y, p.z, 1});
+    Vec3 nv = transform_direction(normal_matrix, n);
+    auto n_clip = transform4(projection, {nv.x, nv.y, nv.z, 0});
+    // The normal's direction in pixels; the clip offset dir * width * 2 / viewport * w moves the
+    // vertex by `width` pixels on screen: the same as moving its framebuffer position.
+    double nx = n_clip[0] * scene->width, ny = n_clip[1] * scene->height, len = std::hypot(nx, ny);
+    double width = o.width;
+    if (o.fade_distance > 0) width *= std::min(1.0, o.fade_distance / std::max(clip[3], 1e-6));
+    double dx = len > 1e-6 ? nx / len * width : 0, dy = len > 1e-6 ? ny / len * width : 0;
+    return project(p, {}, dx, dy, out, error);
+  }
+};
+
+bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
+                           ReferenceImage* out, std::string* error) {
+  if (options.samples != 1) {
+    *error = "the mesh reference models one sample per pixel; compare a mesh or model with --aa 1";
+    return false;
+  }
+  if (style.hatching.enabled) {
+    *error = "the mesh reference has no hatching layer yet; compare hatching on the sphere scene";
+    return false;
+  }
+  Context c;
+  setup_context(style, scene, &c);
+  const render::SceneObject& object = scene.objects[0];
+  const render::Mesh mesh = render::object_mesh(object);
+  VertexStage stage{&scene, scene.view() * scene.model(object), scene.projection(), {}};
+  stage.normal_matrix = transpose(inverse(stage.model_view));
+  const int W = scene.width, H = scene.height;
+  std::vector<MeshFragment> frags(size_t(W) * H);
+
+  std::vector<ScreenVertex> toon(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!stage.toon(mesh.vertices[i], &toon[i], error)) return false;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const ScreenVertex &a = toon[mesh.indices[t]], &b = toon[mesh.indices[t + 1]], &v2 = toon[mesh.indices[t + 2]];
+    rasterize(a, b, v2, true, W, H, [&](int x, int y, double inv_w, double w0, double w1, double w2) {
+      MeshFragment& f = frags[size_t(y) * W + x];
+      if (inv_w < f.inv_w) return;  // depth test less-or-equal: nearer is a larger 1/w
+      f.inv_w = inv_w;
+      f.p = a.view_position * w0 + b.view_position * w1 + v2.view_position * w2;
+      f.n = a.view_normal * w0 + b.view_normal * w1 + v2.view_normal * w2;
+    });
+  }
+  const OutlineStyle& o = style.outline;
+  if (o.enabled && o.width > 0 && object.outline) {
+    const bool smoothed = o.normals == OutlineNormals::Smoothed || object.smooth_hull;
+    std::vector<ScreenVertex> hull(mesh.vertices.size());
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+      const render::Vertex& v = mesh.vertices[i];
+      if (!stage.hull(v, vec3_of(smoothed ? v.smooth_normal : v.normal), o, &hull[i], error)) return false;
+    }
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+      rasterize(hull[mesh.indices[t]], hull[mesh.indices[t + 1]], hull[mesh.indices[t + 2]], false, W, H,
+                [&](int x, int y, double inv_w, double, double, double) {
+                  MeshFragment& f = frags[size_t(y) * W + x];
+                  f.hull_inv_w = std::max(f.hull_inv_w, inv_w);
+                });
+  }
+
+  std::vector<Raw> grid(size_t(W) * H);
+  for (size_t i = 0; i < grid.size(); ++i)
+    if (frags[i].inv_w >= 0) grid[i] = raw_at(c, frags[i].p, safe_normalize(frags[i].n));
+  out->width = W;
+  out->height = H;
+  out->linear.assign(size_t(W) * H * 3, 0);
+  out->info.assign(size_t(W) * H, PixelInfo{});
+  out->srgb = ImageRGBA8(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      size_t idx = size_t(y) * W + x;
+      const MeshFragment& f = frags[idx];
+      PixelInfo& info = out->info[idx];
+      Vec3 color = c.background;
+      // The hull is drawn after the toon pass with the same depth test: it shows where it is not
+      // behind the surface.
+      if (f.hull_inv_w >= 0 && f.hull_inv_w >= f.inv_w) {
+        info.region = Region::Outline;
+        color = c.outline_color;
+      } else if (f.inv_w >= 0) {
+        color = shade(c, grid[idx], widths_at(grid, W, H, x, y, c.lights.size()), &info);
+        info.region = Region::Surface;
+        info.band = band_index(style, info.d);
+      }
+      store_pixel(out, x, y, color);
+    }
   return true;
 }
 
@@ -392,17 +612,18 @@ double sample_band_lut(const std::vector<double>& lut, double x) {
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error) {
   auto start = std::chrono::steady_clock::now();
-  if (scene.objects.size() != 1 ||
-      (scene.objects[0].mesh != render::MeshKind::UvSphere && scene.objects[0].mesh != render::MeshKind::IcoSphere)) {
-    *error = "the CPU reference renders only a scene with one sphere";
+  if (scene.objects.size() != 1) {
+    *error = "the CPU reference renders only a scene with one object (a sphere, a mesh or a model)";
     return false;
   }
+  const render::SceneObject& object = scene.objects[0];
+  if (object.model || (object.mesh != render::MeshKind::UvSphere && object.mesh != render::MeshKind::IcoSphere)) {
+    if (!render_mesh_reference(style, scene, options, out, error)) return false;
+    out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return true;
+  }
   Context c;
-  c.style = &style;
-  c.width = scene.width;
-  c.height = scene.height;
-  c.tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
-  c.aspect = double(scene.width) / double(scene.height);
+  setup_context(style, scene, &c);
   render::Mat4 view = scene.view();
   c.center = transform_point(view, scene.objects[0].translate);
   c.radius = scene.objects[0].scale;
@@ -412,24 +633,6 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
     return false;
   }
   if (!within_depth_range(style, scene, c, error)) return false;
-  for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
-    const render::Light& l = scene.lights[i];
-    LightView lv;
-    lv.directional = l.directional;
-    lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
-    lv.color = l.color;
-    lv.range = l.range;
-    c.lights.push_back(lv);
-  }
-  c.base = lin(style.base_color);
-  c.shade = lin(style.shade_color);
-  c.ambient = lin(style.ambient_color);
-  c.spec_color = lin(style.specular.color);
-  c.rim_color = lin(style.rim.color);
-  c.outline_color = lin(style.outline.color);
-  c.background = scene.background;
-  for (auto& b : style.diffuse.bands) c.band_colors.push_back(lin(b.color));
-  if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
   build_silhouette(c);
 
   // The hatch layer, blended over the toon color where the sphere covers a sample.
@@ -492,15 +695,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
           sum = sum + c.background;
         }
       }
-      Vec3 color = sum * (1.0 / double(samples.size()));
-      out->linear[idx * 3] = color.x;
-      out->linear[idx * 3 + 1] = color.y;
-      out->linear[idx * 3 + 2] = color.z;
-      uint8_t* px = out->srgb.at(x, y);
-      px[0] = uint8_t(std::lround(encode_srgb(color.x) * 255));
-      px[1] = uint8_t(std::lround(encode_srgb(color.y) * 255));
-      px[2] = uint8_t(std::lround(encode_srgb(color.z) * 255));
-      px[3] = 255;
+      store_pixel(out, x, y, sum * (1.0 / double(samples.size())));
     }
   out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return true;

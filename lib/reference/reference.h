@@ -1,4 +1,5 @@
-// An independent CPU reference renderer for the lone-sphere scene, in double precision. It
+// An independent CPU reference renderer for one-object scenes (the analytic sphere, or any
+// triangle mesh or model), in double precision. It
 // implements docs/shading-model.md on its own (it shares no code with lib/emit or templates/):
 // rays through pixel centers hit an analytic sphere, and every term of the model is evaluated
 // per pixel. It exists to prove the GPU renders right (lib/compare measures the difference).
@@ -50,10 +51,13 @@ struct ReferenceImage {
   double ms = 0;               // wall time of render_reference
 };
 
-// The scene must hold exactly one object, a sphere mesh (uvsphere or icosphere); its radius is
-// the object's scale and its center its translation. The sphere (with a `model` outline hull)
-// must lie between the camera's near and far planes: the GPU clips there and the reference does
-// not. False with *error set otherwise.
+// The scene must hold exactly one object. A sphere mesh (uvsphere or icosphere) is traced as the
+// exact sphere: its radius is the object's scale and its center its translation. Any other mesh,
+// and a loaded model (SceneObject::model), is the mesh reference: its own triangles rasterized in
+// double precision at pixel centers with perspective-correct attributes (one sample per pixel,
+// no hatching layer yet). The object (with a `model` outline hull) must lie between the camera's
+// near and far planes: the GPU clips there and the reference does not. False with *error set
+// otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error);
 

@@ -5,7 +5,13 @@
 // The cube has hard edges: each face has its own vertices with the face normal, for both the
 // shading and the outline hull. Extruding along those normals splits the hull at every edge,
 // which is the known "outline gap" of inverted-hull outlines on hard-edged meshes; the cube is
-// here to show it. `smooth_normals_for_hull` gives the fix (averaged normals at shared positions).
+// here to show it. Every mesh also carries the averaged normal at each position
+// (`smooth_normal`, what `outline.normals: "smoothed"` reads), and `smooth_normals_for_hull`
+// gives a copy whose `normal` is that averaged one (the `smooth_hull` scene switch).
+//
+// One vertex layout for every mesh, procedural or loaded from a model file (lib/model): the GPU
+// vertex buffer is this struct as it stands, and docs/shader-interface.md ("Vertex inputs") gives
+// each member's location. A member a shader does not declare is simply not read.
 #pragma once
 
 #include <cstdint>
@@ -15,15 +21,28 @@
 namespace toonc::render {
 
 struct Vertex {
-  float position[3];
-  float normal[3];
+  float position[3];       // location 0: object space
+  float normal[3];         // location 1: object space, unit length
+  float uv[2];             // location 2: TEXCOORD_0; (0, 0) is the image's top-left corner (glTF, Vulkan)
+  float tangent[4];        // location 3: unit, along +u; w = +-1, bitangent = w * cross(normal, tangent.xyz)
+  float color[4];          // location 4: vertex color, linear RGBA; (1, 1, 1, 1) when the mesh has none
+  float smooth_normal[3];  // location 5: the normals at this position averaged (unit length)
 };
 
 struct Mesh {
   std::string name;
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;  // triangle list
+  bool has_uvs = false;           // procedural meshes have UVs; a model may not (then all 0)
+  bool has_colors = false;        // the file gave vertex colors (else all white)
 };
+
+// Fills `tangent` from positions, normals and UVs (per-triangle tangents accumulated per vertex,
+// Gram-Schmidt against the normal, handedness from the UV winding; not MikkTSpace's exact
+// weighting) and `smooth_normal` (normals averaged over all vertices at the same position).
+// Every generator below calls it; model loading calls it for what a file lacks.
+void compute_tangents(Mesh& mesh);
+void compute_smooth_normals(Mesh& mesh);
 
 enum class MeshKind { UvSphere, IcoSphere, Torus, Cube, Plane };
 

@@ -191,13 +191,18 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
   stages[1].pName = d.fs_entry.c_str();
 
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  VkVertexInputAttributeDescription attrs[2] = {
+  // Every location of docs/shader-interface.md's vertex inputs; a shader reads those it declares.
+  VkVertexInputAttributeDescription attrs[] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)}};
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
+      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
+      {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
+      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)},
+      {5, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, smooth_normal)}};
   VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vin.vertexBindingDescriptionCount = 1;
   vin.pVertexBindingDescriptions = &binding;
-  vin.vertexAttributeDescriptionCount = 2;
+  vin.vertexAttributeDescriptionCount = uint32_t(std::size(attrs));
   vin.pVertexAttributeDescriptions = attrs;
 
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
@@ -512,7 +517,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   std::vector<MeshBuffers> meshes(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& obj = scene.objects[i];
-    Mesh mesh = make_mesh(obj.mesh, obj.tess);
+    Mesh mesh = object_mesh(obj);
     Mesh hull = obj.smooth_hull ? smooth_normals_for_hull(mesh) : mesh;
     MeshBuffers& mb = meshes[i];
     size_t vbytes = mesh.vertices.size() * sizeof(Vertex), ibytes = mesh.indices.size() * 4;

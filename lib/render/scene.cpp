@@ -29,6 +29,8 @@ Mat4 Scene::model(const SceneObject& o) const {
          scaling({o.scale, o.scale, o.scale});
 }
 
+Mesh object_mesh(const SceneObject& o) { return o.model ? *o.model : make_mesh(o.mesh, o.tess); }
+
 Scene make_sphere_scene(int size) {
   Scene s;
   s.name = "sphere";
