@@ -46,10 +46,10 @@ Scene make_objects_scene(int size) {
   s.camera.target = {0, 0.3, 0};
   s.camera.fov_y_degrees = 45;
   s.objects.clear();
-  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 3.0, 0, false, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-1.1, 0.1, 0.2}, 0.7, 0, true, false});
-  s.objects.push_back({MeshKind::Cube, 1, {0.2, 0.1, -0.5}, 1.0, 30, true, false});
-  s.objects.push_back({MeshKind::Torus, 48, {1.2, 0.0, 0.6}, 0.8, 0, true, false});
+  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 3.0, 0, false, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-1.1, 0.1, 0.2}, 0.7, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::Cube, 1, {0.2, 0.1, -0.5}, 1.0, 30, true, false, {}, {}});
+  s.objects.push_back({MeshKind::Torus, 48, {1.2, 0.0, 0.6}, 0.8, 0, true, false, {}, {}});
   return s;
 }
 
@@ -61,13 +61,13 @@ Scene make_edges_scene(int size) {
   s.camera.target = {0, 0.1, 0};
   s.camera.fov_y_degrees = 42;
   s.objects.clear();
-  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 4.0, 0, false, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-1.0, 0.15, 0.0}, 0.65, 0, true, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-0.35, 0.0, 0.45}, 0.5, 0, true, false});  // overlaps the first
-  s.objects.push_back({MeshKind::Cube, 1, {1.05, 0.05, -0.3}, 0.9, 35, true, false});
+  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 4.0, 0, false, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-1.0, 0.15, 0.0}, 0.65, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-0.35, 0.0, 0.45}, 0.5, 0, true, false, {}, {}});  // overlaps the first
+  s.objects.push_back({MeshKind::Cube, 1, {1.05, 0.05, -0.3}, 0.9, 35, true, false, {}, {}});
   // The boots: two small spheres whose surfaces are 0.02 apart.
-  s.objects.push_back({MeshKind::UvSphere, 32, {0.26, -0.38, 1.1}, 0.22, 0, true, false});
-  s.objects.push_back({MeshKind::UvSphere, 32, {0.72, -0.38, 1.1}, 0.22, 0, true, false});
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.26, -0.38, 1.1}, 0.22, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.72, -0.38, 1.1}, 0.22, 0, true, false, {}, {}});
   return s;
 }
 

@@ -14,7 +14,7 @@
 #include "compare/render_check.h"
 #include "model/model.h"
 #include "render/preset_input.h"
-#include "render_test_util.h"
+#include "render/render_test_util.h"
 #include "test_support.h"
 
 namespace toonc {
