@@ -419,11 +419,42 @@ struct ScreenVertex {
 struct MeshFragment {
   double inv_w = -1;  // 1/w of the nearest toon fragment; -1: none
   Vec3 p, n;
+  size_t triangle = 0;     // index of its first vertex in the index list
   double hull_inv_w = -1;  // the nearest hull (outline) fragment
 };
 
 double edge_function(const ScreenVertex& a, const ScreenVertex& b, double px, double py) {
   return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+}
+
+// Triangle (a, b, c)'s varyings at pixel center (px, py), perspective-correct, extrapolated past
+// its edges when the point lies outside: what a GPU helper invocation of the same triangle
+// computes for the other pixels of a 2x2 quad, and so what dFdx / dFdy difference against.
+void interpolate(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, double px, double py, Vec3* p,
+                 Vec3* n) {
+  double area = edge_function(a, b, c.x, c.y);
+  double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area, l2 = 1 - l0 - l1;
+  double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
+  double w0 = l0 * a.inv_w / inv_w, w1 = l1 * b.inv_w / inv_w, w2 = l2 * c.inv_w / inv_w;
+  *p = a.view_position * w0 + b.view_position * w1 + c.view_position * w2;
+  *n = a.view_normal * w0 + b.view_normal * w1 + c.view_normal * w2;
+}
+
+// "Feathers" on a mesh: |grad| of each stepped quantity from the differences to the other pixel
+// of the same quad column and row, both evaluated on this fragment's own triangle.
+Widths triangle_widths(const Context& c, const Raw& self, const Raw& along_x, const Raw& along_y) {
+  auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
+    return std::hypot(get(along_x, i) - get(self, i), get(along_y, i) - get(self, i));
+  };
+  Widths out;
+  for (size_t i = 0; i < c.lights.size(); ++i) {
+    out.d.push_back(fw(get_d, i));
+    out.s.push_back(fw(get_s, i));
+    out.rim.push_back(fw(get_rim, i));
+  }
+  out.d_sum = fw(get_d_sum, 0);
+  out.rim_sum = fw(get_rim_sum, 0);
+  return out;
 }
 
 // Rasterizes triangle (a, b, c) at pixel centers. Front-facing, as the GPU decides it with
@@ -524,6 +555,7 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
       MeshFragment& f = frags[size_t(y) * W + x];
       if (inv_w < f.inv_w) return;  // depth test less-or-equal: nearer is a larger 1/w
       f.inv_w = inv_w;
+      f.triangle = t;
       f.p = a.view_position * w0 + b.view_position * w1 + v2.view_position * w2;
       f.n = a.view_normal * w0 + b.view_normal * w1 + v2.view_normal * w2;
     });
@@ -564,7 +596,15 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
         info.region = Region::Outline;
         color = c.outline_color;
       } else if (f.inv_w >= 0) {
-        color = shade(c, grid[idx], widths_at(grid, W, H, x, y, c.lights.size()), &info);
+        const ScreenVertex &a = toon[mesh.indices[f.triangle]], &b = toon[mesh.indices[f.triangle + 1]],
+                           &v2 = toon[mesh.indices[f.triangle + 2]];
+        auto partner_raw = [&](int px, int py) {
+          Vec3 p, n;
+          interpolate(a, b, v2, px + 0.5, py + 0.5, &p, &n);
+          return raw_at(c, p, safe_normalize(n));
+        };
+        Raw rx = partner_raw(x % 2 == 0 ? x + 1 : x - 1, y), ry = partner_raw(x, y % 2 == 0 ? y + 1 : y - 1);
+        color = shade(c, grid[idx], triangle_widths(c, grid[idx], rx, ry), &info);
         info.region = Region::Surface;
         info.band = band_index(style, info.d);
       }
