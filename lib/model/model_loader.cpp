@@ -10,16 +10,28 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 namespace toonc::model {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Render loading: one space for everything, triangles only, V down (normals where missing: after).
-constexpr unsigned kRenderFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_PreTransformVertices | aiProcess_SortByPType | aiProcess_FlipUVs |
-                                  aiProcess_ValidateDataStructure;
+// Render loading: triangles only, V down (normals where missing: after). The node transforms are
+// applied here (append_mesh), not by aiProcess_PreTransformVertices, because the smoothed normals
+// a file carries in TEXCOORD_2/3 must turn with the mesh's normals and assimp does not know that.
+constexpr unsigned kRenderFlags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                  aiProcess_FlipUVs | aiProcess_ValidateDataStructure;
+
+// Every (mesh, node-to-root transform) the hierarchy draws.
+void collect_instances(const aiNode& node, const aiMatrix4x4& parent,
+                       std::vector<std::pair<unsigned, aiMatrix4x4>>* instances) {
+  const aiMatrix4x4 m = parent * node.mTransformation;
+  for (unsigned i = 0; i < node.mNumMeshes; ++i) instances->push_back({node.mMeshes[i], m});
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collect_instances(*node.mChildren[i], m, instances);
+}
+
+aiVector3D unit(aiVector3D v) { return v.NormalizeSafe(); }
 
 // The file's own smoothed normals: TEXCOORD_2 = (x, y), TEXCOORD_3 = (z, 0), each of unit length
 // (what write_smoothed_normals_gltf writes). Anything else in those sets is some other data.
@@ -34,8 +46,12 @@ bool file_smooth_normals(const aiMesh& m) {
   return true;
 }
 
-// Appends one triangle mesh of the (pre-transformed) scene.
-void append_mesh(const aiMesh& m, render::Mesh* out, ModelInfo* info, bool* smooth_from_file) {
+// Appends one triangle mesh of the scene, moved into the root's space by `to_root`.
+void append_mesh(const aiMesh& m, const aiMatrix4x4& to_root, render::Mesh* out, ModelInfo* info,
+                 bool* smooth_from_file) {
+  const aiMatrix3x3 linear(to_root);
+  aiMatrix3x3 normal_matrix = linear;
+  normal_matrix.Inverse().Transpose();  // normals turn with the inverse-transpose
   const uint32_t base = uint32_t(out->vertices.size());
   const bool uvs = m.HasTextureCoords(0), colors = m.HasVertexColors(0), tangents = m.HasTangentsAndBitangents();
   const bool own_smooth = file_smooth_normals(m);
@@ -45,15 +61,13 @@ void append_mesh(const aiMesh& m, render::Mesh* out, ModelInfo* info, bool* smoo
   *smooth_from_file &= own_smooth;
   for (unsigned i = 0; i < m.mNumVertices; ++i) {
     render::Vertex v{};
-    const aiVector3D& p = m.mVertices[i];
-    aiVector3D n = m.HasNormals() ? m.mNormals[i] : aiVector3D(0, 1, 0);
-    n.NormalizeSafe();
+    const aiVector3D p = to_root * m.mVertices[i];
+    aiVector3D n = unit(normal_matrix * (m.HasNormals() ? m.mNormals[i] : aiVector3D(0, 1, 0)));
     v.position[0] = p.x, v.position[1] = p.y, v.position[2] = p.z;
     v.normal[0] = n.x, v.normal[1] = n.y, v.normal[2] = n.z;
     if (uvs) v.uv[0] = m.mTextureCoords[0][i].x, v.uv[1] = m.mTextureCoords[0][i].y;
     if (tangents) {
-      aiVector3D t = m.mTangents[i], b = m.mBitangents[i];
-      t.NormalizeSafe();
+      aiVector3D t = unit(linear * m.mTangents[i]), b = linear * m.mBitangents[i];
       v.tangent[0] = t.x, v.tangent[1] = t.y, v.tangent[2] = t.z;
       v.tangent[3] = ((n ^ t) * b) < 0 ? -1.0f : 1.0f;  // ^ is assimp's cross product, * its dot
     }
@@ -64,16 +78,18 @@ void append_mesh(const aiMesh& m, render::Mesh* out, ModelInfo* info, bool* smoo
       std::fill(v.color, v.color + 4, 1.0f);
     }
     if (own_smooth) {
-      v.smooth_normal[0] = m.mTextureCoords[2][i].x;
-      v.smooth_normal[1] = m.mTextureCoords[2][i].y;
-      v.smooth_normal[2] = m.mTextureCoords[3][i].x;
+      aiVector3D sn = unit(normal_matrix * aiVector3D(m.mTextureCoords[2][i].x, m.mTextureCoords[2][i].y,
+                                                      m.mTextureCoords[3][i].x));
+      v.smooth_normal[0] = sn.x, v.smooth_normal[1] = sn.y, v.smooth_normal[2] = sn.z;
     }
     out->vertices.push_back(v);
   }
   for (unsigned f = 0; f < m.mNumFaces; ++f) {
     const aiFace& face = m.mFaces[f];
     if (face.mNumIndices != 3) continue;  // SortByPType left triangles only; be sure
-    for (int k = 0; k < 3; ++k) out->indices.push_back(base + face.mIndices[k]);
+    // A mirroring transform turns the winding around; put it back so front faces stay front.
+    const bool mirrored = linear.Determinant() < 0;
+    for (int k : {0, 1, 2}) out->indices.push_back(base + face.mIndices[mirrored ? 2 - k : k]);
   }
 }
 
@@ -175,17 +191,19 @@ bool load_model(const std::string& path, Model* model, std::string* error) {
   if (!m.info.format.empty()) m.info.format.erase(0, 1);
   m.info.meshes = scene->mNumMeshes;
   m.info.materials = scene->mNumMaterials;
+  std::vector<std::pair<unsigned, aiMatrix4x4>> instances;
+  collect_instances(*scene->mRootNode, aiMatrix4x4(), &instances);
   size_t triangles = 0;
-  for (unsigned i = 0; i < scene->mNumMeshes; ++i)
-    if (scene->mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) triangles += scene->mMeshes[i]->mNumFaces;
+  for (const auto& [index, unused] : instances)
+    if (scene->mMeshes[index]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) triangles += scene->mMeshes[index]->mNumFaces;
   if (triangles == 0) return fail("the file holds no triangles");
   if (triangles > kMaxTriangles)
     return fail(std::to_string(triangles) + " triangles; at most " + std::to_string(kMaxTriangles) + " are rendered");
   bool smooth_from_file = true;
-  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
-    const aiMesh& mesh = *scene->mMeshes[i];
+  for (const auto& [index, to_root] : instances) {
+    const aiMesh& mesh = *scene->mMeshes[index];
     if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE)) continue;
-    append_mesh(mesh, &m.mesh, &m.info, &smooth_from_file);
+    append_mesh(mesh, to_root, &m.mesh, &m.info, &smooth_from_file);
   }
   m.mesh.has_uvs = m.info.had_uvs;
   m.mesh.has_colors = m.info.had_colors;

@@ -180,7 +180,7 @@ TEST_P(ModelRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
 INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
                          ::testing::Values(ModelCase{"Collada/duck.dae", "anime_cel.json"},
                                            ModelCase{"BLEND/Suzanne_248.blend", "study_step.json"},
-                                           ModelCase{"glTF2/BoxTextured-glTF/BoxTextured.gltf", "comic_ink.json"}),
+                                           ModelCase{"glTF2/BoxTextured-glTF/BoxTextured.gltf", "pastel_soft.json"}),
                          [](const ::testing::TestParamInfo<ModelCase>& info) {
                            return fs::path(info.param.file).stem().string();
                          });
