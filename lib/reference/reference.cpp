@@ -242,10 +242,9 @@ double get_rim(const Raw& r, size_t i) { return r.rim[i]; }
 double get_d_sum(const Raw& r, size_t) { return r.d_sum; }
 double get_rim_sum(const Raw& r, size_t) { return r.rim_sum; }
 
-Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
-  auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
-    return std::hypot(quad_difference(grid, w, h, x, y, true, get, i), quad_difference(grid, w, h, x, y, false, get, i));
-  };
+// Every stepped quantity's |grad| from `fw(get, light)`, the gradient length of one quantity.
+template <typename GradientLength>
+Widths widths_from(size_t lights, GradientLength fw) {
   Widths out;
   for (size_t i = 0; i < lights; ++i) {
     out.d.push_back(fw(get_d, i));
@@ -255,6 +254,12 @@ Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_
   out.d_sum = fw(get_d_sum, 0);
   out.rim_sum = fw(get_rim_sum, 0);
   return out;
+}
+
+Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
+  return widths_from(lights, [&](double (*get)(const Raw&, size_t), size_t i) {
+    return std::hypot(quad_difference(grid, w, h, x, y, true, get, i), quad_difference(grid, w, h, x, y, false, get, i));
+  });
 }
 
 // The projected silhouette of the sphere: its tangent circle, as a polygon in pixels.
@@ -443,18 +448,9 @@ void interpolate(const ScreenVertex& a, const ScreenVertex& b, const ScreenVerte
 // "Feathers" on a mesh: |grad| of each stepped quantity from the differences to the other pixel
 // of the same quad column and row, both evaluated on this fragment's own triangle.
 Widths triangle_widths(const Context& c, const Raw& self, const Raw& along_x, const Raw& along_y) {
-  auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
+  return widths_from(c.lights.size(), [&](double (*get)(const Raw&, size_t), size_t i) {
     return std::hypot(get(along_x, i) - get(self, i), get(along_y, i) - get(self, i));
-  };
-  Widths out;
-  for (size_t i = 0; i < c.lights.size(); ++i) {
-    out.d.push_back(fw(get_d, i));
-    out.s.push_back(fw(get_s, i));
-    out.rim.push_back(fw(get_rim, i));
-  }
-  out.d_sum = fw(get_d_sum, 0);
-  out.rim_sum = fw(get_rim_sum, 0);
-  return out;
+  });
 }
 
 // Rasterizes triangle (a, b, c) at pixel centers. Front-facing, as the GPU decides it with
