@@ -185,6 +185,33 @@ INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
                            return fs::path(info.param.file).stem().string();
                          });
 
+// The commands: `render --model --compare` on the mesh reference, `sheet --model` one more cell.
+TEST(ModelCli, RenderCompareAndSheetOnTheDuck) {
+  const std::string duck = test_model("Collada/duck.dae");
+  std::string out, err;
+  EXPECT_EQ(test::run_cli("--json render " + test::source_path("style_presets/flat_minimal.json") + " --model " + duck +
+                              " --size 48 --eye 1.6 1.2 3.4 --compare -o " + out_path("duck_cli.png"),
+                          &out, &err),
+            0)
+      << err << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["model"]["triangles"], 4212);
+  EXPECT_TRUE(j["compare"]["pass"].get<bool>());
+  ASSERT_EQ(test::run_cli("sheet " + test::source_path("style_presets/flat_minimal.json") + " --size 32 --aa 1 --model " +
+                              duck + " -o " + out_path("sheet_model.png"),
+                          &out, &err),
+            0)
+      << err;
+  ImageRGBA8 sheet;
+  std::string error;
+  ASSERT_TRUE(read_png(out_path("sheet_model.png"), &sheet, &error)) << error;
+  EXPECT_GE(sheet.width, 3 * 32);  // sphere, cube, duck
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/flat_minimal.json") + " --model " + duck +
+                              " --scene objects -o " + out_path("x.png"),
+                          &out, &err),
+            2);  // --model replaces the sphere scene's sphere only
+}
+
 // ---- smoothed outline normals -----------------------------------------------------------------
 
 std::string outline_preset(const char* normals) {
