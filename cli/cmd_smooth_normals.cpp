@@ -21,9 +21,9 @@ int run_smooth_normals(const SmoothNormalsArgs& a, const GlobalOptions& global) 
   std::string error;
   if (!model::write_smoothed_normals_gltf(a.model, a.out, &report, &error)) {
     std::cerr << "toonc: error: " << error << "\n";
-    return error.find("cannot load model") != std::string::npos ? kBadPreset
-           : error.find("must be a glTF") != std::string::npos  ? kUsageError
-                                                                 : kInternalError;
+    using Failure = model::SmoothNormalsReport::Failure;
+    return report.failure == Failure::Model ? kBadPreset : report.failure == Failure::OutputName ? kUsageError
+                                                                                                : kInternalError;
   }
   if (global.json) {
     std::cout << nlohmann::json{{"model", a.model},

@@ -62,6 +62,8 @@ bool load_model(const std::string& path, Model* model, std::string* error);
 std::string describe(const Model& model);
 
 struct SmoothNormalsReport {
+  enum class Failure { None, Model, OutputName, Write };
+  Failure failure = Failure::None;  // what went wrong when write_smoothed_normals_gltf is false
   size_t meshes = 0, vertices = 0;
   size_t split_positions = 0;  // positions where the mesh's own normals differ (hard edges)
 };

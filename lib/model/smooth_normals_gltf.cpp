@@ -8,6 +8,7 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -64,14 +65,18 @@ void smooth_mesh(aiMesh& m, SmoothNormalsReport* report) {
 bool write_smoothed_normals_gltf(const std::string& in, const std::string& out, SmoothNormalsReport* report,
                                  std::string* error) {
   namespace fs = std::filesystem;
+  using Failure = SmoothNormalsReport::Failure;
+  *report = {};
   std::error_code ec;
   if (!fs::is_regular_file(in, ec)) {
+    report->failure = Failure::Model;
     *error = in + ": cannot load model: no such file";
     return false;
   }
   std::string ext = fs::path(out).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   if (ext != ".gltf" && ext != ".glb") {
+    report->failure = Failure::OutputName;
     *error = out + ": the output must be a glTF 2 file, `.gltf` or `.glb`";
     return false;
   }
@@ -83,10 +88,10 @@ bool write_smoothed_normals_gltf(const std::string& in, const std::string& out, 
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
     *error = in + ": cannot load model: " + (why.empty() ? "the importer gave no scene" : why);
+    report->failure = Failure::Model;
     return false;
   }
   aiScene* editable = importer.GetOrphanedScene();  // ours now; the exporter reads it
-  *report = {};
   for (unsigned i = 0; i < editable->mNumMeshes; ++i)
     if (editable->mMeshes[i]->HasNormals()) smooth_mesh(*editable->mMeshes[i], report);
   Assimp::Exporter exporter;
@@ -94,6 +99,7 @@ bool write_smoothed_normals_gltf(const std::string& in, const std::string& out, 
   delete editable;
   if (r != AI_SUCCESS) {
     *error = out + ": cannot write glTF: " + exporter.GetErrorString();
+    report->failure = Failure::Write;
     return false;
   }
   return true;
