@@ -3,10 +3,22 @@
 #include <cctype>
 #include <filesystem>
 
+#include "pipeline/targets.h"
 #include "preset_runs.h"
 #include "scene/scene_model.h"
 
 namespace toonc::cli {
+
+namespace {
+
+// Every registered target's name (pipeline/targets.h), for --target.
+std::vector<std::string> target_names() {
+  std::vector<std::string> names;
+  for (const Backend* b : backends()) names.push_back(target_name(b->target()));
+  return names;
+}
+
+}  // namespace
 
 void add_build_options(CLI::App* cmd, BuildArgs& args, bool with_presets) {
   if (with_presets) cmd->add_option("presets", args.presets, "Preset files (JSON)")->required()->check(CLI::ExistingFile);
@@ -15,7 +27,7 @@ void add_build_options(CLI::App* cmd, BuildArgs& args, bool with_presets) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll)
-      ->check(CLI::IsMember({"godot", "glsl", "hlsl"}));
+      ->check(CLI::IsMember(target_names()));
   cmd->add_option("--scene", args.scene, "Scene description (JSON) to specialize for; see docs/scene.md")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--bake", args.bake, "Fold the preset's values into constants (no uniforms; same image)");

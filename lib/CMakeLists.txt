@@ -87,7 +87,9 @@ toonc_layer(scene DIRS scene USES diag io preset)
 toonc_layer(plan DIRS plan USES scene style)
 toonc_layer(texture DIRS texture USES concurrency image io style)
 toonc_layer(shader_interface DIRS shader_interface)  # plain data: what a compiled stage declares
-toonc_layer(emit DIRS emit USES plan style shader_interface SOURCES ${TOONC_EMBEDDED_CPP})
+# The shading library's language (templates/common): parser, checker, per-language writers.
+toonc_layer(shading_lang DIRS shading_lang)
+toonc_layer(emit DIRS emit USES plan style shader_interface shading_lang SOURCES ${TOONC_EMBEDDED_CPP})
 toonc_layer(godot_text DIRS godot_text USES diag)
 toonc_layer(validate DIRS validate USES emit godot_text shader_interface
             LIBS glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits
@@ -97,9 +99,12 @@ toonc_layer(validate DIRS validate USES emit godot_text shader_interface
 toonc_layer(emit_godot DIRS emit/godot USES emit validate)
 toonc_layer(emit_glsl DIRS emit/glsl USES emit validate)
 toonc_layer(emit_hlsl DIRS emit/hlsl USES emit validate)
-toonc_layer(pipeline DIRS pipeline USES concurrency diag emit emit_godot emit_glsl emit_hlsl image io plan preset style texture
+toonc_layer(emit_wgsl DIRS emit/wgsl USES emit)
+toonc_layer(pipeline DIRS pipeline USES concurrency diag emit emit_godot emit_glsl emit_hlsl emit_wgsl image io plan preset style texture
             validate LIBS nlohmann_json::nlohmann_json)
 toonc_layer(godot_engine DIRS godot_engine USES diag emit image io pipeline plan)
+# Tint (Chromium's WebGPU) as the WGSL checker, through the same node harness and browser.
+toonc_layer(wgsl_check DIRS wgsl_check USES diag godot_engine pipeline LIBS nlohmann_json::nlohmann_json)
 toonc_layer(render DIRS render USES image pipeline preset shader_interface texture validate LIBS toonc_vulkan)
 toonc_layer(reference DIRS reference USES image plan render style texture)
 toonc_layer(compare DIRS compare USES image pipeline reference render)
@@ -109,5 +114,5 @@ toonc_layer(godot_render DIRS godot_render USES compare diag godot_engine image 
 
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(toonc_lib INTERFACE)
-target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_compare toonc_godot_engine toonc_render toonc_reference
+target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_wgsl_check toonc_compare toonc_godot_engine toonc_render toonc_reference
                       toonc_pipeline toonc_validate toonc_scene)

@@ -29,8 +29,7 @@ void set_edges_values(TemplateContext& ctx, const Plan& plan, const TargetTraits
                       const TemplateContext& library_flags) {
   ctx.values["edge_sources"] = source_list(plan);
   ctx.values["edge_thickness"] = std::to_string(thickness(plan));
-  ctx.values["edge_math"] =
-      target.write_library(render_common("edge_math.glsl", library_flags), "templates/common/edge_math.glsl");
+  ctx.values["edge_math"] = write_common(target, plan, parse_common("edge_math.glsl", library_flags, plan));
 }
 
 }  // namespace toonc

@@ -23,6 +23,9 @@ struct StageResult {
   Reflection reflection;
   bool valid = false;                // compiled and passed spirv-val
   std::vector<std::string> messages; // glslang / spirv-val messages, already positioned
+  // What checked it, for the manifest, where that is not SPIR-V's glslang + spirv-val + reflection
+  // (WGSL: the library checker and a lint in the build, Tint in `toonc wgsl-check`).
+  std::string checked_by;
   bool cost_measured = false;        // BuildOptions::measure_cost
   ShaderCost cost;                   // after spirv-opt -O
 };

@@ -4,6 +4,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <set>
 
 #include "plan/plan_maps.h"
 
@@ -74,6 +76,61 @@ TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target
   return ctx;
 }
 
+std::vector<shading::Global> library_globals(const Plan& plan) {
+  std::vector<shading::Global> out;
+  std::set<std::string> seen;
+  auto add = [&](const std::string& name, const std::string& glsl_type, int array) {
+    shading::Type t = shading::type_from_name(glsl_type);
+    if (t.size == 0 || !seen.insert(name).second) return;  // matrices: the skeletons' part
+    t.array = array;
+    out.push_back({name, t});
+  };
+  for (const auto& pass : plan.passes) {
+    for (const auto& u : pass.uniforms) add(u.name, u.type == UniformType::Color ? "vec3" : "float", 0);
+    for (const auto& r : pass.resources)
+      for (const auto& m : r.block_members) add(m.name, m.type, m.array_size);
+  }
+  return out;
+}
+
+shading::Library parse_common(const std::string& file, const TemplateContext& ctx, const Plan& plan,
+                              const std::vector<const shading::Library*>& earlier) {
+  shading::LibrarySource source;
+  source.file = "templates/common/" + file;
+  source.original = std::string(embedded_file(source.file));
+  source.text = render_template(source.original, ctx, source.file, &source.origin);
+  while (!source.text.empty() && source.text.back() == '\n') {  // the skeleton places the spacing
+    source.text.pop_back();
+    source.origin.pop_back();
+  }
+  return shading::parse_library(source, library_globals(plan), earlier);
+}
+
+namespace {
+
+struct Spelling {
+  const TargetTraits& target;
+  const Plan& plan;
+};
+
+std::string spell_uniform(const std::string& name, const void* user) {
+  const auto* s = static_cast<const Spelling*>(user);
+  return s->target.uniform_spelling(name, s->plan);
+}
+
+}  // namespace
+
+std::string write_common(const TargetTraits& target, const Plan& plan, const shading::Library& piece) {
+  Spelling spelling{target, plan};
+  shading::WriterOptions options;
+  options.language = target.library_language;
+  if (target.uniform_spelling) {
+    options.global_spelling = spell_uniform;
+    options.user = &spelling;
+  }
+  return shading::write_library(piece, options);
+}
+
 namespace {
 
 // The shader expression a control reads: a channel of the control map's texel or of the vertex color.
@@ -82,6 +139,31 @@ std::string control_expression(ControlSource source) {
   int channel = control_channel(source);
   if (channel < 0) return "1.0";
   return std::string(reads_vertex_color(source) ? "vertex_color." : "control.") + kChannels[channel];
+}
+
+// ctx for one map's pieces (map_texel, map_uv.glsl): its name and whether it scales its uv.
+TemplateContext map_context(const TemplateContext& ctx, ResourceId id) {
+  TemplateContext one = ctx;
+  one.values["map"] = map_prefix(id);
+  one.set_flag("map_uv", ctx.flags.count("maps_" + std::string(map_prefix(id)) + "_uv") != 0);
+  return one;
+}
+
+// templates/common/toon_surface.glsl with the coordinates (map_uv.glsl) of each map `bound` keeps,
+// in ResourceId order, checked. toon_normal_mapped calls the helpers, which every skeleton that
+// prints the surface prints above it.
+shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const std::function<bool(ResourceId)>& bound) {
+  std::string uvs;
+  for (ResourceId id : kMapResources) {
+    if (!bound(id)) continue;
+    std::string path = "templates/common/map_uv.glsl";
+    std::string text = render_template(embedded_file(path), map_context(ctx, id), path);
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    uvs += (uvs.empty() ? "\n" : "\n\n") + text;
+  }
+  ctx.values["map_uvs"] = uvs;
+  shading::Library helpers = parse_common("toon_helpers.glsl", ctx, plan);
+  return parse_common("toon_surface.glsl", ctx, plan, {&helpers});
 }
 
 }  // namespace
@@ -118,33 +200,22 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
   for (ResourceId id : kMapResources) any_map = any_map || pass.uses(id);
   ctx.set_flag("maps_uv", any_map);
   ctx.set_flag("pass_maps", any_map || ctx.flags.count("maps_surface"));
-  // Per bound map, in ResourceId order: its filtered read (the target's syntax) and its
-  // coordinates (templates/common/map_uv.glsl).
-  std::string texels, uvs;
+  // Per bound map, in ResourceId order: its filtered read (the target's syntax).
+  std::string texels;
   for (ResourceId id : kMapResources) {
     if (!pass.uses(id)) continue;
-    TemplateContext one = ctx;
-    one.values["map"] = map_prefix(id);
-    one.set_flag("map_uv", ctx.flags.count("maps_" + std::string(map_prefix(id)) + "_uv") != 0);
+    TemplateContext one = map_context(ctx, id);
     texels += (texels.empty() ? "" : "\n\n") + render_target_piece(target, "map_texel", one);
-    uvs += (uvs.empty() ? "\n" : "\n\n") + render_common("map_uv.glsl", one);
   }
-  ctx.values["map_uvs"] = uvs;
-  bool library = any_map || ctx.flags.count("maps_surface");
-  ctx.values["surface"] = library ? target.write_library(render_common("toon_surface.glsl", ctx), "templates/common/toon_surface.glsl") : "";
   ctx.values["map_texels"] = texels;
-  // The skeletons' call of toon_surface (GLSL and HLSL; Godot passes UV and COLOR itself).
-  std::string prefix = target.target == Target::Hlsl ? "input." : "";
+  bool library = any_map || ctx.flags.count("maps_surface");
+  auto bound = [&](ResourceId id) { return pass.uses(id); };
+  ctx.values["surface"] = library ? write_common(target, plan, parse_surface(ctx, plan, bound)) : "";
+  // The skeletons' call of toon_surface (GLSL, HLSL and WGSL; Godot passes UV and COLOR itself).
+  std::string prefix = target.target == Target::Hlsl ? "input." : target.target == Target::Wgsl ? "in." : "";
   std::string args = ctx.flags.count("maps_uv") ? prefix + "uv" : "";
   if (ctx.flags.count("maps_vertex_color")) args += (args.empty() ? "" : ", ") + prefix + "vertex_color";
   ctx.values["surface_arguments"] = args;
-}
-
-std::string render_common(const std::string& file, const TemplateContext& ctx) {
-  std::string path = "templates/common/" + file;
-  std::string text = render_template(embedded_file(path), ctx, path);
-  while (!text.empty() && text.back() == '\n') text.pop_back();  // the skeleton places the spacing
-  return text;
 }
 
 // A resource lookup written once per target (it reads target-specific texture syntax, so it is not
@@ -156,15 +227,26 @@ std::string render_target_piece(const TargetTraits& target, const std::string& n
   return text;
 }
 
-void add_shading_library(TemplateContext& ctx, const TargetTraits& target) {
-  auto piece = [&](const std::string& file) {
-    return target.write_library(render_common(file, ctx), "templates/common/" + file);
-  };
-  ctx.values["helpers"] = piece("toon_helpers.glsl");
-  ctx.values["lighting"] = piece("toon_lighting.glsl");
-  ctx.values["host"] = target.engine_lights ? "" : piece("toon_host.glsl");
-  ctx.values["outline_math"] = piece("outline_math.glsl");
-  ctx.values["hatch_math"] = ctx.flags.count("hatching") ? piece("hatch_math.glsl") : "";
+void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan) {
+  // In the order the skeletons print them: each piece may call the functions of those above it.
+  shading::Library helpers = parse_common("toon_helpers.glsl", ctx, plan);
+  // The maps' ToonSurface, which lighting and host take, is printed between them per pass
+  // (set_pass_maps); here it is parsed for the plan's maps so that they can name it.
+  shading::Library surface;
+  if (ctx.flags.count("maps_surface"))
+    surface = parse_surface(ctx, plan, [&](ResourceId id) { return plan.has("maps." + std::string(map_prefix(id))); });
+  shading::Library lighting = parse_common("toon_lighting.glsl", ctx, plan, {&helpers, &surface});
+  ctx.values["helpers"] = write_common(target, plan, helpers);
+  ctx.values["lighting"] = write_common(target, plan, lighting);
+  ctx.values["host"] = target.engine_lights ? ""
+                                             : write_common(target, plan,
+                                                            parse_common("toon_host.glsl", ctx, plan,
+                                                                         {&helpers, &surface, &lighting}));
+  // Each piece only where a skeleton prints it: its uniforms exist only then.
+  ctx.values["outline_math"] =
+      ctx.flags.count("outline_pixels") ? write_common(target, plan, parse_common("outline_math.glsl", ctx, plan)) : "";
+  ctx.values["hatch_math"] =
+      ctx.flags.count("hatching") ? write_common(target, plan, parse_common("hatch_math.glsl", ctx, plan, {&helpers})) : "";
   ctx.values["band_curve_sampler"] = render_target_piece(target, "band_curve_sampler", ctx);
   ctx.values["received_shadow"] = target.engine_lights ? "" : render_target_piece(target, "received_shadow", ctx);
 }

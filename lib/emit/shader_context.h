@@ -8,6 +8,8 @@
 
 #include "emit/template.h"
 #include "plan/plan.h"
+#include "shading_lang/library_parser.h"
+#include "shading_lang/library_writer.h"
 
 namespace toonc {
 
@@ -15,12 +17,14 @@ namespace toonc {
 struct TargetTraits {
   Target target = Target::Glsl;
   const char* extension = "";  // of its template pieces: templates/<target>/<piece>.<extension>
-  // The shading library (templates/common, GLSL subset) in the target's language: the text as is
-  // for GLSL and Godot, subset_to_hlsl for HLSL.
-  std::string (*write_library)(const std::string& glsl, const std::string& library_path) = nullptr;
+  // The language the shading library (templates/common) is printed in (lib/shading_lang).
+  shading::Language library_language = shading::Language::Glsl;
   // The engine runs the light loop and applies received shadows (Godot's light() and
   // ATTENUATION): no Frame block, no host light loop, no shadow lookup of its own.
   bool engine_lights = false;
+  // How the library's uniforms are spelled where they are not plain names (WGSL reads them
+  // through their block: `material.band_threshold`); null: by name.
+  std::string (*uniform_spelling)(const std::string& name, const Plan& plan) = nullptr;
 };
 
 // Flags for templates: each plan feature with '.' turned to '_' (e.g. "diffuse_curve"), plus
@@ -28,15 +32,24 @@ struct TargetTraits {
 // `hlsl`), on for this one.
 TemplateContext make_shader_context(const Plan& plan, const TargetTraits& target);
 
-// The common library pieces, rendered for `ctx`, in the GLSL subset (HLSL translates them).
-std::string render_common(const std::string& file, const TemplateContext& ctx);
+// One piece of the common library (templates/common/<file>), rendered for `ctx` and checked:
+// a construct outside the subset, an unknown name or a type error throws a positioned
+// shading::LibraryError at the template's own line. `earlier`: the pieces printed above it.
+shading::Library parse_common(const std::string& file, const TemplateContext& ctx, const Plan& plan,
+                              const std::vector<const shading::Library*>& earlier = {});
+// A checked piece in the target's language.
+std::string write_common(const TargetTraits& target, const Plan& plan, const shading::Library& piece);
+
+// What the library may read by name: every uniform of the plan's passes and the members of the
+// blocks they bind (Frame, Shadow).
+std::vector<shading::Global> library_globals(const Plan& plan);
 
 // templates/<target>/<name>.<extension>, rendered for `ctx`, without its trailing newlines.
 std::string render_target_piece(const TargetTraits& target, const std::string& name, const TemplateContext& ctx);
 
 // Sets ctx's `helpers`, `lighting`, `host`, `outline_math`, `hatch_math` (the shading library in
 // the target's language), `band_curve_sampler` and `received_shadow`.
-void add_shading_library(TemplateContext& ctx, const TargetTraits& target);
+void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan);
 
 // The map flags (`maps_base`, `maps_base_uv`, ...) and the control expressions for the whole plan.
 void add_map_values(const Plan& plan, TemplateContext& ctx);

@@ -35,8 +35,15 @@ bool line_holds_only(std::string_view text, size_t begin, size_t end, size_t& li
 
 }  // namespace
 
-std::string render_template(std::string_view text, const TemplateContext& ctx, const std::string& name) {
+std::string render_template(std::string_view text, const TemplateContext& ctx, const std::string& name,
+                            std::vector<size_t>* origin) {
   std::string out;
+  // Appends a piece of the template that starts at offset `from`.
+  auto append = [&](std::string_view piece, size_t from) {
+    out.append(piece);
+    if (origin)
+      for (size_t i = 0; i < piece.size(); ++i) origin->push_back(from + i);
+  };
   out.reserve(text.size() * 2);
   struct Open {
     std::string name;
@@ -52,7 +59,7 @@ std::string render_template(std::string_view text, const TemplateContext& ctx, c
   while (pos < text.size()) {
     size_t open = text.find("{{", pos);
     if (open == std::string_view::npos) {
-      if (emitting) out.append(text.substr(pos));
+      if (emitting) append(text.substr(pos), pos);
       break;
     }
     size_t close = text.find("}}", open);
@@ -68,14 +75,17 @@ std::string render_template(std::string_view text, const TemplateContext& ctx, c
     size_t line_begin, line_end;
     bool standalone = tag.kind && line_holds_only(text, tag.begin, tag.end, line_begin, line_end);
     size_t text_end = standalone ? line_begin : tag.begin;
-    if (emitting) out.append(text.substr(pos, text_end - pos));
+    if (emitting) append(text.substr(pos, text_end - pos), pos);
     pos = standalone ? line_end : tag.end;
     if (standalone && line_end > tag.end) ++line;
 
     if (tag.kind == 0) {
       auto it = ctx.values.find(tag.name);
       if (it == ctx.values.end()) fail("no value for `{{" + tag.name + "}}`");
-      if (emitting) out += it->second;
+      if (emitting) {
+        out += it->second;
+        if (origin) origin->insert(origin->end(), it->second.size(), tag.begin);
+      }
     } else if (tag.kind == '/') {
       if (stack.empty() || stack.back().name != tag.name) fail("`{{/" + tag.name + "}}` closes no open section");
       emitting = stack.back().emitting_before;

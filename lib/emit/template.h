@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace toonc {
 
@@ -26,8 +27,11 @@ struct TemplateContext {
   }
 };
 
-// `name` is the template's path, for error messages.
-std::string render_template(std::string_view text, const TemplateContext& ctx, const std::string& name);
+// `name` is the template's path, for error messages. With `origin`, also where each character of
+// the result comes from: its offset in `text` (a value: its tag's offset), so that a checker of
+// the result (lib/shading_lang) can name the template's own line.
+std::string render_template(std::string_view text, const TemplateContext& ctx, const std::string& name,
+                            std::vector<size_t>* origin = nullptr);
 
 // A template compiled into the binary (templates/**, see cmake/embed_files.cmake), by its path
 // relative to the repository root, e.g. "templates/glsl/toon.frag".

@@ -66,9 +66,10 @@ ordered_json file_entries(const BuildResult& result) {
     for (const auto& s : f.stages) {
       ordered_json j = base(s.stage);
       if (f.stages.size() > 1) j["entry"] = s.entry;  // a file of several entry points names each
-      j["validation"] = {{"ok", s.valid}, {"checks", "glslang, spirv-val, reflection vs the other language"},
+      const char* spirv_checks = "glslang, spirv-val, reflection vs the other language";
+      j["validation"] = {{"ok", s.valid}, {"checks", s.checked_by.empty() ? spirv_checks : s.checked_by},
                          {"messages", s.messages}};
-      j["reflection"] = reflection_json(s.reflection);
+      if (s.checked_by.empty()) j["reflection"] = reflection_json(s.reflection);
       if (s.cost_measured) {
         j["cost"] = {{"optimizer", "spirv-opt -O"}, {"module_instructions", s.cost.module_instructions},
                      {"code_instructions", s.cost.code_instructions}, {"arithmetic", s.cost.arithmetic},

@@ -12,6 +12,7 @@
 #include "pipeline/manifest.h"
 #include "pipeline/targets.h"
 #include "plan/plan_edges.h"
+#include "shading_lang/library_parser.h"
 #include "preset/preset_reader.h"
 #include "texture/hatch_texture.h"
 #include "validate/glslang_compiler.h"
@@ -51,7 +52,7 @@ void cross_check_reflection(BuildResult& r, const std::string& display_root) {
       for (const StageResult& sa : a.stages) {
         for (const StageResult& sb : b.stages) {
           if (sa.program != sb.program || stage_from_name(sa.stage) != stage_from_name(sb.stage)) continue;
-          if (!sa.valid || !sb.valid) continue;
+          if (!sa.valid || !sb.valid || sa.spirv.empty() || sb.spirv.empty()) continue;  // WGSL: no SPIR-V
           for (const auto& d : compare_reflections(sa.reflection, target_name(a.language), sb.reflection,
                                                    target_name(b.language))) {
             r.diagnostics.error(display_root + b.path, {}, std::string(pass_name(b.pass)) + " " + sb.entry +
@@ -196,7 +197,15 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
     for (const Refusal& refusal : backend_for(t).refusals(r.plan)) r.diagnostics.error(display_path, {}, refusal.message);
   if (r.diagnostics.has_errors()) return r;
   r.preset_ok = true;
-  r.files = emit_all(r.style, r.plan, options.targets);
+  try {
+    r.files = emit_all(r.style, r.plan, options.targets);
+  } catch (const shading::LibraryError& e) {
+    // The shading library (templates/common) left the subset: positioned at the library's line.
+    Diagnostic d = parse_diagnostic(e.what());
+    d.rule = "shading-library";
+    r.diagnostics.add(d);
+    return r;
+  }
   add_texture_files(r, options, display_path);
   r.diagnostics.set_missing_rules("preset");  // the hatch texture the preset names
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.folder + "/";

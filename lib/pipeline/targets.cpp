@@ -3,11 +3,13 @@
 #include "emit/glsl/glsl_writer.h"
 #include "emit/godot/godot_writer.h"
 #include "emit/hlsl/hlsl_writer.h"
+#include "emit/wgsl/wgsl_writer.h"
 
 namespace toonc {
 
 const std::vector<const Backend*>& backends() {
-  static const std::vector<const Backend*> all = {&godot_backend(), &glsl_backend(), &hlsl_backend()};
+  static const std::vector<const Backend*> all = {&godot_backend(), &glsl_backend(), &hlsl_backend(),
+                                                    &wgsl_backend()};
   return all;
 }
 

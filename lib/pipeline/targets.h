@@ -15,7 +15,7 @@ namespace toonc {
 const std::vector<const Backend*>& backends();
 const Backend& backend_for(Target target);
 std::set<Target> all_targets();
-// "godot", "glsl", "hlsl" -> the target; nothing for an unknown name.
+// "godot", "glsl", "hlsl", "wgsl" -> the target; nothing for an unknown name.
 std::optional<Target> target_from_name(const std::string& name);
 
 }  // namespace toonc

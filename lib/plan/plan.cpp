@@ -15,6 +15,7 @@ const char* target_name(Target t) {
     case Target::Godot: return "godot";
     case Target::Glsl: return "glsl";
     case Target::Hlsl: return "hlsl";
+    case Target::Wgsl: return "wgsl";
   }
   return "?";
 }

@@ -16,14 +16,14 @@
 namespace toonc {
 
 // Every target has a backend in lib/emit/<target>/, registered in pipeline/targets.cpp.
-enum class Target { Godot, Glsl, Hlsl };
-inline constexpr Target kAllTargets[] = {Target::Godot, Target::Glsl, Target::Hlsl};
+enum class Target { Godot, Glsl, Hlsl, Wgsl };
+inline constexpr Target kAllTargets[] = {Target::Godot, Target::Glsl, Target::Hlsl, Target::Wgsl};
 // Toon and Outline draw the geometry; Hatch draws it again over the toon pass (issue: hatched
 // shadows); Edges is a screen pass over the rendered frame (issue: screen-space edge lines).
 enum class PassKind { Toon, Outline, Hatch, Edges };
 enum class UniformType { Float, Color };
 
-const char* target_name(Target t);   // "godot", "glsl", "hlsl"
+const char* target_name(Target t);   // "godot", "glsl", "hlsl", "wgsl"
 const char* pass_name(PassKind p);   // "toon", "outline", "hatch", "edges"
 
 struct UniformSpec {

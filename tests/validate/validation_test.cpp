@@ -20,15 +20,17 @@ TEST_P(BundledPreset, EveryTargetValidates) {
   BuildResult r = compile_preset_file(GetParam(), BuildOptions{});
   ASSERT_TRUE(r.preset_ok) << r.diagnostics.format();
   EXPECT_TRUE(r.shaders_ok) << r.diagnostics.format();
-  int godot = 0, glsl = 0, hlsl = 0;
+  int godot = 0, glsl = 0, hlsl = 0, wgsl = 0;
   for (const auto& f : r.files) {
     EXPECT_TRUE(f.valid) << f.path;
-    (f.language == Target::Godot ? godot : f.language == Target::Glsl ? glsl : hlsl)++;
+    (f.language == Target::Godot ? godot : f.language == Target::Glsl ? glsl : f.language == Target::Hlsl ? hlsl : wgsl)++;
     for (const auto& s : f.stages) {
       EXPECT_TRUE(s.valid) << f.path << " " << s.stage;
-      EXPECT_FALSE(s.spirv.empty()) << f.path << " " << s.stage;
+      // WGSL compiles in Tint, not to SPIR-V here (tests/wgsl/wgsl_check_test.cpp).
+      if (f.language != Target::Wgsl) EXPECT_FALSE(s.spirv.empty()) << f.path << " " << s.stage;
     }
   }
+  EXPECT_EQ(wgsl, static_cast<int>(r.plan.passes.size()));  // one module per pass
   size_t passes = r.plan.passes.size();
   bool edges = r.plan.pass(PassKind::Edges) != nullptr;
   // Shaders, their .uid sidecars and the .tres; the edge pass adds its own .tres and the quad's .tscn.

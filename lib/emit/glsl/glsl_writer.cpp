@@ -10,9 +10,7 @@
 namespace toonc {
 namespace {
 
-std::string library_as_is(const std::string& glsl, const std::string&) { return glsl; }
-
-const TargetTraits kTraits{Target::Glsl, "glsl", library_as_is, false};
+const TargetTraits kTraits{Target::Glsl, "glsl", shading::Language::Glsl, false};
 
 // `layout(set = 0, binding = N) uniform texture2D name;` and its sampler, for one resource.
 std::string texture_lines(const ResourceSpec& r) {
@@ -100,7 +98,7 @@ class GlslBackend final : public Backend {
 
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
-    add_shading_library(ctx, kTraits);
+    add_shading_library(ctx, kTraits, plan);
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {
       set_pass_values(ctx, pass, plan);

@@ -17,10 +17,8 @@
 namespace toonc {
 namespace {
 
-std::string library_as_is(const std::string& glsl, const std::string&) { return glsl; }
-
 // Godot's engine runs the light loop in light() and applies received shadows (ATTENUATION).
-const TargetTraits kTraits{Target::Godot, "gdshader", library_as_is, true};
+const TargetTraits kTraits{Target::Godot, "gdshader", shading::Language::Glsl, true};
 
 // The shading library reads the pass's color uniforms by name; in a Godot toon shader they go
 // through toon_linear_color() (templates/godot/toon.gdshader says why: the Compatibility
@@ -310,7 +308,7 @@ class GodotBackend final : public Backend {
     ctx.set_flag("lights_accumulate", false);
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
     ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
-    add_shading_library(ctx, kTraits);
+    add_shading_library(ctx, kTraits, plan);
 
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {

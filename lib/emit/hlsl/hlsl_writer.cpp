@@ -4,7 +4,6 @@
 #include <map>
 
 #include "emit/edges_emit.h"
-#include "emit/hlsl/subset_to_hlsl.h"
 #include "emit/shader_context.h"
 #include "emit/uniform_blocks.h"
 #include "validate/spirv_stages.h"
@@ -12,7 +11,7 @@
 namespace toonc {
 namespace {
 
-const TargetTraits kTraits{Target::Hlsl, "hlsl", subset_to_hlsl, false};
+const TargetTraits kTraits{Target::Hlsl, "hlsl", shading::Language::Hlsl, false};
 
 std::string block_open(const std::string& name, int binding) {
   std::string b = std::to_string(binding);
@@ -73,7 +72,7 @@ class HlslBackend final : public Backend {
 
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
-    add_shading_library(ctx, kTraits);
+    add_shading_library(ctx, kTraits, plan);
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {
       ctx.values["frame_block"] = frame_block(pass, kSyntax);

@@ -129,3 +129,16 @@ test('a jobs file gives each file its own parameters and screenshot (toonc)', ()
   assert.throws(() => parseArgs(['--jobs']));
   assert.strictEqual(parseArgs(['--jobs', 'j.json']).jobs, 'j.json');
 });
+
+test('wgsl-check pairs every fragment entry with the vertex entry and counts its attributes', () => {
+  const { pipelinesOf } = require('../lib/wgsl_check');
+  const code = '@vertex\nfn edges_vs(@builtin(vertex_index) i: u32) -> @builtin(position) vec4f { return vec4f(0.0); }\n' +
+    '@fragment\nfn edges_fs() -> @location(0) vec4f { return vec4f(0.0); }\n' +
+    '@fragment\nfn edges_dilate_fs() -> @location(0) vec4f { return vec4f(0.0); }\n';
+  assert.deepStrictEqual(pipelinesOf(code), [
+    { vertex: 'edges_vs', fragment: 'edges_fs', vertexInputs: 0 },
+    { vertex: 'edges_vs', fragment: 'edges_dilate_fs', vertexInputs: 0 },
+  ]);
+  const toon = '@vertex\nfn toon_vs(@location(0) position: vec3f, @location(1) normal: vec3f) -> V {}\n@fragment\nfn toon_fs(in: V) -> @location(0) vec4f {}';
+  assert.deepStrictEqual(pipelinesOf(toon), [{ vertex: 'toon_vs', fragment: 'toon_fs', vertexInputs: 2 }]);
+});

@@ -194,9 +194,9 @@ float3 toon_normal_mapped(float3 n, float4 tangent, float4 texel) {
 
 // One fragment's surface: its albedo and emission, and what steers its lighting.
 struct ToonSurface {
-	float3 albedo;          // base_color x the base map
-	float3 emission;        // the emission map x emission_strength, added after lighting
-	float3 shade_tint;      // the shade map: multiplies shade_color and the band colors below the top band
+	float3 albedo;        // base_color x the base map
+	float3 emission;      // the emission map x emission_strength, added after lighting
+	float3 shade_tint;    // the shade map: multiplies shade_color and the band colors below the top band
 	float shading_shift;  // added to N.L before banding
 	float specular_mask;  // multiplies the highlight
 	float rim_mask;       // multiplies the rim light
