@@ -169,36 +169,35 @@ shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const std:
 }  // namespace
 
 void add_map_values(const Plan& plan, TemplateContext& ctx) {
-  for (ResourceId id : kMapResources) {
-    std::string map = std::string("maps_") + map_prefix(id);
-    ctx.set_flag(map, plan.has("maps." + std::string(map_prefix(id))));
-    ctx.set_flag(map + "_uv", plan.has("maps." + std::string(map_prefix(id)) + ".uv"));
-  }
+  // The maps' flags are the plan's features (make_shader_context); these are their values.
   const MapsStyle& m = plan.maps;
   ctx.values["shading_shift_source"] = control_expression(m.shading_shift);
   ctx.values["specular_mask_source"] = control_expression(m.specular_mask);
   ctx.values["rim_mask_source"] = control_expression(m.rim_mask);
-  std::string params = plan.has("maps.uv") ? "vec2 uv" : "";
-  if (plan.has("maps.vertex_color")) params += std::string(params.empty() ? "" : ", ") + "vec4 vertex_color";
+  std::string params = plan.has(Feature::MapsUv) ? "vec2 uv" : "";
+  if (plan.has(Feature::MapsVertexColor)) params += std::string(params.empty() ? "" : ", ") + "vec4 vertex_color";
   ctx.values["surface_parameters"] = params;
 }
 
 void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target) {
-  add_map_values(plan, ctx);
-  bool toon = pass.kind == PassKind::Toon;
-  for (ResourceId id : kMapResources) {
-    std::string map = std::string("maps_") + map_prefix(id);
-    if (!pass.uses(id)) ctx.set_flag(map, false), ctx.set_flag(map + "_uv", false);
-  }
-  // Only the toon pass shades; the outline reads the base map's alpha alone (maps.alpha "cutout").
-  for (const char* flag : {"maps_surface", "maps_lighting", "maps_vertex_color", "controls_shading_shift",
-                           "controls_specular_mask", "controls_rim_mask"})
-    if (!toon) ctx.set_flag(flag, false);
-  bool cutout = plan.has("maps.alpha.cutout") && pass.uses(ResourceId::BaseMap);
-  ctx.set_flag("maps_alpha_cutout", cutout);
+  // Each map's flags only where this pass binds it (from the plan's features, so the previous
+  // pass's settings never leak into this one).
   bool any_map = false;
-  for (ResourceId id : kMapResources) any_map = any_map || pass.uses(id);
-  ctx.set_flag("maps_uv", any_map);
+  for (ResourceId id : kMapResources) {
+    std::string map = std::string("maps.") + map_prefix(id);
+    bool bound = pass.uses(id);
+    any_map = any_map || bound;
+    ctx.set_flag(feature_flag(feature_named(map)), bound);
+    ctx.set_flag(feature_flag(feature_named(map + ".uv")), bound && plan.has(map + ".uv"));
+  }
+  // Only the toon pass shades; the outline and hatch passes read the base map's alpha alone
+  // (maps.alpha "cutout").
+  bool toon = pass.kind == PassKind::Toon;
+  for (Feature f : {Feature::MapsSurface, Feature::MapsLighting, Feature::MapsVertexColor,
+                    Feature::ControlsShadingShift, Feature::ControlsSpecularMask, Feature::ControlsRimMask})
+    ctx.set_flag(feature_flag(f), toon && plan.has(f));
+  ctx.set_flag(feature_flag(Feature::MapsAlphaCutout), plan.has(Feature::MapsAlphaCutout) && pass.uses(ResourceId::BaseMap));
+  ctx.set_flag(feature_flag(Feature::MapsUv), any_map);
   ctx.set_flag("pass_maps", any_map || ctx.flags.count("maps_surface"));
   // Per bound map, in ResourceId order: its filtered read (the target's syntax).
   std::string texels;

@@ -51,7 +51,7 @@ std::string render_target_piece(const TargetTraits& target, const std::string& n
 // the target's language), `band_curve_sampler` and `received_shadow`.
 void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan);
 
-// The map flags (`maps_base`, `maps_base_uv`, ...) and the control expressions for the whole plan.
+// The maps' values for the whole plan: the control expressions and toon_surface's parameters.
 void add_map_values(const Plan& plan, TemplateContext& ctx);
 
 // The map flags narrowed to what `pass` binds (the outline binds the base map only, for an alpha
