@@ -7,6 +7,7 @@
 #include <functional>
 #include <set>
 
+#include "emit/edges_emit.h"
 #include "plan/plan_maps.h"
 
 namespace toonc {
@@ -211,10 +212,47 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
   auto bound = [&](ResourceId id) { return pass.uses(id); };
   ctx.values["surface"] = library ? write_common(target, plan, parse_surface(ctx, plan, bound)) : "";
   // The skeletons' call of toon_surface (GLSL, HLSL and WGSL; Godot passes UV and COLOR itself).
-  std::string prefix = target.target == Target::Hlsl ? "input." : target.target == Target::Wgsl ? "in." : "";
+  std::string prefix = target.varyings;
   std::string args = ctx.flags.count("maps_uv") ? prefix + "uv" : "";
   if (ctx.flags.count("maps_vertex_color")) args += (args.empty() ? "" : ", ") + prefix + "vertex_color";
   ctx.values["surface_arguments"] = args;
+  ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : prefix + "view_normal";
+}
+
+std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTraits& target, TemplateContext& ctx,
+                                              const char* fragment_stage,
+                                              std::string (*entry)(const std::string& program, const std::string& stage),
+                                              const std::function<void(const PassPlan&)>& declare) {
+  auto stage = [&](const std::string& program, const std::string& kind) {
+    StageResult s;
+    s.stage = kind;
+    s.program = program;
+    s.entry = entry(program, kind);
+    return s;
+  };
+  std::vector<EmittedFile> files;
+  for (const auto& pass : plan.passes) {
+    declare(pass);
+    set_pass_maps(ctx, plan, pass, target);
+    if (pass.kind == PassKind::Edges) {
+      set_edges_values(ctx, plan, target, ctx);
+      ctx.values["edge_fetches"] = render_target_piece(target, "edge_fetches", ctx);
+    }
+    std::string name = pass_name(pass.kind);
+    std::string folder = target_name(target.target);
+    EmittedFile f;
+    f.language = target.target;
+    f.pass = pass.kind;
+    f.path = folder + "/" + name + "." + target.extension;
+    std::string path = "templates/" + folder + "/" + name + "." + target.extension;
+    f.text = render_template(embedded_file(path), ctx, path);
+    f.stages.push_back(stage(name, "vertex"));
+    f.stages.push_back(stage(name, fragment_stage));
+    if (pass.kind == PassKind::Edges && plan.has(Feature::EdgesDilate))
+      f.stages.push_back(stage("edges_dilate", fragment_stage));  // the dilation program
+    files.push_back(std::move(f));
+  }
+  return files;
 }
 
 // A resource lookup written once per target (it reads target-specific texture syntax, so it is not

@@ -4,7 +4,11 @@
 // features exist; what differs between targets here is read from their TargetTraits.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
+
+#include "emit/backend.h"
 
 #include "emit/template.h"
 #include "plan/plan.h"
@@ -25,6 +29,8 @@ struct TargetTraits {
   // How the library's uniforms are spelled where they are not plain names (WGSL reads them
   // through their block: `material.band_threshold`); null: by name.
   std::string (*uniform_spelling)(const std::string& name, const Plan& plan) = nullptr;
+  // How a fragment entry reads a varying: `input.uv` (HLSL), `in.uv` (WGSL), `uv` (GLSL, Godot).
+  const char* varyings = "";
 };
 
 // Flags for templates: each plan feature with '.' turned to '_' (e.g. "diffuse_curve"), plus
@@ -59,6 +65,16 @@ void add_map_values(const Plan& plan, TemplateContext& ctx);
 // language) and `map_texels` (templates/<target>/map_texels.<ext>) values; `pass_maps` is on when
 // the pass reads any map or vertex-color control.
 void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target);
+
+// The per-pass loop of the targets that write one module per pass, its entries named by `entry`
+// (HLSL, WGSL): for each pass `declare` sets the pass's own declarations (blocks, textures), then
+// the maps' and edges' values follow, and templates/<target>/<pass>.<extension> is rendered with
+// a vertex and a fragment entry (`fragment_stage`: "pixel" / "fragment"), and the edge pass's
+// dilation program where lines are wider than a pixel.
+std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTraits& target, TemplateContext& ctx,
+                                              const char* fragment_stage,
+                                              std::string (*entry)(const std::string& program, const std::string& stage),
+                                              const std::function<void(const PassPlan&)>& declare);
 
 // A float as shader source: shortest round-trip, fixed notation, always with a '.'.
 std::string format_float(double v);

@@ -53,7 +53,6 @@ void set_pass_values(TemplateContext& ctx, const PassPlan& pass, const Plan& pla
   ctx.set_flag("texture_declarations", !textures.empty());
   ctx.values["texture_declarations"] = textures;
   set_pass_maps(ctx, plan, pass, kTraits);
-  ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : "view_normal";
 }
 
 // The edge pass's values for the detection program (edges.frag) or the dilation program

@@ -11,7 +11,7 @@
 namespace toonc {
 namespace {
 
-const TargetTraits kTraits{Target::Hlsl, "hlsl", shading::Language::Hlsl, false};
+const TargetTraits kTraits{Target::Hlsl, "hlsl", shading::Language::Hlsl, false, nullptr, "input."};
 
 std::string block_open(const std::string& name, int binding) {
   std::string b = std::to_string(binding);
@@ -58,14 +58,6 @@ std::string edge_textures(const PassPlan& pass) {
   return without_last_newline(out);
 }
 
-StageResult stage(const std::string& program, const std::string& kind) {
-  StageResult s;
-  s.stage = kind;
-  s.program = program;
-  s.entry = hlsl_entry(program, kind);
-  return s;
-}
-
 class HlslBackend final : public Backend {
  public:
   Target target() const override { return Target::Hlsl; }
@@ -73,34 +65,14 @@ class HlslBackend final : public Backend {
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
     add_shading_library(ctx, kTraits, plan);
-    std::vector<EmittedFile> files;
-    for (const auto& pass : plan.passes) {
+    return emit_module_per_pass(plan, kTraits, ctx, "pixel", hlsl_entry, [&](const PassPlan& pass) {
       ctx.values["frame_block"] = frame_block(pass, kSyntax);
       ctx.values["material_block"] = material_block(pass, kSyntax, plan.baked);
       std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
       ctx.set_flag("texture_declarations", !textures.empty());
       ctx.values["texture_declarations"] = textures;
-      set_pass_maps(ctx, plan, pass, kTraits);
-      ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : "input.view_normal";
-      if (pass.kind == PassKind::Edges) {
-        set_edges_values(ctx, plan, kTraits, ctx);
-        ctx.values["edge_textures"] = edge_textures(pass);
-        ctx.values["edge_fetches"] = render_target_piece(kTraits, "edge_fetches", ctx);
-      }
-      std::string name = pass_name(pass.kind);
-      EmittedFile f;
-      f.language = Target::Hlsl;
-      f.pass = pass.kind;
-      f.path = "hlsl/" + name + ".hlsl";
-      std::string path = "templates/hlsl/" + name + ".hlsl";
-      f.text = render_template(embedded_file(path), ctx, path);
-      f.stages.push_back(stage(name, "vertex"));
-      f.stages.push_back(stage(name, "pixel"));
-      if (pass.kind == PassKind::Edges && plan.has(Feature::EdgesDilate))
-        f.stages.push_back(stage("edges_dilate", "pixel"));  // the dilation program
-      files.push_back(std::move(f));
-    }
-    return files;
+      if (pass.kind == PassKind::Edges) ctx.values["edge_textures"] = edge_textures(pass);
+    });
   }
 
   std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const override {

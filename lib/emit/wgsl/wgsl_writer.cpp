@@ -28,7 +28,7 @@ std::string uniform_spelling(const std::string& name, const Plan& plan) {
   return plan.baked ? name : "material." + name;  // baked: a module-scope const of that name
 }
 
-const TargetTraits kTraits{Target::Wgsl, "wgsl", shading::Language::Wgsl, false, uniform_spelling};
+const TargetTraits kTraits{Target::Wgsl, "wgsl", shading::Language::Wgsl, false, uniform_spelling, "in."};
 
 std::string wgsl_type(const std::string& glsl_type) {
   static const std::map<std::string, std::string> kTypes = {
@@ -108,14 +108,6 @@ std::string edge_textures(const PassPlan& pass) {
   return without_last_newline(out);
 }
 
-StageResult stage(const std::string& program, const std::string& kind) {
-  StageResult s;
-  s.stage = kind;
-  s.program = program;
-  s.entry = wgsl_entry(program, kind);
-  return s;
-}
-
 // Positioned messages for what a structural look can tell without a compiler: unbalanced
 // brackets and missing entry points (Tint checks the rest: toonc wgsl-check).
 std::vector<std::string> lint_wgsl(const EmittedFile& file, const std::string& display) {
@@ -162,33 +154,14 @@ class WgslBackend final : public Backend {
     // What the skeletons put before a uniform's name: baked, uniforms are module-scope constants.
     ctx.values["mat"] = plan.baked ? "" : "material.";
     ctx.values["hatch_texture"] = render_target_piece(kTraits, "hatch_texture", ctx);
-    std::vector<EmittedFile> files;
-    for (const auto& pass : plan.passes) {
+    return emit_module_per_pass(plan, kTraits, ctx, "fragment", wgsl_entry, [&](const PassPlan& pass) {
       ctx.values["frame_block"] = frame_block(pass);
       ctx.values["material_block"] = material_block(pass, plan.baked);
       std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
       ctx.set_flag("texture_declarations", !textures.empty());
       ctx.values["texture_declarations"] = textures;
-      set_pass_maps(ctx, plan, pass, kTraits);
-      ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : "in.view_normal";
-      if (pass.kind == PassKind::Edges) {
-        set_edges_values(ctx, plan, kTraits, ctx);
-        ctx.values["edge_textures"] = edge_textures(pass);
-        ctx.values["edge_fetches"] = render_target_piece(kTraits, "edge_fetches", ctx);
-      }
-      std::string name = pass_name(pass.kind);
-      EmittedFile f;
-      f.language = Target::Wgsl;
-      f.pass = pass.kind;
-      f.path = "wgsl/" + name + ".wgsl";
-      std::string path = "templates/wgsl/" + name + ".wgsl";
-      f.text = render_template(embedded_file(path), ctx, path);
-      f.stages.push_back(stage(name, "vertex"));
-      f.stages.push_back(stage(name, "fragment"));
-      if (pass.kind == PassKind::Edges && plan.has(Feature::EdgesDilate)) f.stages.push_back(stage("edges_dilate", "fragment"));
-      files.push_back(std::move(f));
-    }
-    return files;
+      if (pass.kind == PassKind::Edges) ctx.values["edge_textures"] = edge_textures(pass);
+    });
   }
 
   std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const override {
