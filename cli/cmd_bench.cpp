@@ -33,7 +33,8 @@ bool write_text(const std::string& path, const std::string& text) {
 int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   int code = kOk;
   BuildResult build;
-  if (!compile_for_render(a.preset, &build, &code)) return code;
+  // Cost counts beside the times (`toonc cost`'s arithmetic and texture samples).
+  if (!compile_for_render(a.preset, &build, &code, {}, true)) return code;
   auto renderer = open_renderer(a.device, &code);
   if (!renderer) return code;
   // The bench's sphere scene has one directional light: the shader stripped for that scene and the
@@ -42,17 +43,18 @@ int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
   one_sun.directional_lights = 1;
   one_sun.point_lights = 0;
   BuildResult baked, stripped;
-  if (!compile_for_render(a.preset, &baked, &code, PlanOptions{default_scene(), true}) ||
-      !compile_for_render(a.preset, &stripped, &code, PlanOptions{one_sun, false}))
+  if (!compile_for_render(a.preset, &baked, &code, PlanOptions{default_scene(), true}, true) ||
+      !compile_for_render(a.preset, &stripped, &code, PlanOptions{one_sun, false}, true))
     return code;
   compare::BenchOptions options;
   options.shader_variants = {{"baked", &baked}, {"stripped", &stripped}};
   options.target = parse_render_target(a.target);
   options.runs = a.runs;
   if (a.quick) {  // a smoke-sized sweep for tests and CI
-    options.tess = {16, 64};
+    options.tess = {16, 64, 128};  // 128 passes at 64 px: the front has a row to pick
     options.sizes = {64};
     options.lut_sizes = {16};
+    options.segments_per_radius = {1};
     options.base.size = 64;
     options.base.tess = 64;
   }
@@ -71,12 +73,13 @@ int run_bench_command(const BenchArgs& a, const GlobalOptions& global) {
     std::cout << json << "\n";
   } else {
     std::cout << "bench " << a.preset << " (" << a.target << ", " << renderer->device_name() << ", median of "
-              << a.runs << " runs; * = Pareto front of time and mean error)\n"
+              << a.runs << " runs (min / median / max); * = Pareto front of time and mean error per image size, over "
+                 "passing rows; seg/r = segments per on-screen radius pixel; alu/tex = toon fragment `toonc cost`)\n"
               << compare::bench_table(rows);
   }
   if (!a.csv.empty() && !write_text(a.csv, compare::bench_csv(rows))) return kInternalError;
   if (!a.json.empty() && !write_text(a.json, json)) return kInternalError;
-  if (!a.plot.empty() && !write_png(a.plot, compare::bench_plot(rows, 640, 400), &error)) {
+  if (!a.plot.empty() && !write_png(a.plot, compare::bench_plot(rows, 720, 440, a.target + " toon (uniform, baked, stripped)"), &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }

@@ -22,6 +22,7 @@ struct RenderArgs {
   std::string out = "render.png";
   std::string target = "glsl";
   int aa = 1;
+  render::ShadowOptions shadow;  // the cast-shadow pass (docs/rendering.md, "Cast shadows")
   std::string device;
   bool compare = false;
   std::string diff;
@@ -157,12 +158,13 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   }
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
-  if (!compile_for_render(a.preset, &build, &code)) return code;
+  if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene))) return code;
   auto renderer = open_renderer(a.device, &code);
   if (!renderer) return code;
   Target target = parse_render_target(a.target);
   render::RenderOptions options;
   options.samples = a.aa;
+  options.shadow = a.shadow;
   render::RenderError rerr;
   compare::RenderCheck check;
   bool ok;
@@ -266,9 +268,19 @@ CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& globa
   cmd->add_option("--engine-dir", a->engine_dir, "--target godot: the installed Godot harness (see godot-check)");
   cmd->add_option("--work-dir", a->work_dir, "--target godot: keep the resource pack and the engine's output here");
   cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+  cmd->add_option("--shadow-pcf", a->shadow.pcf_radius,
+                  "Cast shadows: percentage-closer filtering radius in shadow-map texels ((2r+1)^2 taps; 0 = hard)")
+      ->check(CLI::Range(0, 3))
+      ->capture_default_str();
+  cmd->add_option("--shadow-map-size", a->shadow.map_size, "Cast shadows: light 0's depth map, texels per side")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  cmd->add_option("--shadow-bias", a->shadow.bias, "Cast shadows: depth bias in scene units along the light")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_flag("--compare", a->compare,
-                "Compare against the CPU reference (lone-sphere scene; the edge pass on any scene); exit 6 on mismatch");
+                "Compare against the CPU reference (spheres, cubes, planes; several objects without outlines at 1 sample; the edge pass on any scene); exit 6 on mismatch");
   cmd->add_option("--diff", a->diff, "With --compare: write a diff image here");
   cmd->add_option("--reference-out", a->reference_out, "With --compare: write the reference image here");
   cmd->add_option("--probe-tolerance", a->probe_tolerance, "With --compare: probe tolerance in 8-bit levels")

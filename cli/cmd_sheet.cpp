@@ -1,5 +1,6 @@
 // `toonc sheet PRESET... -o sheet.png`: a contact sheet, one labelled row per preset with its
-// look on the sphere and on the cube (the cube shows the hard-edge outline gaps), so a person
+// look on the sphere and on the cube standing on a floor (the cube shows the hard-edge outline
+// gaps, and the floor its cast shadow: the spot blacks comic looks depend on), so a person
 // can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
 // Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). Nothing generated is committed; docs/rendering.md shows how
 // to make one.
@@ -70,6 +71,9 @@ std::vector<render::Scene> sheet_scenes(int size) {
   cube.objects[0].tess = 2;
   cube.objects[0].rotate_y_degrees = 35;
   cube.camera.eye = {0, 1.8, 3.6};
+  // The floor it stands on receives its cast shadow (light 0's depth pass, docs/rendering.md).
+  cube.objects.push_back({render::MeshKind::Plane, 2, {0, -render::mesh_size(render::MeshKind::Cube).size, 0}, 3.0,
+                          0, false, false});
   // Flat geometry, for the hatching layer (the study found hatching poor on flat faces): a
   // ground plane under a low light, seen from above.
   render::Scene plane = render::make_sphere_scene(size);

@@ -1,5 +1,7 @@
 #include "render_setup.h"
 
+#include <algorithm>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -27,15 +29,35 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--light-dir", a.light_dir, "Key light direction x y z (toward the light, world space)")->expected(3);
   cmd->add_option("--light-color", a.light_color, "Key light color r g b (linear; HDR allowed)")->expected(3);
   cmd->add_option("--point-light", a.point_lights, "Extra point light x,y,z,r,g,b,range (repeatable)");
+  cmd->add_option("--spot-light", a.spot_lights,
+                  "Extra spot light x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation] (Godot's SpotLight3D cone: "
+                  "d = where it points, angle = half angle in degrees; repeatable)");
 }
 
 namespace {
 
+// Numbers separated by commas; false when one is not a number.
+bool parse_numbers(const std::string& text, std::vector<double>* v) {
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      v->push_back(std::stod(item));
+    } catch (...) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The flag that set the value at a scene pointer (validate_scene's problems), for usage errors.
-std::string flag_for(const std::string& pointer) {
+std::string flag_for(const std::string& pointer, const render::Scene& scene) {
   if (pointer.rfind("/lights/0/direction", 0) == 0) return "--light-dir";
   if (pointer.rfind("/lights/0/color", 0) == 0) return "--light-color";
-  if (pointer.rfind("/lights/", 0) == 0) return "--point-light";
+  if (pointer.rfind("/lights/", 0) == 0) {
+    size_t index = std::strtoul(pointer.c_str() + 8, nullptr, 10);
+    return index < scene.lights.size() && scene.lights[index].spot() ? "--spot-light" : "--point-light";
+  }
   if (pointer == "/camera/fov_y") return "--fov";
   if (pointer.rfind("/camera/", 0) == 0) return "--eye";
   if (pointer.rfind("/objects/0/tess", 0) == 0) return "--tess";
@@ -81,17 +103,7 @@ bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error, bo
   if (a.light_color.size() == 3) s.lights[0].color = {a.light_color[0], a.light_color[1], a.light_color[2]};
   for (const std::string& text : a.point_lights) {
     std::vector<double> v;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      try {
-        v.push_back(std::stod(item));
-      } catch (...) {
-        *error = "--point-light wants 7 numbers x,y,z,r,g,b,range";
-        return false;
-      }
-    }
-    if (v.size() != 7) {
+    if (!parse_numbers(text, &v) || v.size() != 7) {
       *error = "--point-light wants 7 numbers x,y,z,r,g,b,range";
       return false;
     }
@@ -102,14 +114,46 @@ bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error, bo
     l.range = v[6];
     s.lights.push_back(l);
   }
+  for (const std::string& text : a.spot_lights) {
+    std::vector<double> v;
+    if (!parse_numbers(text, &v) || (v.size() != 11 && v.size() != 12)) {
+      *error = "--spot-light wants 11 or 12 numbers x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation]";
+      return false;
+    }
+    render::Light l;
+    l.directional = false;
+    l.position = {v[0], v[1], v[2]};
+    l.spot_direction = {v[3], v[4], v[5]};
+    l.color = {v[6], v[7], v[8]};
+    l.range = v[9];
+    l.spot_angle_degrees = v[10];
+    if (v.size() == 12) l.spot_attenuation = v[11];
+    // An angle of 0 would make a plain point light of it: refused like any other bad value.
+    std::string bad = render::check_spot_angle(l.spot_angle_degrees);
+    if (!bad.empty()) {
+      *error = "--spot-light: " + bad;
+      return false;
+    }
+    s.lights.push_back(l);
+  }
   // The scene file's values were checked where they stand; what is wrong now came from a flag.
   std::vector<render::SceneProblem> problems = render::validate_scene(s);
   if (!problems.empty()) {
-    *error = flag_for(problems[0].pointer) + ": " + problems[0].message;
+    *error = flag_for(problems[0].pointer, s) + ": " + problems[0].message;
     return false;
   }
   *scene = s;
   return true;
+}
+
+PlanOptions plan_for_render_scene(const render::Scene& scene) {
+  PlanOptions plan;
+  int spots = 0;
+  for (const render::Light& l : scene.lights) spots += l.spot() ? 1 : 0;
+  if (spots == 0) return plan;
+  plan.scene.spot_lights = std::min(spots, 3);
+  plan.scene.point_lights = std::max(0, plan.scene.point_lights - plan.scene.spot_lights);  // 4 lights in all
+  return plan;
 }
 
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code) {
@@ -122,10 +166,12 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
   return renderer;
 }
 
-bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan) {
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
+                        bool measure_cost) {
   BuildOptions options;
   options.targets = {Target::Glsl, Target::Hlsl};
   options.plan = plan;
+  options.measure_cost = measure_cost;
   *result = compile_preset_file(preset, options);
   if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
   if (!result->preset_ok) {

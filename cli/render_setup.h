@@ -26,6 +26,7 @@ struct SceneArgs {
   std::vector<double> light_dir;    // x y z, toward the light
   std::vector<double> light_color;  // r g b (linear, may exceed 1)
   std::vector<std::string> point_lights;  // "x,y,z,r,g,b,range"
+  std::vector<std::string> spot_lights;   // "x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation]"
 };
 
 void add_scene_options(CLI::App* cmd, SceneArgs& args);
@@ -35,13 +36,18 @@ void add_scene_options(CLI::App* cmd, SceneArgs& args);
 // the flag: a usage error).
 bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error, bool* bad_file);
 
+// The scene description to plan shaders for a render scene: the default scene (docs/scene.md)
+// with as many spot lights as `scene` has, so their cones are emitted.
+PlanOptions plan_for_render_scene(const render::Scene& scene);
+
 // Opens the Vulkan device. On failure prints `toonc: error: ...` and sets *exit_code
 // (kEnvironmentMissing when there is no device).
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
 
 // Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
+// With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost).
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
-                        const PlanOptions& plan = {});
+                        const PlanOptions& plan = {}, bool measure_cost = false);
 
 // kEnvironmentMissing (no device), kUsageError (the device cannot do what was asked),
 // kValidationFailed (shaders do not match the interface), kInternalError (Vulkan failed).

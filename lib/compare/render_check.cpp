@@ -33,8 +33,11 @@ bool check_against_reference(render::Renderer& renderer, const BuildResult& buil
     *error = {render::RenderErrorKind::BadInput, why};
     return false;
   }
-  return check_input_against_reference(renderer, input, build.style, scene, options, compare_options,
-                                       probe_tolerance, out, error);
+  // The reference follows the plan: a scene description that receives no shadows has none.
+  StyleModel style = build.style;
+  if (!build.plan.scene.receives_shadows) style.shadows = ShadowMode::None;
+  return check_input_against_reference(renderer, input, style, scene, options, compare_options, probe_tolerance,
+                                       out, error);
 }
 
 }  // namespace toonc::compare

@@ -58,11 +58,15 @@ const std::map<char, const char*>& font() {
       {'/', "    #    #   #   #   #   #    #    "}, {':', "       #              #            "},
       {'+', "       #    #  #####  #    #       "}, {'%', "##   ##  #   #   #   #   #  ##   ##"},
       {'(', "  #   #   #    #    #     #     #  "}, {')', "  #     #     #    #    #   #   #  "},
-      {',', "                           #   #   "}, {'*', "       #  # # # ### # # #  #       "}};
+      {',', "                           #   #   "}, {'*', "       #  # # # ### # # #  #       "},
+      {';', "            #         #   #        "}, {'=', "          #####     #####          "},
+      {'<', "   #   #   #   #     #     #     # "}, {'>', " #     #     #     #   #   #   #   "}};
   return f;
 }
 
 }  // namespace
+
+bool font_has_glyph(char c) { return font().count(char(std::toupper(static_cast<unsigned char>(c)))) > 0; }
 
 void draw_text(ImageRGBA8* image, int x, int y, const std::string& text, const uint8_t color[4], int scale) {
   scale = std::max(1, scale);

@@ -29,6 +29,7 @@ const std::vector<FeatureInfo>& all_features() {
       {Feature::OutlineFade, "outline.fade", false, ""},
       {Feature::Ambient, "ambient", false, ""},
       {Feature::LightsPoint, "lights.point", false, ""},
+      {Feature::LightsSpot, "lights.spot", false, ""},
       {Feature::LightsSingle, "lights.single", false, ""},
       {Feature::Hatching, "hatching", false, ""},
       {Feature::HatchingLayered, "hatching.layered", false, ""},

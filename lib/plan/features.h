@@ -35,6 +35,7 @@ enum class Feature {
   OutlineFade,
   Ambient,
   LightsPoint,
+  LightsSpot,
   LightsSingle,
   Hatching,
   HatchingLayered,

@@ -150,9 +150,20 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   return pass;
 }
 
+// Frame's members for a scene with spot lights, after the ones of make_resource(Frame): the cones
+// (docs/shader-interface.md, read by the toon host's toon_light_at).
+void add_spot_light_members(ResourceSpec& frame) {
+  frame.block_members.push_back(
+      {"vec4", "light_spot", "spot lights, view space: xyz = where the cone points, w = cos(half angle)", 4});
+  frame.block_members.push_back(
+      {"vec4", "light_spot_params", "x = spot_angle_attenuation, y = 1 for a spot light, 0 otherwise", 4});
+}
+
 // Every pass reads the Frame block and, unless baked, its material block; then the numbers.
-void add_blocks_and_bindings(PassPlan& pass, bool baked) {
+// A scene with spot lights adds their cones to Frame (docs/shader-interface.md).
+void add_blocks_and_bindings(PassPlan& pass, bool baked, bool spot_lights) {
   std::vector<ResourceSpec> blocks{make_resource(ResourceId::Frame)};
+  if (spot_lights) add_spot_light_members(blocks.front());
   if (!baked) {
     blocks.push_back(make_resource(ResourceId::Material));
     blocks.back().name = pass.material_block;
@@ -278,13 +289,14 @@ Plan make_plan(const StyleModel& input, const PlanOptions& options) {
   plan.preset_name = style.name;
   plan.maps = style.maps;
   if (options.scene.point_lights + options.scene.spot_lights > 0) plan.features.insert(Feature::LightsPoint);
+  if (options.scene.spot_lights > 0) plan.features.insert(Feature::LightsSpot);
   if (options.scene.total_lights() == 1) plan.features.insert(Feature::LightsSingle);
   plan.passes.push_back(plan_toon_pass(toon_style_under_hatching(style, plan.notes), plan));
   plan_hatching(style, style.shadows, plan);
   if (style.outline.enabled) plan.passes.push_back(plan_outline_pass(style.outline, plan));
   plan_maps(style, plan);   // after the passes it adds to (plan/plan_maps.cpp)
   plan_edges(style, plan);  // the screen pass comes last (plan/plan_edges.cpp)
-  for (PassPlan& pass : plan.passes) add_blocks_and_bindings(pass, plan.baked);
+  for (PassPlan& pass : plan.passes) add_blocks_and_bindings(pass, plan.baked, plan.has(Feature::LightsSpot));
   derive_combined_features(plan);
   return plan;
 }

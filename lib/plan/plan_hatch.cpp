@@ -63,9 +63,6 @@ ResourceSpec hatch_pattern(const StyleModel& s) {
   return r;
 }
 
-// Ink with no opacity anywhere draws nothing: the layer is a no-op.
-bool hatching_draws(const HatchStyle& h) { return h.enabled && (h.opacity > 0 || h.light_shade_opacity > 0); }
-
 // Folded: the toon pass mixes the ink into its own color, so the hatch uniforms join ToonMaterial
 // (the band thresholds it already has are shared: same names, same preset fields) and the toon
 // pass samples the pattern and, when the hatch layer owns them, the received shadows.
@@ -88,6 +85,9 @@ void fold_into_toon_pass(const StyleModel& s, std::vector<UniformSpec> hatch, Pl
 }
 
 }  // namespace
+
+// Ink with no opacity anywhere draws nothing: the layer is a no-op.
+bool hatching_draws(const HatchStyle& h) { return h.enabled && (h.opacity > 0 || h.light_shade_opacity > 0); }
 
 StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes) {
   StyleModel s = style;

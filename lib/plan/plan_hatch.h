@@ -13,6 +13,9 @@ namespace toonc {
 // Where the build writes the pattern (generated, or the preset's own PNG copied as is).
 inline const char* const kHatchTexturePath = "textures/hatch_pattern.png";
 
+// Whether the layer draws anything: ink with no opacity anywhere is a no-op.
+bool hatching_draws(const HatchStyle& h);
+
 // With hatching on, the hatch layer owns the received shadows (the study removed attenuation from
 // its toon pass for this): returns `style` with the toon pass's shadows off, noting why.
 StyleModel toon_style_under_hatching(const StyleModel& style, std::vector<std::string>& notes);

@@ -90,7 +90,8 @@ ResourceSpec make_resource(ResourceId id) {
   s.sampler = r.sampler ? r.sampler : "";
   s.block = r.block ? r.block : "";
   if (id == ResourceId::ShadowMap)
-    s.block_members = {{"mat4", "view_to_shadow", "", 0}, {"vec4", "shadow_params", "x: depth bias", 0}};
+    s.block_members = {{"mat4", "view_to_shadow", "", 0},
+                       {"vec4", "shadow_params", "x: depth bias (map depth units), y: PCF radius in texels (0 = one tap)", 0}};
   if (id == ResourceId::Frame)  // docs/shader-interface.md, in order
     s.block_members = {
         {"mat4", "model_view", "object -> view space", 0},

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "reference/reference.h"
+#include "reference/scene_trace.h"
 #include "texture/hatch_texture.h"
 
 namespace toonc::reference {
@@ -87,11 +88,11 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
     *error = "the hatch reference models enabled, screen-space hatching only";
     return false;
   }
-  if (scene.objects.size() != 1 || (scene.objects[0].mesh != render::MeshKind::UvSphere &&
-                                    scene.objects[0].mesh != render::MeshKind::IcoSphere)) {
-    *error = "the hatch reference needs the lone-sphere scene";
-    return false;
-  }
+  TracedScene traced;
+  if (!traced.build(scene, error)) return false;
+  Vec3 center;
+  double radius = 1;
+  const bool lone = traced.lone_sphere(&center, &radius);
   bool textured = h.source.kind != HatchSourceKind::Procedural;
   if (textured && pattern.empty()) {
     *error = "the style's hatch source is a texture but none was given";
@@ -102,10 +103,13 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
                                 ? bake_curve(style.diffuse.curve, style.diffuse.lut_size)
                                 : std::vector<double>{};
   render::Mat4 view = scene.view();
-  const render::SceneObject& obj = scene.objects[0];
-  Vec3 center = render::transform_point(view, obj.translate);
-  Vec3 L = scene.lights.empty() ? Vec3{0, 0, 0}
-                                : render::normalize(render::transform_direction(view, scene.lights[0].direction));
+  // Light 0, the key light, in view space; its received shadow when the layer reads them (the
+  // caller's style has shadows none where the scene receives none).
+  const render::Light* key = scene.lights.empty() ? nullptr : &scene.lights[0];
+  Vec3 key_vec = !key ? Vec3{}
+                 : key->directional ? render::normalize(render::transform_direction(view, key->direction))
+                                    : render::transform_point(view, key->position);
+  const bool shadows = style.shadows != ShadowMode::None && key;
   double tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360), aspect = double(scene.width) / scene.height;
   double tile_px = std::max(h.scale * scene.height, 0.0001);
   double angle = h.rotation_degrees * kPi / 180;
@@ -120,21 +124,25 @@ bool render_hatch_reference(const StyleModel& style, const render::Scene& scene,
       double fx = x + 0.5, fy = y + 0.5;  // the pixel centre, as gl_FragCoord
       Vec3 dir = render::normalize(Vec3{(2 * fx / scene.width - 1) * tan_half * aspect,
                                         -(2 * fy / scene.height - 1) * tan_half, -1});
-      double b = dot(dir, center), disc = b * b - (dot(center, center) - obj.scale * obj.scale);
-      px.surface = disc >= 0 && b - std::sqrt(disc) > 0;
-      // Off the sphere: the ray's closest approach, as the GPU extrapolates attributes for an
-      // MSAA edge pixel whose centre lies outside the mesh (reference.h says the same).
-      Vec3 hit = px.surface ? dir * (b - std::sqrt(disc)) : dir * b;
-      Vec3 n = render::normalize(hit - center);
-      double n_dot_l = scene.lights.empty() ? -1.0 : dot(n, L);
-      // "Shadow depth" (received shadow 1: the renderer's placeholder map lights everything).
+      auto surface = traced.trace({0, 0, 0}, dir);
+      px.surface = surface.has_value();
+      if (!px.surface && !lone) continue;
+      // Off the lone sphere: the ray's closest approach, as the GPU extrapolates attributes for
+      // an MSAA edge pixel whose centre lies outside the mesh (reference.h says the same).
+      Vec3 hit = px.surface ? surface->p : dir * dot(dir, center);
+      Vec3 n = px.surface ? surface->n : render::normalize(hit - center);
+      Vec3 L = !key ? Vec3{} : key->directional ? key_vec : render::normalize(key_vec - hit);
+      double n_dot_l = key ? dot(n, L) : -1.0;
+      // "Shadow depth": 1 - light x light 0's received shadow (a shadow ray, reference/scene_trace.h).
+      double shadow = 1;
+      if (shadows) shadow = traced.received_shadow(hit, n, L, key->directional ? 1e300 : render::length(key_vec - hit));
       double light = 0;
       if (h.tone == HatchTone::Banded) {
         light = banded_light(style.diffuse, lut, clamp01(n_dot_l), eps, &px.ambiguous);
       } else {
         light = clamp01((n_dot_l + 1) / std::max(h.tone_start + 1, 0.0001));
       }
-      px.depth = clamp01(1 - light);
+      px.depth = clamp01(1 - light * shadow);
       if (px.depth <= 0) continue;
       // "Screen tile coordinates", rotated counter-clockwise.
       double u0 = fx / tile_px, v0 = fy / tile_px;

@@ -3,14 +3,17 @@
 // down -Z), like the shaders.
 #include "reference/reference.h"
 
+#include "plan/plan_hatch.h"
 #include "reference/hatch_reference.h"
 #include "reference/map_reference.h"
+#include "reference/scene_trace.h"
 #include "texture/hatch_texture.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace toonc::reference {
@@ -44,11 +47,26 @@ struct LightView {
   Vec3 vec;    // directional: unit vector toward the light; point: position
   Vec3 color;  // linear radiance
   double range = 1;
+  bool spot = false;     // "Spot lights": a point light with a cone
+  Vec3 spot_axis;        // unit, where the cone points
+  double cone_cos = -1;  // cos of the cone's half angle
+  double cone_exponent = 1;
 };
+
+// "Spot lights" (Godot's SpotLight3D): 1 - rim^exponent, rim = (1 - cos) / (1 - cos(angle))
+// with cos the angle between the axis and the way to the point, clamped to the cone.
+double spot_cone(const LightView& l, const Vec3& toward_light) {
+  if (!l.spot) return 1;
+  double c = std::max(dot(-toward_light, l.spot_axis), l.cone_cos);
+  double rim = std::max((1 - c) / std::max(1 - l.cone_cos, 1e-4), 1e-4);
+  return 1 - std::pow(rim, l.cone_exponent);
+}
 
 // The per-light quantities that are stepped, before stepping: what fwidth() is taken of.
 struct Raw {
   bool hit = false;
+  size_t object = 0;      // which scene object (derivatives are taken within one)
+  double shadow = 1;      // light 0's received shadow ("Received shadows")
   SurfaceSample surface;  // what the maps give the point (docs/shading-model.md, "Maps")
   Vec3 n, v;
   std::vector<double> ndotl, d, s, rim;  // per light
@@ -60,9 +78,13 @@ struct Context {
   const StyleModel* style = nullptr;
   int width = 0, height = 0;
   double tan_half = 0, aspect = 1;
-  Vec3 center;
-  double radius = 1;             // the object's scale: the sphere is the unit sphere scaled
+  TracedScene scene;             // every object, exact (reference/scene_trace.h)
+  bool lone = false;             // the scene is one sphere: outlines and MSAA edges are modelled
+  Vec3 center;                   // the lone sphere's center and radius (its object's scale)
+  double radius = 1;
   bool outline = true;           // the scene draws this object's outline pass
+  ShadowMode toon_shadows = ShadowMode::None;  // the toon pass's (none when the hatch layer owns them)
+  bool hatch_shadows = false;    // the hatch layer reads received shadows
   std::vector<LightView> lights;
   std::vector<double> lut;
   Vec3 base, shade, ambient, spec_color, rim_color, outline_color, background;
@@ -74,9 +96,10 @@ struct Context {
   render::Mat4 model_view;
 };
 
-// Where a ray meets the sphere, with what the maps need there.
+// Where a ray meets the scene, with what the maps need there (the lone sphere's uv).
 struct Geometry {
   bool hit = false;
+  size_t object = 0;
   Vec3 dir, p, n, n_object, t_view;
   double u = 0, v = 0;
 };
@@ -84,6 +107,14 @@ struct Geometry {
 Vec3 ray_direction(const Context& c, double px, double py) {
   double ndc_x = 2 * px / c.width - 1, ndc_y = 2 * py / c.height - 1;
   return normalize(Vec3{ndc_x * c.tan_half * c.aspect, -ndc_y * c.tan_half, -1});
+}
+
+// Light 0's received shadow at view-space point p with normal n (1 when nothing receives it).
+double key_shadow(const Context& c, const Vec3& p, const Vec3& n) {
+  if ((c.toon_shadows == ShadowMode::None && !c.hatch_shadows) || c.lights.empty()) return 1;
+  const LightView& key = c.lights[0];
+  if (key.directional) return c.scene.received_shadow(p, n, key.vec, std::numeric_limits<double>::infinity());
+  return c.scene.received_shadow(p, n, safe_normalize(key.vec - p), length(key.vec - p));
 }
 
 // Nearest intersection of the ray from the origin along unit `dir` with a sphere.
@@ -104,11 +135,12 @@ std::optional<double> intersect(const Vec3& dir, const Vec3& center, double radi
 Geometry geometry(const Context& c, double px, double py, bool extend) {
   Geometry g;
   g.dir = ray_direction(c, px, py);
-  auto t = intersect(g.dir, c.center, c.radius);
-  if (!t && !extend) return g;
+  auto hit = c.scene.trace({0, 0, 0}, g.dir);
+  if (!hit && !(extend && c.lone)) return g;
   g.hit = true;
-  g.p = t ? g.dir * *t : g.dir * dot(g.dir, c.center);
-  g.n = normalize(g.p - c.center);
+  g.p = hit ? hit->p : g.dir * dot(g.dir, c.center);
+  g.n = hit ? hit->n : normalize(g.p - c.center);
+  g.object = hit ? hit->object : 0;
   if (c.maps) {
     // model_view's upper 3x3 is scale x rotation: its transpose takes view directions to object ones.
     g.n_object = normalize(transform_direction(transpose(c.model_view), g.n));
@@ -126,6 +158,8 @@ Raw raw_terms(const Context& c, const Geometry& g, double footprint) {
   r.hit = true;
   Vec3 p = g.p;
   r.n = g.n;
+  r.object = g.object;
+  r.shadow = key_shadow(c, g.p, g.n);  // the shadow ray leaves the geometric surface
   if (c.maps) {
     r.surface = sample_surface(s, c.images, g.n, g.t_view, g.n_object, g.u, g.v, footprint);
     r.n = r.surface.normal;
@@ -144,15 +178,20 @@ Raw raw_terms(const Context& c, const Geometry& g, double footprint) {
       Vec3 to = l.vec - p;
       double dist = length(to);
       L = safe_normalize(to);
-      attenuation = std::pow(clamp01(1 - (dist / l.range) * (dist / l.range)), 2);
+      attenuation = std::pow(clamp01(1 - (dist / l.range) * (dist / l.range)), 2) * spot_cone(l, L);
     }
     double ndotl = dot(r.n, L) + r.surface.shading_shift;  // "Maps": the shift moves N.L before banding
     double d = clamp01(ndotl);
+    Vec3 radiance = l.color * attenuation;
+    // "Received shadows", light 0 only: "fold" scales d before banding (the highlight follows
+    // d), "after" scales the light's whole result, the same as scaling its radiance.
+    const bool key = &l == &c.lights.front();
+    if (key && c.toon_shadows == ShadowMode::Fold) d *= r.shadow;
+    if (key && c.toon_shadows == ShadowMode::After) radiance = radiance * r.shadow;
     Vec3 h = safe_normalize(r.v + L);
     double ndoth = clamp01(dot(r.n, h));
     double spec = std::pow(ndoth, exponent) * (d > 0 ? 1 : 0);
     double rim = r0 * std::pow(clamp01(ndotl), rim_power);
-    Vec3 radiance = l.color * attenuation;
     r.ndotl.push_back(ndotl);
     r.d.push_back(d);
     r.s.push_back(spec);
@@ -297,10 +336,11 @@ double extended_footprint(const Context& c, int x, int y) {
 // or to the neighbour on the other side when that pixel misses the sphere.
 double quad_difference(const std::vector<Raw>& grid, int w, int h, int x, int y, bool along_x,
                        double (*get)(const Raw&, size_t), size_t light) {
+  const Raw& here = grid[size_t(y) * w + x];
   auto at = [&](int px, int py) -> const Raw* {
     if (px < 0 || py < 0 || px >= w || py >= h) return nullptr;
     const Raw& r = grid[size_t(py) * w + px];
-    return r.hit ? &r : nullptr;
+    return r.hit && r.object == here.object ? &r : nullptr;  // a GPU quad extrapolates its own object
   };
   const Raw* self = at(x, y);
   int c = along_x ? x : y;
@@ -416,23 +456,27 @@ int band_index(const StyleModel& s, double d) {
 // scale * (1 + width); a `pixels` hull moves vertices in screen space only, not in depth),
 // reaches either plane, rather than draw a picture the GPU cannot.
 bool within_depth_range(const StyleModel& style, const render::Scene& scene, const Context& c, std::string* error) {
-  bool model_hull = style.outline.enabled && c.outline && style.outline.unit == OutlineUnit::Model;
-  double extent = c.radius * (model_hull ? 1 + style.outline.width : 1);
-  double depth = -c.center.z;  // view depth of the center (the camera looks down -Z)
   auto text = [](double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return std::string(buf);
   };
-  if (depth - extent < scene.camera.near_z) {
-    *error = "the sphere" + std::string(model_hull ? " (with its outline hull)" : "") + " reaches nearer than the camera's near plane (" +
-             text(scene.camera.near_z) + "), where the GPU clips it; the CPU reference does not clip: move the eye back or lower `near`";
-    return false;
-  }
-  if (depth + extent > scene.camera.far_z) {
-    *error = "the sphere" + std::string(model_hull ? " (with its outline hull)" : "") + " reaches beyond the camera's far plane (" +
-             text(scene.camera.far_z) + "), where the GPU clips it; the CPU reference does not clip: raise `far`";
-    return false;
+  for (size_t i = 0; i < c.scene.size(); ++i) {
+    bool model_hull = c.lone && style.outline.enabled && c.outline && style.outline.unit == OutlineUnit::Model;
+    double nearest = 0, farthest = 0;
+    c.scene.view_depth_range(i, model_hull ? 1 + style.outline.width : 1, &nearest, &farthest);
+    std::string what = c.lone ? "the sphere" + std::string(model_hull ? " (with its outline hull)" : "")
+                              : "object " + std::to_string(i) + " (" + render::mesh_kind_name(scene.objects[i].mesh) + ")";
+    if (nearest < scene.camera.near_z) {
+      *error = what + " reaches nearer than the camera's near plane (" + text(scene.camera.near_z) +
+               "), where the GPU clips it; the CPU reference does not clip: move the eye back or lower `near`";
+      return false;
+    }
+    if (farthest > scene.camera.far_z) {
+      *error = what + " reaches beyond the camera's far plane (" + text(scene.camera.far_z) +
+               "), where the GPU clips it; the CPU reference does not clip: raise `far`";
+      return false;
+    }
   }
   return true;
 }
@@ -476,26 +520,43 @@ double sample_band_lut(const std::vector<double>& lut, double x) {
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error) {
   auto start = std::chrono::steady_clock::now();
-  if (scene.objects.size() != 1 ||
-      (scene.objects[0].mesh != render::MeshKind::UvSphere && scene.objects[0].mesh != render::MeshKind::IcoSphere)) {
-    *error = "the CPU reference renders only a scene with one sphere";
-    return false;
-  }
   Context c;
   c.style = &style;
   c.width = scene.width;
   c.height = scene.height;
   c.tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
   c.aspect = double(scene.width) / double(scene.height);
-  render::Mat4 view = scene.view();
-  c.center = transform_point(view, scene.objects[0].translate);
-  c.radius = scene.objects[0].scale;
-  c.outline = scene.objects[0].outline;
-  if (length(c.center) <= c.radius * 1.0001) {
+  if (scene.objects.empty()) {
+    *error = "the CPU reference needs at least one object";
+    return false;
+  }
+  if (!c.scene.build(scene, error)) return false;
+  c.lone = c.scene.lone_sphere(&c.center, &c.radius);
+  // The outline hull and MSAA's off-surface shading are modelled for the lone sphere only.
+  if (!c.lone) {
+    bool outlined = false;
+    for (const auto& o : scene.objects) outlined = outlined || o.outline;
+    if (style.outline.enabled && outlined) {
+      *error = "the CPU reference draws outlines around a lone sphere only: turn the objects' `outline` off to "
+               "compare a scene of several objects";
+      return false;
+    }
+    if (options.samples > 1) {
+      *error = "the CPU reference models MSAA on a lone sphere only: compare a scene of several objects at 1 sample";
+      return false;
+    }
+  }
+  c.outline = c.lone && scene.objects[0].outline;
+  if (c.lone && length(c.center) <= c.radius * 1.0001) {
     *error = "the camera is inside the sphere";
     return false;
   }
   if (!within_depth_range(style, scene, c, error)) return false;
+  // "Received shadows": the hatch layer owns them when it draws (the toon pass then has none).
+  const bool hatch_owns = hatching_draws(style.hatching) && style.shadows != ShadowMode::None;
+  c.toon_shadows = hatch_owns ? ShadowMode::None : style.shadows;
+  c.hatch_shadows = hatch_owns;
+  render::Mat4 view = scene.view();
   for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
     const render::Light& l = scene.lights[i];
     LightView lv;
@@ -503,6 +564,12 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
     lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
     lv.color = l.color;
     lv.range = l.range;
+    lv.spot = l.spot();
+    if (lv.spot) {
+      lv.spot_axis = normalize(transform_direction(view, normalize(l.spot_direction)));
+      lv.cone_cos = std::cos(l.spot_angle_degrees * kPi / 180);
+      lv.cone_exponent = l.spot_attenuation;
+    }
     c.lights.push_back(lv);
   }
   c.base = lin(style.base_color);
@@ -514,11 +581,17 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   c.background = scene.background;
   for (auto& b : style.diffuse.bands) c.band_colors.push_back(lin(b.color));
   if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
-  build_silhouette(c);
+  if (c.lone) build_silhouette(c);
   c.model_view = view * scene.model(scene.objects[0]);
   c.maps = style.maps.base.present || style.maps.shade.present || style.maps.normal.present ||
            style.maps.control.present || style.maps.emission.present || style.maps.shading_shift != ControlSource::None ||
            style.maps.specular_mask != ControlSource::None || style.maps.rim_mask != ControlSource::None;
+  // "Maps": the uv layout the reference samples is the sphere's (reference/map_reference.h).
+  if (c.maps && !c.lone) {
+    *error = "the CPU reference samples texture maps on a lone sphere only: compare a scene of several objects "
+             "with a preset without maps";
+    return false;
+  }
   if (c.maps && !load_map_images(style.maps, &c.images, error)) return false;
 
   // The hatch layer, blended over the toon color where the sphere covers a sample.
@@ -576,7 +649,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
       Vec3 sum;
       for (auto& sp : samples) {
         double px = x + sp[0], py = y + sp[1];
-        bool on_sphere = samples.size() == 1 ? center.hit : intersect(ray_direction(c, px, py), c.center, c.radius).has_value();
+        bool on_sphere = samples.size() == 1 ? center.hit : c.scene.trace({0, 0, 0}, ray_direction(c, px, py)).has_value();
         if (on_sphere) {
           // shading runs once per pixel (at its center) and covers every sample it owns
           if (!center_color)

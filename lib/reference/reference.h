@@ -1,7 +1,8 @@
-// An independent CPU reference renderer for the lone-sphere scene, in double precision. It
-// implements docs/shading-model.md on its own (it shares no code with lib/emit or templates/):
-// rays through pixel centers hit an analytic sphere, and every term of the model is evaluated
-// per pixel. It exists to prove the GPU renders right (lib/compare measures the difference).
+// An independent CPU reference renderer, in double precision. It implements
+// docs/shading-model.md on its own (it shares no code with lib/emit or templates/): rays through
+// pixel centers hit the scene's objects as exact shapes (reference/scene_trace.h: spheres,
+// cubes, planes), a shadow ray gives light 0's received shadow, and every term of the model is
+// evaluated per pixel. It exists to prove the GPU renders right (lib/compare measures the difference).
 //
 // What it approximates, and so what a comparison must tolerate (docs/rendering.md):
 // - The sphere is exact; the GPU's is a tessellated mesh with interpolated normals.
@@ -14,7 +15,10 @@
 //   r + w, drawn where the toon sphere is not). `pixels` units draw a ring of the given pixel
 //   width around the projected silhouette (distance to the silhouette polygon), which is what
 //   moving hull vertices along their projected normals converges to.
-// - Shadows: none (the shadow factor is 1), matching the renderer's placeholder shadow map.
+// - Shadows: a shadow ray to light 0 (0 or 1), where the GPU reads a depth map with a bias (and
+//   optional PCF): the shadow edge may move by about a map texel.
+// - Several objects: no outlines and one sample (the hull and MSAA are modelled on a lone
+//   sphere); derivatives are taken within one object.
 #pragma once
 
 #include <cstdint>
@@ -50,10 +54,11 @@ struct ReferenceImage {
   double ms = 0;               // wall time of render_reference
 };
 
-// The scene must hold exactly one object, a sphere mesh (uvsphere or icosphere); its radius is
-// the object's scale and its center its translation. The sphere (with a `model` outline hull)
-// must lie between the camera's near and far planes: the GPU clips there and the reference does
-// not. False with *error set otherwise.
+// The scene's objects must be spheres (uvsphere, icosphere), cubes or planes; with more than one
+// object, outlines must be off, samples 1 and the preset without texture maps (the reference
+// samples them in the lone sphere's uv layout). Every object (the lone sphere with its `model`
+// outline hull) must lie between the camera's near and far planes: the GPU clips there and the
+// reference does not. False with *error set otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error);
 

@@ -56,7 +56,8 @@ bool fill_screen_frame(const Scene& scene, const ResourceBinding& block, uint8_t
     } else if (m.name == "viewport") {
       float v[4] = {float(scene.width), float(scene.height), 1.0f / scene.width, 1.0f / scene.height};
       ok = write_member(data, block.size, block, m.name, v, 16, 0, error);
-    } else if (m.name != "light_position" && m.name != "light_color" && m.name != "light_count") {
+    } else if (m.name != "light_position" && m.name != "light_color" && m.name != "light_count" &&
+               m.name != "light_spot" && m.name != "light_spot_params") {
       *error = {RenderErrorKind::BadInput, "the Frame block member `" + m.name + "` is not in docs/shader-interface.md"};
       return false;
     }
@@ -104,10 +105,10 @@ bool render_gbuffer(Renderer& renderer, const Scene& scene, const RenderInput& p
   Scene prepass_scene = scene;
   prepass_scene.background = {0.5, 0.5, 1.0};  // the sky faces the camera: normal (0, 0, 1)
   RenderInput prepass;
-  prepass.toon.enabled = true;
-  prepass.toon.vertex = gbuffer_prepass_vertex();
-  prepass.toon.fragment = gbuffer_prepass_fragment();
-  prepass.toon.material_block = "none";
+  PassInput& surface = prepass.passes.emplace_back();
+  surface.vertex = gbuffer_prepass_vertex();
+  surface.fragment = gbuffer_prepass_fragment();
+  surface.material_block = "none";
   RenderOptions prepass_options;
   prepass_options.float_target = true;
   prepass_options.clear_alpha = scene.camera.reversed_z ? 0.0f : 1.0f;  // the far plane's depth

@@ -79,15 +79,27 @@ TessRange tess_range(MeshKind kind) {
   return {};
 }
 
+MeshSize mesh_size(MeshKind kind) {
+  switch (kind) {
+    case MeshKind::UvSphere:
+    case MeshKind::IcoSphere: return {1.0, 0.0, 1.0};
+    case MeshKind::Torus: return {0.7, 0.3, 1.0};
+    case MeshKind::Cube: return {0.7, 0.0, 0.7 * std::sqrt(3.0)};
+    case MeshKind::Plane: return {1.0, 0.0, std::sqrt(2.0)};
+  }
+  return {};
+}
+
 Mesh make_mesh(MeshKind kind, int tess) {
   TessRange range = tess_range(kind);
   tess = std::clamp(tess, range.min, range.max);
+  const MeshSize size = mesh_size(kind);
   switch (kind) {
-    case MeshKind::UvSphere: return make_uv_sphere(1.0, tess, std::max(tess / 2, 2));
-    case MeshKind::IcoSphere: return make_icosphere(1.0, tess);
-    case MeshKind::Torus: return make_torus(0.7, tess, 0.3, std::max(tess / 2, 3));
-    case MeshKind::Cube: return make_cube(0.7, tess);
-    case MeshKind::Plane: return make_plane(1.0, tess);
+    case MeshKind::UvSphere: return make_uv_sphere(size.size, tess, std::max(tess / 2, 2));
+    case MeshKind::IcoSphere: return make_icosphere(size.size, tess);
+    case MeshKind::Torus: return make_torus(size.size, tess, size.minor, std::max(tess / 2, 3));
+    case MeshKind::Cube: return make_cube(size.size, tess);
+    case MeshKind::Plane: return make_plane(size.size, tess);
   }
   return {};
 }

@@ -49,6 +49,14 @@ struct TessRange {
 // The `tess` values each kind accepts (uvsphere and torus 3..4096, icosphere 0..7, cube 1..256,
 // plane 1..1024). Scene files and `--tess` refuse a value outside it (render/scene.h).
 TessRange tess_range(MeshKind kind);
+// The shapes' sizes in object space, the one place they are spelled (make_mesh, the shadow
+// pass's bounds and the CPU reference read them): sphere radius, torus major radius, cube
+// half-size, plane half-size in `size`; the torus's tube radius in `minor`; `bound` is the
+// radius of a sphere around the origin that holds the whole mesh.
+struct MeshSize {
+  double size = 1, minor = 0, bound = 1;
+};
+MeshSize mesh_size(MeshKind kind);
 // Expects tess within tess_range(kind) (scenes are validated); clamps to it otherwise.
 Mesh make_mesh(MeshKind kind, int tess);
 

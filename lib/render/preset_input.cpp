@@ -18,12 +18,11 @@ std::vector<BlockValue> material_values(const PassPlan& pass) {
 
 namespace {
 
-bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput* pass, std::string* error) {
+// Appends the pass of `kind` to `input` when the plan has one.
+bool add_pass(const BuildResult& build, Target target, PassKind kind, PassRole role, RenderInput* input,
+              std::string* error) {
   const PassPlan* plan = build.plan.pass(kind);
-  if (!plan) {
-    pass->enabled = false;
-    return true;
-  }
+  if (!plan) return true;
   const char* fragment_stage = target == Target::Hlsl ? "pixel" : "fragment";
   const StageResult* vs = build.find_stage(target, kind, "vertex");
   const StageResult* fs = build.find_stage(target, kind, fragment_stage);
@@ -36,7 +35,8 @@ bool fill_pass(const BuildResult& build, Target target, PassKind kind, PassInput
     *error = "the " + where + " did not compile to valid SPIR-V";
     return false;
   }
-  pass->enabled = true;
+  PassInput* pass = &input->passes.emplace_back();
+  pass->role = role;
   pass->vertex = {vs->spirv, vs->reflection};
   pass->fragment = {fs->spirv, fs->reflection};
   pass->material_block = plan->material_block;
@@ -82,18 +82,19 @@ bool make_render_input(const BuildResult& build, Target target, RenderInput* inp
     return false;
   }
   *input = {};
-  if (!fill_pass(build, target, PassKind::Toon, &input->toon, error) ||
-      !fill_pass(build, target, PassKind::Outline, &input->outline, error) ||
-      !fill_pass(build, target, PassKind::Hatch, &input->hatch, error))
+  // Drawn in this order: the toon surface, the hatch layer over it, the outline hull last.
+  if (!add_pass(build, target, PassKind::Toon, PassRole::Surface, input, error) ||
+      !add_pass(build, target, PassKind::Hatch, PassRole::Overlay, input, error) ||
+      !add_pass(build, target, PassKind::Outline, PassRole::Hull, input, error))
     return false;
-  // The hatch pass samples the pattern, or the toon pass when hatching is folded into it.
-  if (((input->hatch.enabled && input->hatch.hatch_texture) || input->toon.hatch_texture) &&
-      !hatch_texture_image(build.style.hatching, &input->hatch_pattern, error))
-    return false;
-  if (!input->toon.enabled) {
+  if (!input->find(PassRole::Surface)) {
     *error = "the preset's plan has no toon pass";
     return false;
   }
+  // The hatch pass samples the pattern, or the toon pass when hatching is folded into it.
+  bool samples_pattern = false;
+  for (const PassInput& p : input->passes) samples_pattern = samples_pattern || p.hatch_texture;
+  if (samples_pattern && !hatch_texture_image(build.style.hatching, &input->hatch_pattern, error)) return false;
   input->band_lut = build.plan.band_lut;
   return add_map_textures(build, input, error);
 }

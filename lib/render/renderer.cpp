@@ -4,6 +4,8 @@
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
 #include "render/hatch_pass.h"
+#include "render/pipeline_state.h"
+#include "render/shadow_pass.h"
 #include "render/vulkan_util.h"
 
 
@@ -89,6 +91,21 @@ bool fill_frame(uint8_t* base, const ResourceBinding& block, const Scene& scene,
         }
         ok = write_member(base, size, block, name, v, 16, uint32_t(i), error);
       }
+    } else if (name == "light_spot" || name == "light_spot_params") {
+      // Spot cones (Godot's SpotLight3D model): axis and cos(half angle); exponent and "is a spot".
+      for (size_t i = 0; i < count && ok; ++i) {
+        const Light& l = scene.lights[i];
+        float v[4] = {0, 0, 0, 0};
+        if (name == "light_spot" && l.spot()) {
+          Vec3 axis = normalize(transform_direction(view, normalize(l.spot_direction)));
+          v[0] = float(axis.x); v[1] = float(axis.y); v[2] = float(axis.z);
+          v[3] = float(std::cos(l.spot_angle_degrees * 3.14159265358979323846 / 180));
+        } else if (name == "light_spot_params") {
+          v[0] = float(l.spot_attenuation);
+          v[1] = l.spot() ? 1.0f : 0.0f;
+        }
+        ok = write_member(base, size, block, name, v, 16, uint32_t(i), error);
+      }
     } else if (name == "light_count") {
       int32_t light_count[4] = {int32_t(count), 0, 0, 0};
       ok = write_member(base, size, block, name, light_count, 16, 0, error);
@@ -97,6 +114,15 @@ bool fill_frame(uint8_t* base, const ResourceBinding& block, const Scene& scene,
       return false;
     }
     if (!ok) return false;
+  }
+  // A spot light drawn by shaders that read lights but were planned without spot lights would be
+  // lit as a point light.
+  const bool has_spot = std::any_of(scene.lights.begin(), scene.lights.begin() + long(count),
+                                    [](const Light& l) { return l.spot(); });
+  if (has_spot && find_member(block, "light_position") && !find_member(block, "light_spot")) {
+    *error = {RenderErrorKind::BadInput, "the scene has a spot light but the shaders were planned without spot lights "
+                                         "(give the scene description `lights.spot`, docs/scene.md)"};
+    return false;
   }
   return true;
 }
@@ -168,108 +194,6 @@ bool collect_bindings(const PassInput& pass, std::map<uint32_t, BindingUse>* out
 }
 
 
-struct PipelineDesc {
-  VkRenderPass render_pass;
-  VkPipelineLayout layout;
-  VkShaderModule vs, fs;
-  std::string vs_entry, fs_entry;
-  VkCullModeFlags cull;
-  VkSampleCountFlagBits samples;
-  uint32_t width, height;
-  VkCompareOp depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;  // GREATER_OR_EQUAL for reversed Z
-  bool blend_over = false;  // hatch pass: alpha-blended over what is drawn, depth test only
-};
-
-bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, VkPipeline* out,
-                   RenderError* error) {
-  VkPipelineShaderStageCreateInfo stages[2]{};
-  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = d.vs;
-  stages[0].pName = d.vs_entry.c_str();
-  stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = d.fs;
-  stages[1].pName = d.fs_entry.c_str();
-
-  VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  // Every vertex input of docs/shader-interface.md; a shader reads the ones it declares.
-  VkVertexInputAttributeDescription attrs[5] = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
-      {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
-      {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
-      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)}};
-  VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vin.vertexBindingDescriptionCount = 1;
-  vin.pVertexBindingDescriptions = &binding;
-  vin.vertexAttributeDescriptionCount = 5;
-  vin.pVertexAttributeDescriptions = attrs;
-
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-
-  VkViewport viewport{0, 0, float(d.width), float(d.height), 0, 1};
-  VkRect2D scissor{{0, 0}, {d.width, d.height}};
-  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  vp.viewportCount = 1;
-  vp.pViewports = &viewport;
-  vp.scissorCount = 1;
-  vp.pScissors = &scissor;
-
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = d.cull;
-  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  rs.lineWidth = 1;
-
-  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = d.samples;
-
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = VK_TRUE;
-  ds.depthWriteEnable = d.blend_over ? VK_FALSE : VK_TRUE;
-  ds.depthCompareOp = d.depth_compare;
-
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                         VK_COLOR_COMPONENT_A_BIT;
-  if (d.blend_over) {  // src_alpha / one_minus_src_alpha; alpha: keep the destination's
-    blend.blendEnable = VK_TRUE;
-    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.colorBlendOp = VK_BLEND_OP_ADD;
-    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
-  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
-  cb.pAttachments = &blend;
-
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vin;
-  info.pInputAssemblyState = &ia;
-  info.pViewportState = &vp;
-  info.pRasterizationState = &rs;
-  info.pMultisampleState = &ms;
-  info.pDepthStencilState = &ds;
-  info.pColorBlendState = &cb;
-  info.layout = d.layout;
-  info.renderPass = d.render_pass;
-  VkResult r = vkCreateGraphicsPipelines(vk.device, VK_NULL_HANDLE, 1, &info, nullptr, out);
-  if (r != VK_SUCCESS) {
-    *error = {RenderErrorKind::VulkanFailure, vk_error("vkCreateGraphicsPipelines", r)};
-    return false;
-  }
-  VkDevice dev = vk.device;
-  VkPipeline p = *out;
-  cleanup.add([dev, p] { vkDestroyPipeline(dev, p, nullptr); });
-  return true;
-}
-
 // The resource a reflected binding stands for: the pass plan's entry with that binding number
 // (its name must match), or, for shaders that come without a plan, the table's by name.
 bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpec* out, RenderError* error) {
@@ -300,15 +224,6 @@ bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpe
                                            std::to_string(res.binding) + ", which the " + in.material_block +
                                            " pass plan does not list"};
   return false;
-}
-
-VkSampleCountFlagBits sample_bits(int n) {
-  switch (n) {
-    case 2: return VK_SAMPLE_COUNT_2_BIT;
-    case 4: return VK_SAMPLE_COUNT_4_BIT;
-    case 8: return VK_SAMPLE_COUNT_8_BIT;
-    default: return VK_SAMPLE_COUNT_1_BIT;
-  }
 }
 
 }  // namespace
@@ -409,6 +324,14 @@ std::unique_ptr<Renderer> Renderer::create(const std::string& device_filter, Ren
   return std::unique_ptr<Renderer>(new Renderer(std::move(vk)));
 }
 
+PassInput* RenderInput::find(PassRole role) {
+  for (PassInput& p : passes)
+    if (p.role == role) return &p;
+  return nullptr;
+}
+
+const PassInput* RenderInput::find(PassRole role) const { return const_cast<RenderInput*>(this)->find(role); }
+
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 const std::string& Renderer::device_name() const { return impl_->name; }
@@ -435,8 +358,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   Impl& vk = *impl_;
   auto start = Clock::now();
   *error = {};
-  if (!input.toon.enabled) {
-    *error = {RenderErrorKind::BadInput, "nothing to render: the toon pass is missing"};
+  if (input.passes.empty() || input.passes.front().role != PassRole::Surface) {
+    *error = {RenderErrorKind::BadInput, "nothing to render: the first pass must be a surface (toon) pass"};
     return false;
   }
   const uint32_t W = uint32_t(scene.width), H = uint32_t(scene.height);
@@ -543,15 +466,12 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   cleanup.add([dev, framebuffer] { vkDestroyFramebuffer(dev, framebuffer, nullptr); });
 
   // Meshes: one vertex + index buffer per object and per hull variant.
-  struct MeshBuffers {
-    Buffer vertices, indices, hull_vertices;
-    uint32_t index_count = 0;
-  };
   std::vector<MeshBuffers> meshes(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& obj = scene.objects[i];
     Mesh mesh = make_mesh(obj.mesh, obj.tess);
-    if (!check_vertex_colors(input.toon, mesh, error)) return false;
+    for (const PassInput& pass : input.passes)
+      if (!check_vertex_colors(pass, mesh, error)) return false;
     Mesh hull = obj.smooth_hull ? smooth_normals_for_hull(mesh) : mesh;
     MeshBuffers& mb = meshes[i];
     size_t vbytes = mesh.vertices.size() * sizeof(Vertex), ibytes = mesh.indices.size() * 4;
@@ -567,10 +487,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
 
   // Shared sampled resources, created only when some shader declares them.
   std::vector<PassObjects> passes;
-  passes.push_back({&input.toon});
-  if (input.hatch.enabled) passes.push_back({&input.hatch});  // over the toon pass, under the outline
-  if (input.outline.enabled) passes.push_back({&input.outline});
-  auto is_outline = [&](const PassObjects& p) { return p.input == &input.outline; };
+  for (const PassInput& in : input.passes) passes.push_back({&in});
+  auto is_outline = [&](const PassObjects& p) { return p.input->role == PassRole::Hull; };
   bool need_lut = false, need_shadow = false, need_hatch = false;
   std::set<ResourceId> need_maps;
   uint32_t frame_size = 0, shadow_block_size = 0;
@@ -615,9 +533,9 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
     if (!make_buffer(vk, cleanup, frame_size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, &frames[i], error)) return false;
   }
 
-  Image lut, shadow_map;
+  Image lut;
   Buffer lut_staging, shadow_block;
-  VkSampler lut_sampler = VK_NULL_HANDLE, shadow_sampler = VK_NULL_HANDLE;
+  VkSampler lut_sampler = VK_NULL_HANDLE;
   auto make_sampler = [&](VkFilter filter, VkSampler* out) {
     VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     si.magFilter = si.minFilter = filter;
@@ -643,15 +561,10 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
       return false;
     std::memcpy(lut_staging.mapped, input.band_lut.data(), n * 4);
   }
-  if (need_shadow) {
-    // Placeholder shadow map (documented in docs/rendering.md): 1x1 depth 1.0 = nothing is
-    // nearer to the light, so every fragment is lit; view_to_shadow = identity.
-    if (!make_image(vk, cleanup, 1, 1, VK_FORMAT_D32_SFLOAT, VK_SAMPLE_COUNT_1_BIT,
-                    VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_DEPTH_BIT,
-                    &shadow_map, error) ||
-        !make_sampler(VK_FILTER_NEAREST, &shadow_sampler))
-      return false;
-  }
+  // Light 0's depth map, drawn first (render/shadow_pass.h).
+  ShadowMap shadow_map;
+  if ((need_shadow || shadow_block_size > 0) && !make_shadow_map(vk, cleanup, scene, options.shadow, &shadow_map, error))
+    return false;
   HatchPatternResources hatch;
   if (need_hatch && !make_hatch_pattern(vk, cleanup, input.hatch_pattern, &hatch, error)) return false;
   // The texture maps a pass binds, each once, with the plan's sampler state.
@@ -723,7 +636,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
     PipelineDesc desc{render_pass, p.layout, vs, fs, spirv_entry_point(in.vertex.spirv),
                       spirv_entry_point(in.fragment.spirv),
                       VkCullModeFlags(is_outline(p) ? VK_CULL_MODE_FRONT_BIT : VK_CULL_MODE_BACK_BIT), sbits, W, H};
-    desc.blend_over = p.input == &input.hatch;
+    desc.blend_over = in.role == PassRole::Overlay;
     if (scene.camera.reversed_z) desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
     if (!make_pipeline(vk, cleanup, desc, &p.pipeline, error)) return false;
 
@@ -777,10 +690,8 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
             buf = &p.material;
           } else if (id == ResourceId::ShadowMap) {
             buf = &shadow_block;
-            auto id = mat_floats(Mat4::identity());
-            uint8_t* base = static_cast<uint8_t*>(shadow_block.mapped);
-            if (find_member(res, "view_to_shadow") &&
-                !write_member(base, res.size, res, "view_to_shadow", id.data(), 64, 0, error))
+            if (!fill_shadow_block(static_cast<uint8_t*>(shadow_block.mapped), res, scene, shadow_map, options.shadow,
+                                   error))
               return false;
           } else {
             *error = {RenderErrorKind::BadInput, "unknown uniform block `" + res.name + "` at binding " +
@@ -809,11 +720,11 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
             return false;
           }
           if (res.kind != "sampler") {
-            ii.imageView = is_lut ? lut.view : shadow_map.view;
+            ii.imageView = is_lut ? lut.view : shadow_map.depth.view;
             ii.imageLayout = is_lut ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
                                     : VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL;
           }
-          if (res.kind != "texture") ii.sampler = is_lut ? lut_sampler : shadow_sampler;
+          if (res.kind != "texture") ii.sampler = is_lut ? lut_sampler : shadow_map.sampler;
           image_infos.push_back(ii);
           w.pImageInfo = &image_infos.back();
         }
@@ -863,19 +774,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT,
                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
   }
-  if (need_shadow) {
-    image_barrier(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
-    VkClearDepthStencilValue one{1.0f, 0};
-    VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-    vkCmdClearDepthStencilImage(cmd, shadow_map.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &one, 1, &range);
-    image_barrier(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                  VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, VK_ACCESS_TRANSFER_WRITE_BIT,
-                  VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
-                  VK_PIPELINE_STAGE_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
-  }
-
+  if (need_shadow) record_shadow_pass(cmd, scene, shadow_map, meshes);
   if (need_hatch) record_hatch_upload(cmd, hatch);
   for (const auto& [id, texture] : maps) record_texture_upload(cmd, texture);
 
@@ -960,7 +859,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
 }
 
 bool check_vertex_colors(const PassInput& pass, const Mesh& mesh, RenderError* error) {
-  if (!pass.enabled || !pass.reads_vertex_colors || mesh.has_colors) return true;
+  if (!pass.reads_vertex_colors || mesh.has_colors) return true;
   *error = {RenderErrorKind::BadInput, "the preset's controls read vertex colors (maps.control: \"vertex.*\"), but the mesh `" +
                                            mesh.name + "` has none; paint vertex colors or read the control map instead"};
   return false;

@@ -1,14 +1,21 @@
 // A headless Vulkan renderer for toonc's emitted shaders (docs/rendering.md). It draws a Scene
-// with a toon pass, the hatch pass when there is one (alpha-blended over it, docs/hatching.md)
-// and an outline pass (inverted hull, front faces culled) into an offscreen
-// R8G8B8A8_SRGB (or RGBA32F) color target with a D32 depth buffer, optional MSAA, and reads the
-// picture back. Each binding the shaders' reflection declares is matched to the pass plan's
-// resource list by its number (plan/resources.h: the one table of resources and bindings), and
-// bound by that resource's id; shaders without a plan are matched by the table's names.
+// with a list of passes, each over one interface (PassInput: two stages, a material block and a
+// PassRole that fixes its pipeline state), in order into an offscreen R8G8B8A8_SRGB (or RGBA32F)
+// color target with a D32 depth buffer, optional MSAA, and reads the picture back: for a preset
+// that is the toon pass, the hatch pass when there is one (alpha-blended over it,
+// docs/hatching.md) and the outline pass (inverted hull, front faces culled). Each binding the
+// shaders' reflection declares is matched to the pass plan's resource list by its number
+// (plan/resources.h: the one table of resources and bindings), and bound by that resource's id:
+// the band LUT, the hatch pattern, the shadow map and the texture maps; shaders without a plan
+// are matched by the table's names.
 //
-// What it does not do: cast shadows (a shadow-receiving shader gets a 1x1 depth map cleared to
-// 1.0 and an identity view_to_shadow, so nothing is shadowed), or windows. It never reports success without a real device: when the Vulkan loader finds no
-// instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
+// Cast shadows: when a pass declares `shadow_map`, a depth pass from light 0 draws every object
+// into a D32 map first (render/shadow_pass.h: orthographic fit to the scene for a directional
+// light, a perspective frustum for a point light outside the scene's bounds), bound with its
+// view_to_shadow matrix, bias and PCF radius (ShadowOptions; docs/rendering.md, "Cast shadows").
+//
+// What it does not do: windows. It never reports success without a real device: when the Vulkan
+// loader finds no instance or device, create() fails with RenderErrorKind::EnvironmentMissing.
 #pragma once
 
 #include <cstdint>
@@ -48,8 +55,15 @@ struct BlockValue {
   std::vector<float> values;  // float: 1; color: 3 (linear), written into a vec3/vec4 member
 };
 
+// How a pass draws; everything else about a pass comes from its shaders' reflection.
+enum class PassRole {
+  Surface,  // the toon pass: depth test and write, back faces culled
+  Overlay,  // the hatch layer: alpha-blended over what is drawn, depth test only, no depth write
+  Hull,     // the outline: the object's hull mesh, front faces culled, only objects with `outline`
+};
+
 struct PassInput {
-  bool enabled = false;
+  PassRole role = PassRole::Surface;
   ShaderModuleInput vertex;
   ShaderModuleInput fragment;
   std::string material_block;          // "ToonMaterial" / "OutlineMaterial"
@@ -74,12 +88,29 @@ struct TextureInput {
 };
 
 struct RenderInput {
-  PassInput toon;
-  PassInput outline;
-  PassInput hatch;              // drawn over the toon pass, alpha-blended (before the outline)
+  // Drawn in this order into one color and depth target; the first is the Surface pass. A
+  // preset gives toon (Surface), hatch (Overlay, when it has one), outline (Hull).
+  std::vector<PassInput> passes;
   std::vector<float> band_lut;  // bound at `band_curve` when a shader declares it
   ImageRGBA8 hatch_pattern;     // bound at `hatch_pattern` (mip chain built here, repeat sampler)
   std::vector<TextureInput> maps;  // bound where a pass's resources name them
+
+  // The first pass with this role, or null.
+  PassInput* find(PassRole role);
+  const PassInput* find(PassRole role) const;
+  PassInput& surface() { return *find(PassRole::Surface); }  // expects one
+};
+
+// The cast-shadow pass (docs/rendering.md, "Cast shadows"). Bias and filtering are the host's
+// choice, not the preset's: they reach the shader through the Shadow block's shadow_params.
+struct ShadowOptions {
+  int map_size = 2048;        // texels per side of the light's depth map
+  // Constant bias in scene units along the light's axis (converted to the map's depth units),
+  // plus the rasterizer's slope-scaled bias in the depth pass: together they keep lit surfaces
+  // from shadowing themselves (acne) at the cost of a shadow that starts this much late.
+  double bias = 0.01;
+  double slope_bias = 2.0;    // the depth pass's rasterizer slope factor (pcf_radius is added)
+  int pcf_radius = 0;         // percentage-closer filtering: (2r+1)^2 taps, 0 = one tap (hard), at most 3
 };
 
 // Refuses a pass that reads vertex colors on a mesh without them (docs/shader-interface.md: the
@@ -90,6 +121,7 @@ struct RenderOptions {
   int samples = 1;            // MSAA sample count: 1, 2, 4 or 8
   bool float_target = false;  // RGBA32F linear target instead of R8G8B8A8_SRGB (NaN/Inf checks)
   float clear_alpha = 1.0f;   // alpha of the clear color (the G-buffer prepass stores depth there)
+  ShadowOptions shadow;
 };
 
 struct RenderOutput {

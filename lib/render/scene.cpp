@@ -144,6 +144,19 @@ std::string check_range(double range) {
   return "";
 }
 
+std::string check_spot_angle(double degrees) {
+  if (!std::isfinite(degrees) || degrees <= 0 || degrees > 90)
+    return "a spot light's `angle` (the cone's half angle) must be greater than 0 and at most 90 degrees, got " +
+           show(degrees);
+  return "";
+}
+
+std::string check_spot_attenuation(double exponent) {
+  if (!std::isfinite(exponent) || exponent < 0.01 || exponent > 128)
+    return "a spot light's `angle_attenuation` must be between 0.01 and 128, got " + show(exponent);
+  return "";
+}
+
 std::string check_fov(double fov) {
   if (!std::isfinite(fov) || fov < 1 || fov > 170) return "`fov_y` must be between 1 and 170 degrees, got " + show(fov);
   return "";
@@ -195,6 +208,11 @@ std::vector<SceneProblem> validate_scene(const Scene& s) {
     } else {
       add(at + "/position", check_position(l.position));
       add(at + "/range", check_range(l.range));
+    }
+    if (l.spot()) {
+      add(at + "/direction", check_direction(l.spot_direction));
+      add(at + "/angle", check_spot_angle(l.spot_angle_degrees));
+      add(at + "/angle_attenuation", check_spot_attenuation(l.spot_attenuation));
     }
   }
   for (size_t i = 0; i < s.objects.size(); ++i) {
@@ -251,10 +269,20 @@ bool parse_scene_json(const std::string& text, const std::string& display_path, 
       Light light;
       std::string type = l.is_object() && l.contains("type") && l["type"].is_string() ? l["type"].get<std::string>()
                                                                                       : "directional";
-      if (type != "directional" && type != "point") r.fail(at + "/type", "light `type` must be \"directional\" or \"point\"");
-      light.directional = type != "point";
+      if (type != "directional" && type != "point" && type != "spot")
+        r.fail(at + "/type", "light `type` must be \"directional\", \"point\" or \"spot\"");
+      light.directional = type != "point" && type != "spot";
+      if (type == "spot") light.spot_angle_degrees = 45;  // Godot's SpotLight3D default
       if (l.is_object()) {
-        r.vec3(l, at, "direction", &light.direction);
+        // A spot's `direction` is where its cone points; a directional light's points toward it.
+        r.vec3(l, at, "direction", type == "spot" ? &light.spot_direction : &light.direction);
+        if (type == "spot") {
+          r.number(l, at, "angle", &light.spot_angle_degrees);
+          r.number(l, at, "angle_attenuation", &light.spot_attenuation);
+          // Checked here too: an angle of 0 would otherwise make a plain point light of it.
+          std::string bad = check_spot_angle(light.spot_angle_degrees);
+          if (!bad.empty()) r.fail(at + "/angle", bad);
+        }
         r.vec3(l, at, "position", &light.position);
         r.vec3(l, at, "color", &light.color);
         r.number(l, at, "range", &light.range);

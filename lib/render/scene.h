@@ -26,9 +26,15 @@ struct Camera {
 struct Light {
   bool directional = true;
   Vec3 direction{0.5, 0.6, 0.8};  // world space, TOWARD the light (directional); normalized on use
-  Vec3 position{0, 0, 0};         // world space (point lights)
+  Vec3 position{0, 0, 0};         // world space (point and spot lights)
   Vec3 color{1, 1, 1};            // linear RGB radiance; may exceed 1 (HDR)
-  double range = 5;               // point lights: attenuation reaches 0 here
+  double range = 5;               // point and spot lights: attenuation reaches 0 here
+  // A spot light is a point light with Godot's SpotLight3D cone (docs/rendering.md, "Spot
+  // lights"): spot_angle_degrees > 0 makes it one.
+  double spot_angle_degrees = 0;    // the cone's half angle, (0, 90]; 0: not a spot
+  double spot_attenuation = 1;      // Godot's spot_angle_attenuation: the cone edge's falloff exponent
+  Vec3 spot_direction{0, -1, 0};    // world space, where the cone points (away from the light)
+  bool spot() const { return !directional && spot_angle_degrees > 0; }
 };
 
 struct SceneObject {
@@ -77,6 +83,8 @@ std::string check_color(const Vec3& color);        // each component in [0, 6550
 std::string check_direction(const Vec3& direction); // finite, non-zero
 std::string check_position(const Vec3& position);   // finite
 std::string check_range(double range);              // point lights: finite, > 0
+std::string check_spot_angle(double degrees);       // (0, 90]
+std::string check_spot_attenuation(double exponent); // [0.01, 128]
 std::string check_fov(double fov_y_degrees);        // [1, 170], as --fov
 std::string check_scale(double scale);              // finite, > 0
 std::string check_tess(MeshKind kind, int tess);    // within tess_range(kind)

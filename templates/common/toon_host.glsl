@@ -13,6 +13,15 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 	float range = max(light_color[i].w, 0.0001);
 	float falloff = clamp(1.0 - (dist / range) * (dist / range), 0.0, 1.0);
 	radiance = light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
+{{#lights_spot}}
+	// Spot lights, Godot's SpotLight3D cone: light_spot[i].xyz is where the cone points, .w the
+	// cosine of its half angle; light_spot_params[i].x is spot_angle_attenuation, .y 1 for a
+	// spot and 0 for any other light.
+	float cone_cos = light_spot[i].w;
+	float spot_cos = max(dot(-L, light_spot[i].xyz), cone_cos);
+	float spot_rim = max((1.0 - spot_cos) / max(1.0 - cone_cos, 0.0001), 0.0001);
+	radiance *= mix(1.0, 1.0 - pow(spot_rim, light_spot_params[i].x), light_spot_params[i].y);
+{{/lights_spot}}
 {{/lights_point}}
 {{^lights_point}}
 	// The scene has directional lights only: xyz is the direction toward the light.

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "compare/bench.h"
+#include "image/compose.h"
 #include "image/image.h"
 #include "render_test_util.h"
 #include "test_support.h"
@@ -50,7 +52,7 @@ TEST(CliRender, UsageErrors) {
                               out_path("x.png") + " --mesh teapot",
                           &out, &err),
             2);
-  // The reference renders only the lone sphere.
+  // The reference has no exact torus: the objects scene cannot be compared.
   EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " + out_path("x.png") +
                               " --scene objects --size 32 --compare",
                           &out, &err),
@@ -91,6 +93,32 @@ INSTANTIATE_TEST_SUITE_P(Bundled, ThreeLights, ::testing::ValuesIn(test::bundled
                            return std::filesystem::path(info.param).stem().string();
                          });
 
+// The front is taken per image size over passing rows (before, a failing row or one of another
+// size could sit on it and hide the setting to pick).
+TEST(BenchPareto, PerSizeOverPassingRows) {
+  auto row = [](int size, double ms, double err, bool pass) {
+    compare::BenchRow r;
+    r.config.size = size;
+    r.gpu_ms = ms;
+    r.mean_abs = err;
+    r.pass = pass;
+    return r;
+  };
+  std::vector<compare::BenchRow> rows = {row(64, 1, 0.1, false),  row(64, 2, 0.5, true), row(64, 3, 0.3, true),
+                                         row(64, 4, 0.6, true),   row(256, 9, 0.4, true)};
+  compare::mark_pareto(&rows);
+  EXPECT_FALSE(rows[0].pareto);  // fails: picks nothing, dominates nothing
+  EXPECT_TRUE(rows[1].pareto);
+  EXPECT_TRUE(rows[2].pareto);
+  EXPECT_FALSE(rows[3].pareto);  // slower and worse than row 1
+  EXPECT_TRUE(rows[4].pareto);   // alone at its size, though slower and worse than 64 px rows
+}
+
+TEST(BenchPlot, TitleAndLegendGlyphsExist) {
+  for (char c : std::string("X: GPU MS, MEDIAN (LOG) Y: P99.5 PIXEL ERROR, 8-BIT LEVELS; TOLERANCE = 2 <> * %"))
+    EXPECT_TRUE(font_has_glyph(c)) << "no glyph for '" << c << "'";
+}
+
 TEST(CliBench, QuickSweepWritesCsvJsonAndPlot) {
   std::string csv = out_path("bench.csv"), json = out_path("bench.json"), plot = out_path("bench.png"), out, err;
   int code = test::run_cli("bench " + test::source_path("style_presets/study.json") + " --quick --runs 1 --csv " +
@@ -110,7 +138,23 @@ TEST(CliBench, QuickSweepWritesCsvJsonAndPlot) {
     if (r["tess"] == 64 && r["axis"] == "base") fine = r["mean_abs"];
   }
   EXPECT_GT(coarse, fine);
-  EXPECT_NE(test::read_text(csv).find("axis,shader,tess,size"), std::string::npos);
+  EXPECT_NE(test::read_text(csv).find("axis,shader,tess,segments_per_radius_px,size"), std::string::npos);
+  // Spread, percentiles, the interior/silhouette split and the cost counts are in every row.
+  int density = 0;
+  for (auto& r : j["rows"]) {
+    EXPECT_LE(r["gpu_ms_min"].get<double>(), r["gpu_ms"].get<double>());
+    EXPECT_LE(r["gpu_ms"].get<double>(), r["gpu_ms_max"].get<double>());
+    EXPECT_LE(r["p99_abs"].get<double>(), r["max_abs"].get<double>());
+    EXPECT_LE(r["max_interior"].get<int>(), r["max_abs"].get<int>());
+    EXPECT_GT(r["alu"].get<int>(), 0) << "no toonc cost counts";
+    if (r["axis"] == "density") {
+      ++density;
+      EXPECT_NEAR(r["segments_per_radius_px"].get<double>(), 1.0, 0.05);
+    }
+    // The front holds passing rows only.
+    if (r["pareto"].get<bool>()) EXPECT_TRUE(r["pass"].get<bool>());
+  }
+  EXPECT_EQ(density, 1);
   // The baked and stripped shaders draw the uniform one's picture: the same error.
   double base_err = -1;
   int variants = 0;

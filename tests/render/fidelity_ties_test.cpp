@@ -173,7 +173,10 @@ class WideFeather : public ::testing::TestWithParam<double> {};
 
 TEST_P(WideFeather, StepMatchesTheReferenceOnLitSilhouettes) {
   double px = GetParam();
-  BuildResult build = build_text(R"({"name": "wide_feather", "diffuse": {"mode": "step", "threshold": 0.5, "feather_px": )" +
+  // Without received shadows: with `after`, the shade side's limb shows the open limb-pixel
+  // mismatch of the cast shadows (docs/rendering.md, "Cast shadows"); this test is about feathers.
+  BuildResult build = build_text(R"({"name": "wide_feather", "shadows": {"received": "none"},
+      "diffuse": {"mode": "step", "threshold": 0.5, "feather_px": )" +
                                  std::to_string(px) + "}}");
   ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
   std::string why;

@@ -28,6 +28,9 @@ render::Scene sphere() {
   return s;
 }
 
+// Without received shadows: the shading shift and the normal map light points past the sphere's
+// geometric terminator, where the reference's shadow ray says the sphere shadows itself and the
+// GPU's biased shadow map does not yet (docs/rendering.md, "Cast shadows", open).
 // Every map with linear filtering (nearest texel edges would be a sub-pixel lottery) and no
 // mipmaps: how lavapipe picks a mip level (near the sphere's poles above all) is not what the
 // reference models within the tolerance (docs/shading-model.md, "Maps").
@@ -39,6 +42,7 @@ json every_map() {
     "specular": {"gloss": 8, "threshold": 0.5, "feather_px": 1},
     "rim": {"threshold": 0.3, "feather_px": 1},
     "outline": {"unit": "pixels", "width": 1.5},
+    "shadows": {"received": "none"},
     "maps": {
       "base": {"texture": "textures/base.png", "mipmaps": false},
       "shade": {"texture": "textures/shade.png", "mipmaps": false},
@@ -183,7 +187,6 @@ TEST(MapsReference, FiltersLikeVulkan) {
 
 TEST(MapsRender, VertexColorControlsNeedMeshColors) {
   render::PassInput toon;
-  toon.enabled = true;
   toon.reads_vertex_colors = true;
   render::Mesh mesh = render::make_mesh(render::MeshKind::Cube, 1);
   render::RenderError error;

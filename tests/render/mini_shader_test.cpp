@@ -56,7 +56,7 @@ TEST(MiniShaderRender, FloatTargetShowsNanAndInf) {
                                                                     "/tests/render/shaders/mini_nan.frag"),
                                        SourceLanguage::Glsl, ShaderStage::Fragment, "main", "mini_nan.frag");
   ASSERT_TRUE(bad.ok);
-  input.toon.fragment = {bad.spirv, reflect_spirv(bad.spirv)};
+  input.surface().fragment = {bad.spirv, reflect_spirv(bad.spirv)};
   render::RenderOptions options;
   options.float_target = true;
   RenderOutput out;

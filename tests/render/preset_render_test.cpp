@@ -121,8 +121,8 @@ TEST(PlanAgreement, MismatchIsRefused) {
   render::RenderInput input;
   std::string error;
   ASSERT_TRUE(render::make_render_input(build, Target::Glsl, &input, &error)) << error;
-  ASSERT_TRUE(input.toon.band_curve_texture);
-  input.toon.band_curve_texture = false;
+  ASSERT_TRUE(input.surface().band_curve_texture);
+  input.surface().band_curve_texture = false;
   render::RenderOutput out;
   render::RenderError rerr;
   EXPECT_FALSE(renderer->render(test_scene(), input, {}, &out, &rerr));

@@ -29,7 +29,7 @@ Fixture load(const std::string& preset, int size = 96) {
 }
 
 std::vector<float>* member(render::RenderInput& in, const std::string& name) {
-  for (auto& v : in.toon.material)
+  for (auto& v : in.surface().material)
     if (v.member == name) return &v.values;
   return nullptr;
 }

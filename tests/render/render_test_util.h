@@ -82,20 +82,22 @@ inline render::RenderInput mini_shader_input(const StyleModel& s) {
   const std::string dir = "tests/render/shaders/";
 #endif
   render::RenderInput in;
-  in.toon.enabled = true;
-  in.toon.vertex = detail::compile(dir + "mini_toon.vert", ShaderStage::Vertex);
-  in.toon.fragment = detail::compile(dir + "mini_toon.frag", ShaderStage::Fragment);
-  in.toon.material_block = "ToonMaterial";
-  in.toon.material = {{"base_color", detail::linear3(s.base_color)},
+  render::PassInput& toon = in.passes.emplace_back();
+  toon.vertex = detail::compile(dir + "mini_toon.vert", ShaderStage::Vertex);
+  toon.fragment = detail::compile(dir + "mini_toon.frag", ShaderStage::Fragment);
+  toon.material_block = "ToonMaterial";
+  toon.material = {{"base_color", detail::linear3(s.base_color)},
                       {"shade_color", detail::linear3(s.shade_color)},
                       {"ambient_color", detail::linear3(s.ambient_color)},
                       {"band_threshold", {float(s.diffuse.threshold)}},
                       {"band_feather_px", {float(s.diffuse.feather_px)}}};
-  in.outline.enabled = s.outline.enabled;
-  in.outline.vertex = detail::compile(dir + "mini_outline.vert", ShaderStage::Vertex);
-  in.outline.fragment = detail::compile(dir + "mini_outline.frag", ShaderStage::Fragment);
-  in.outline.material_block = "OutlineMaterial";
-  in.outline.material = {{"outline_color", detail::linear3(s.outline.color)}, {"outline_width", {float(s.outline.width)}}};
+  if (!s.outline.enabled) return in;
+  render::PassInput& outline = in.passes.emplace_back();
+  outline.role = render::PassRole::Hull;
+  outline.vertex = detail::compile(dir + "mini_outline.vert", ShaderStage::Vertex);
+  outline.fragment = detail::compile(dir + "mini_outline.frag", ShaderStage::Fragment);
+  outline.material_block = "OutlineMaterial";
+  outline.material = {{"outline_color", detail::linear3(s.outline.color)}, {"outline_width", {float(s.outline.width)}}};
   return in;
 }
 

@@ -96,8 +96,8 @@ TEST(RenderInputCheck, AMaterialMemberWithoutAValueIsRefused) {
   render::RenderInput input;
   std::string error;
   ASSERT_TRUE(make_render_input(b, Target::Glsl, &input, &error)) << error;
-  ASSERT_FALSE(input.toon.material.empty());
-  input.toon.material.pop_back();  // the shaders still read that member
+  ASSERT_FALSE(input.surface().material.empty());
+  input.surface().material.pop_back();  // the shaders still read that member
   render::RenderOutput out;
   render::RenderError render_error;
   EXPECT_FALSE(renderer->render(render::make_sphere_scene(16), input, {}, &out, &render_error));

@@ -85,7 +85,7 @@ TEST_P(Stability, FiniteSpeckleFreeAndMatchesReference) {
   StyleModel style = build.style;
   if (!c.uniform.empty()) {
     bool found = false;
-    for (auto& v : input.toon.material)
+    for (auto& v : input.surface().material)
       if (v.member == c.uniform) {
         v.values.assign(1, c.value);
         found = true;

@@ -39,7 +39,7 @@
 [[vk::binding(5, 0)]] SamplerState shadow_sampler : register(s5);
 [[vk::binding(6, 0)]] cbuffer Shadow : register(b6) {
 	float4x4 view_to_shadow;
-	float4 shadow_params;  // x: depth bias
+	float4 shadow_params;  // x: depth bias (map depth units), y: PCF radius in texels (0 = one tap)
 };
 
 struct ToonVertexInput {
@@ -82,13 +82,26 @@ float toon_luminance(float3 c) {
 }
 
 // 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
+// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
+// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
 float toon_received_shadow(float3 p) {
 	float4 s = mul(view_to_shadow, float4(p, 1.0));
 	float3 ndc = s.xyz / s.w;
 	float2 uv = ndc.xy * 0.5 + 0.5;
 	if (any(uv < 0.0) || any(uv > 1.0) || ndc.z > 1.0) return 1.0;
-	float occluder = shadow_map.SampleLevel(shadow_sampler, uv, 0.0).r;
-	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+	int radius = clamp(int(shadow_params.y), 0, 3);
+	uint width, height;
+	shadow_map.GetDimensions(width, height);
+	float2 texel = 1.0 / float2(width, height);
+	float lit = 0.0;
+	for (int y = -radius; y <= radius; ++y) {
+		for (int x = -radius; x <= radius; ++x) {
+			float occluder = shadow_map.SampleLevel(shadow_sampler, uv + float2(x, y) * texel, 0.0).r;
+			lit += ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+		}
+	}
+	float taps = float(2 * radius + 1);
+	return lit / (taps * taps);
 }
 
 // ---- toonc shading library: one light (templates/common/toon_lighting.glsl) ----

@@ -38,7 +38,7 @@ layout(set = 0, binding = 4) uniform texture2D shadow_map;
 layout(set = 0, binding = 5) uniform sampler shadow_sampler;
 layout(std140, set = 0, binding = 6) uniform Shadow {
 	mat4 view_to_shadow;
-	vec4 shadow_params;  // x: depth bias
+	vec4 shadow_params;  // x: depth bias (map depth units), y: PCF radius in texels (0 = one tap)
 };
 
 // The hatch pattern (textures/hatch_pattern.png), tiled: repeat addressing, trilinear mipmaps.
@@ -77,13 +77,24 @@ float toon_hard_step(float edge, float x) {
 }
 
 // 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
+// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
+// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
 float toon_received_shadow(vec3 p) {
 	vec4 s = view_to_shadow * vec4(p, 1.0);
 	vec3 ndc = s.xyz / s.w;
 	vec2 uv = ndc.xy * 0.5 + 0.5;
 	if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0))) || ndc.z > 1.0) return 1.0;
-	float occluder = textureLod(sampler2D(shadow_map, shadow_sampler), uv, 0.0).r;
-	return ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+	int radius = clamp(int(shadow_params.y), 0, 3);
+	vec2 texel = 1.0 / vec2(textureSize(sampler2D(shadow_map, shadow_sampler), 0));
+	float lit = 0.0;
+	for (int y = -radius; y <= radius; ++y) {
+		for (int x = -radius; x <= radius; ++x) {
+			float occluder = textureLod(sampler2D(shadow_map, shadow_sampler), uv + vec2(x, y) * texel, 0.0).r;
+			lit += ndc.z - shadow_params.x <= occluder ? 1.0 : 0.0;
+		}
+	}
+	float taps = float(2 * radius + 1);
+	return lit / (taps * taps);
 }
 
 // Texels per tile side (the pattern is square).
