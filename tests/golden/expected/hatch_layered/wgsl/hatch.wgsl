@@ -35,7 +35,7 @@ struct HatchMaterial {
 @group(0) @binding(5) var shadow_sampler: sampler;
 struct Shadow {
 	view_to_shadow: mat4x4f,
-	shadow_params: vec4f,  // x: depth bias
+	shadow_params: vec4f,  // x: depth bias (map depth units), y: PCF radius in texels (0 = one tap)
 };
 @group(0) @binding(6) var<uniform> shadow: Shadow;
 
@@ -81,13 +81,24 @@ fn toon_hard_step(edge: f32, x: f32) -> f32 {
 }
 
 // 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
+// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
+// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
 fn toon_received_shadow(p: vec3f) -> f32 {
 	let s = shadow.view_to_shadow * vec4f(p, 1.0);
 	let ndc = s.xyz / s.w;
 	let uv = ndc.xy * 0.5 + 0.5;
 	if (any(uv < vec2f(0.0)) || any(uv > vec2f(1.0)) || ndc.z > 1.0) { return 1.0; }
-	let occluder = textureSampleLevel(shadow_map, shadow_sampler, uv, 0);
-	return select(0.0, 1.0, ndc.z - shadow.shadow_params.x <= occluder);
+	let radius = clamp(i32(shadow.shadow_params.y), 0, 3);
+	let texel = 1.0 / vec2f(textureDimensions(shadow_map));
+	var lit = 0.0;
+	for (var y = -radius; y <= radius; y++) {
+		for (var x = -radius; x <= radius; x++) {
+			let occluder = textureSampleLevel(shadow_map, shadow_sampler, uv + vec2f(f32(x), f32(y)) * texel, 0);
+			lit += select(0.0, 1.0, ndc.z - shadow.shadow_params.x <= occluder);
+		}
+	}
+	let taps = f32(2 * radius + 1);
+	return lit / (taps * taps);
 }
 
 // Texels per tile side (the pattern is square).
