@@ -1,6 +1,7 @@
-// `toonc render PRESET -o sphere.png [--target glsl|hlsl] [--compare] ...`: draws a preset's
-// emitted GLSL or HLSL with the headless Vulkan renderer and, with --compare, checks the picture
-// against the CPU reference (docs/rendering.md).
+// `toonc render PRESET -o sphere.png [--target glsl|hlsl|wgsl|godot] [--compare] ...`: draws a
+// preset's emitted GLSL or HLSL with the headless Vulkan renderer (its WGSL with Chromium's
+// WebGPU, lib/wgsl_render) and, with --compare, checks the picture against the CPU reference
+// (docs/rendering.md).
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 #include "image/image.h"
 #include "render/preset_input.h"
 #include "render_setup.h"
+#include "wgsl_render/webgpu_render.h"
 
 namespace toonc::cli {
 namespace {
@@ -27,8 +29,8 @@ struct RenderArgs {
   std::string diff;
   std::string reference_out;
   double probe_tolerance = compare::kProbeTolerance;
-  std::string engine_dir;   // --target godot: the installed harness
-  std::string work_dir;     // --target godot: keep the pack and the harness output here
+  std::string engine_dir;   // --target godot / wgsl: the installed harness
+  std::string work_dir;     // --target godot / wgsl: keep the pack (frame package) and the harness output here
   SceneArgs scene;
 };
 
@@ -146,6 +148,34 @@ int run_render_godot(const RenderArgs& a, const render::Scene& scene, const Glob
   return code;
 }
 
+// `--target wgsl`: the frame the Vulkan renderer would draw, drawn from the WGSL by Chromium's
+// WebGPU (lib/wgsl_render). The edge pass is not drawn there yet: an edge preset's picture is its
+// toon, hatch and outline passes, and a warning says so.
+bool render_wgsl(const RenderArgs& a, const BuildResult& build, const render::Scene& scene,
+                 const render::RenderOptions& options, render::RenderOutput* out, std::string* device,
+                 render::RenderError* error, int* code) {
+  if (build.plan.pass(PassKind::Edges))
+    std::cerr << "toonc: warning: " << a.preset << ": the WebGPU render does not draw the edge pass yet "
+              << "(docs/rendering.md, \"WebGPU\"): the picture has no edge lines\n";
+  godot_engine::EngineLocation engine;
+  if (!locate_godot(a.engine_dir, &engine, code)) {
+    *error = {render::RenderErrorKind::EnvironmentMissing, "the WebGPU harness is not installed (scripts/install-godot-check.sh)"};
+    return false;
+  }
+  GodotWorkDir work(a.work_dir);
+  if (!work.ok()) {
+    *error = {render::RenderErrorKind::VulkanFailure, "cannot create a work folder for the WebGPU render"};
+    return false;
+  }
+  wgsl_render::WebGpuFrame frame;
+  std::string adapter;
+  if (!wgsl_render::render_preset(engine, build, scene, options, work.path(), &frame, &adapter, error)) return false;
+  out->image = std::move(frame.image);
+  out->gpu_ms = out->total_ms = frame.gpu_ms;
+  *device = "WebGPU (" + adapter + ")";
+  return true;
+}
+
 int run_render(const RenderArgs& a, const GlobalOptions& global) {
   int code = kOk;
   render::Scene scene;
@@ -158,17 +188,24 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
   if (!compile_for_render(a.preset, &build, &code)) return code;
-  auto renderer = open_renderer(a.device, &code);
-  if (!renderer) return code;
-  Target target = parse_render_target(a.target);
   render::RenderOptions options;
   options.samples = a.aa;
   render::RenderError rerr;
   compare::RenderCheck check;
   bool ok;
-  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
+  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr && a.target != "wgsl";
   std::string toon_not_compared;  // an edge preset on a scene the toon reference cannot draw: why
-  if (a.compare) {
+  const Target target = parse_render_target(a.target);
+  std::unique_ptr<render::Renderer> renderer;
+  std::string device;
+  if (a.target == "wgsl") {
+    ok = render_wgsl(a, build, scene, options, &check.gpu, &device, &rerr, &code);
+    if (ok && a.compare)
+      ok = compare::check_output_against_reference(build.style, scene, options, compare::CompareOptions{},
+                                                   a.probe_tolerance, &check, &rerr);
+  } else if (!(renderer = open_renderer(a.device, &code))) {
+    return code;
+  } else if (device = renderer->device_name(); a.compare) {
     ok = compare::check_against_reference(*renderer, build, target, scene, options, compare::CompareOptions{},
                                           a.probe_tolerance, &check, &rerr);
     if (!ok && edge_pass && rerr.kind == render::RenderErrorKind::Unsupported) {
@@ -221,7 +258,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   const bool toon_pass = toon_not_compared.empty() ? check.pass() : true;
   if (a.compare && (!toon_pass || (has_edges && !edges.pass()))) code = kCompareFailed;
   if (global.json) {
-    nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", renderer->device_name()},
+    nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", device},
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
@@ -235,7 +272,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", " << a.target << ", "
-              << renderer->device_name() << ", " << check.gpu.gpu_ms << " ms)\n";
+              << device << ", " << check.gpu.gpu_ms << " ms)\n";
     if (a.compare && !toon_not_compared.empty())
       std::cout << "toon picture not compared: " << toon_not_compared << "\n";
     if (a.compare && toon_not_compared.empty()) {
@@ -257,14 +294,14 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
 
 CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& global) -> CommandRun {
   auto a = std::make_shared<RenderArgs>();
-  auto* cmd = app.add_subcommand("render", "Render a preset's GLSL or HLSL with Vulkan (lavapipe), or its Godot material in Godot 4.6, to a PNG");
+  auto* cmd = app.add_subcommand("render", "Render a preset's GLSL or HLSL with Vulkan (lavapipe), its WGSL with WebGPU (headless Chromium), or its Godot material in Godot 4.6, to a PNG");
   cmd->add_option("preset", a->preset, "Preset file (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", a->out, "Output PNG")->capture_default_str();
   cmd->add_option("--target", a->target, "Shader language to render")
-      ->check(CLI::IsMember({"glsl", "hlsl", "godot"}))
+      ->check(CLI::IsMember({"glsl", "hlsl", "wgsl", "godot"}))
       ->capture_default_str();
-  cmd->add_option("--engine-dir", a->engine_dir, "--target godot: the installed Godot harness (see godot-check)");
-  cmd->add_option("--work-dir", a->work_dir, "--target godot: keep the resource pack and the engine's output here");
+  cmd->add_option("--engine-dir", a->engine_dir, "--target godot / wgsl: the installed harness (see godot-check)");
+  cmd->add_option("--work-dir", a->work_dir, "--target godot / wgsl: keep the resource pack (frame package) and the harness output here");
   cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_flag("--compare", a->compare,

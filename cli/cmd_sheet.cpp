@@ -1,8 +1,9 @@
 // `toonc sheet PRESET... -o sheet.png`: a contact sheet, one labelled row per preset with its
 // look on the sphere and on the cube (the cube shows the hard-edge outline gaps), so a person
 // can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
-// Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). Nothing generated is committed; docs/rendering.md shows how
-// to make one.
+// Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). With --target wgsl the cells
+// are the WGSL drawn by Chromium's WebGPU (lib/wgsl_render, every cell in one browser boot).
+// Nothing generated is committed; docs/rendering.md shows how to make one.
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -16,6 +17,7 @@
 #include "compare/edges_check.h"
 #include "render/preset_input.h"
 #include "render_setup.h"
+#include "wgsl_render/webgpu_render.h"
 
 namespace toonc::cli {
 namespace {
@@ -62,6 +64,49 @@ int render_godot_column(const SheetArgs& a, const render::Scene& sphere, std::ma
   return kOk;
 }
 
+std::vector<render::Scene> sheet_scenes(int size);
+
+// --target wgsl: every preset's cells (sphere, cube, and the plane when it hatches) drawn by
+// WebGPU in one browser boot, keyed by (preset, scene index). The edge pass is not drawn there
+// yet: an edge preset's edges cell is left out (said on stderr).
+int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, ImageRGBA8>* cells) {
+  int code = kOk;
+  std::vector<wgsl_render::FramePackage> packages;
+  std::vector<std::pair<std::string, int>> keys;
+  auto scenes = sheet_scenes(a.size);
+  render::RenderOptions options;
+  options.samples = a.aa;
+  for (const std::string& preset : a.presets) {
+    BuildResult build;
+    if (!compile_for_render(preset, &build, &code)) return code;
+    if (build.plan.pass(PassKind::Edges))
+      std::cerr << "sheet: " << build.style.name << ": the WebGPU render does not draw the edge pass yet; its edges "
+                << "cell is left out\n";
+    for (int i = 0; i < 3; ++i) {
+      if (i == 2 && !build.plan.has(Feature::Hatching)) continue;
+      packages.emplace_back();
+      render::RenderError rerr;
+      if (!wgsl_render::make_preset_frame_package(build, scenes[i], options, &packages.back(), &rerr)) {
+        std::cerr << "toonc: error: " << preset << ": " << rerr.message << "\n";
+        return render_error_exit_code(rerr);
+      }
+      keys.emplace_back(preset, i);
+    }
+  }
+  godot_engine::EngineLocation engine;
+  if (!locate_godot(a.engine_dir, &engine, &code)) return code;
+  GodotWorkDir work("");
+  wgsl_render::WebGpuRun run;
+  render::RenderError rerr;
+  if (!wgsl_render::render_frames(engine, packages, work.path(), wgsl_render::default_timeout_s(packages.size()), &run,
+                                  &rerr)) {
+    std::cerr << "toonc: error: " << rerr.message << "\n";
+    return render_error_exit_code(rerr);
+  }
+  for (size_t i = 0; i < keys.size(); ++i) (*cells)[keys[i]] = std::move(run.frames[i].image);
+  return kOk;
+}
+
 std::vector<render::Scene> sheet_scenes(int size) {
   render::Scene sphere = render::make_sphere_scene(size);
   sphere.objects[0].tess = 96;
@@ -83,8 +128,12 @@ std::vector<render::Scene> sheet_scenes(int size) {
 
 int run_sheet(const SheetArgs& a) {
   int code = kOk;
-  auto renderer = open_renderer(a.device, &code);
-  if (!renderer) return code;
+  const bool webgpu = a.target == "wgsl";
+  std::map<std::pair<std::string, int>, ImageRGBA8> webgpu_cells;
+  if (webgpu && (code = render_wgsl_cells(a, &webgpu_cells)) != kOk) return code;
+  // Vulkan draws every cell, or with --target wgsl the other-language column only.
+  std::unique_ptr<render::Renderer> renderer;
+  if ((!webgpu || a.godot || !a.godot_shots.empty()) && !(renderer = open_renderer(a.device, &code))) return code;
   std::map<std::string, ImageRGBA8> godot_frames;
   if (a.godot && (code = render_godot_column(a, sheet_scenes(a.size)[0], &godot_frames)) != kOk) return code;
   const int label_h = 14;
@@ -99,7 +148,14 @@ int run_sheet(const SheetArgs& a) {
       return kValidationFailed;
     }
     std::vector<ImageRGBA8> cells;
-    auto draw = [&](const render::Scene& scene, const render::RenderInput& in) {
+    auto scenes = sheet_scenes(a.size);
+    // Scene `i` of the sheet: from WebGPU (--target wgsl, not for the other-language column), else Vulkan.
+    auto draw = [&](int i, const render::RenderInput& in, bool other_language = false) {
+      if (webgpu && !other_language) {
+        cells.push_back(webgpu_cells.at({preset, i}));
+        return true;
+      }
+      const render::Scene& scene = scenes[i];
       render::RenderOptions options;
       options.samples = a.aa;
       render::RenderOutput out;
@@ -112,17 +168,17 @@ int run_sheet(const SheetArgs& a) {
       cells.push_back(out.image);
       return true;
     };
-    auto scenes = sheet_scenes(a.size);
-    if (!draw(scenes[0], input)) return code;
+    if (!draw(0, input)) return code;
     if (a.godot || !a.godot_shots.empty()) {
-      // Beside the GLSL sphere: the HLSL one, then Godot's own render of the .gdshader.
-      Target other = parse_render_target(a.target) == Target::Glsl ? Target::Hlsl : Target::Glsl;
+      // Beside the GLSL sphere: the HLSL one, then Godot's own render of the .gdshader (beside
+      // the WebGPU sphere: the GLSL one on Vulkan).
+      Target other = webgpu || parse_render_target(a.target) == Target::Hlsl ? Target::Glsl : Target::Hlsl;
       render::RenderInput other_input;
       if (!render::make_render_input(build, other, &other_input, &error)) {
         std::cerr << "toonc: error: " << error << "\n";
         return kValidationFailed;
       }
-      if (!draw(scenes[0], other_input)) return code;
+      if (!draw(0, other_input, true)) return code;
       if (a.godot) {
         cells.push_back(godot_frames[build.style.name]);
       } else {
@@ -136,8 +192,8 @@ int run_sheet(const SheetArgs& a) {
       cells.push_back(resize_box(shot, a.size, a.size));
       }
     }
-    if (!draw(scenes[1], input)) return code;
-    if (build.plan.pass(PassKind::Edges)) {
+    if (!draw(1, input)) return code;
+    if (build.plan.pass(PassKind::Edges) && !webgpu) {
       // A preset with edge lines gets one more cell: the edges scene through the edge pass.
       compare::EdgesCheck edges;
       render::RenderError rerr;
@@ -148,7 +204,7 @@ int run_sheet(const SheetArgs& a) {
       }
       cells.push_back(edges.gpu.image);
     }
-    if (build.plan.has(Feature::Hatching) && !draw(scenes[2], input)) return code;
+    if (build.plan.has(Feature::Hatching) && !draw(2, input)) return code;
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};
     ImageRGBA8 row = tile_images(cells, int(cells.size()), 1, 2, bg);
     ImageRGBA8 labelled(row.width, row.height + label_h);
@@ -174,7 +230,7 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
   auto* cmd = app.add_subcommand("sheet", "Render every given preset on a sphere and a cube into one labelled PNG");
   cmd->add_option("presets", a->presets, "Preset files (JSON)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", a->out, "Output PNG")->capture_default_str();
-  cmd->add_option("--target", a->target, "Shader language")->check(CLI::IsMember({"glsl", "hlsl"}))->capture_default_str();
+  cmd->add_option("--target", a->target, "Shader language")->check(CLI::IsMember({"glsl", "hlsl", "wgsl"}))->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_option("--size", a->size, "Cell size in pixels")->check(CLI::Range(16, 1024))->capture_default_str();
   cmd->add_option("--aa", a->aa, "MSAA samples")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
@@ -184,7 +240,7 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
   cmd->add_flag("--godot", a->godot,
                 "Also show the other shader language and the preset's Godot material rendered by Godot 4.6 on the "
                 "same sphere scene (one engine boot; see docs/godot.md)");
-  cmd->add_option("--engine-dir", a->engine_dir, "With --godot: the installed Godot harness");
+  cmd->add_option("--engine-dir", a->engine_dir, "With --godot or --target wgsl: the installed harness");
   return [a] { return run_sheet(*a); };
 });
 

@@ -124,7 +124,8 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
 
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan) {
   BuildOptions options;
-  options.targets = {Target::Glsl, Target::Hlsl};
+  // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
+  options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
   options.plan = plan;
   *result = compile_preset_file(preset, options);
   if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();

@@ -39,7 +39,7 @@ bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error,
 // (kEnvironmentMissing when there is no device).
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
 
-// Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
+// Compiles a preset for GLSL, HLSL and WGSL. Prints diagnostics; false with *exit_code set on failure.
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
                         const PlanOptions& plan = {});
 

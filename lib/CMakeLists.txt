@@ -112,7 +112,12 @@ toonc_layer(compare DIRS compare USES image pipeline reference render)
 # the engine run in headless Chromium, compared with the lavapipe render.
 toonc_layer(godot_render DIRS godot_render USES compare diag godot_engine image pipeline render texture)
 
+# The WGSL rendered by WebGPU (Chromium, headless) from one description of the lavapipe frame,
+# compared with the lavapipe render and the CPU reference.
+toonc_layer(wgsl_render DIRS wgsl_render USES compare godot_engine image pipeline render texture
+            LIBS nlohmann_json::nlohmann_json)
+
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(toonc_lib INTERFACE)
-target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_wgsl_check toonc_compare toonc_godot_engine toonc_render toonc_reference
+target_link_libraries(toonc_lib INTERFACE toonc_wgsl_render toonc_godot_render toonc_wgsl_check toonc_compare toonc_godot_engine toonc_render toonc_reference
                       toonc_pipeline toonc_validate toonc_scene)

@@ -1,4 +1,5 @@
 #include "compare/compare.h"
+#include "compare/away_from_edges.h"
 
 #include <algorithm>
 #include <cmath>
@@ -119,6 +120,30 @@ CompareReport compare_images(const ImageRGBA8& a, const ImageRGBA8& e, const Com
     r.edge_max_px = std::max(r.edge_max_px, d);
   }
   if (!dist.empty()) r.edge_mean_px /= double(dist.size());
+  return r;
+}
+
+AwayFromEdges compare_away_from_edges(const ImageRGBA8& a, const ImageRGBA8& b, int edge_threshold) {
+  AwayFromEdges r;
+  if (a.width != b.width || a.height != b.height || a.empty()) {
+    r.max_abs = 255;
+    return r;
+  }
+  const int W = a.width, H = a.height;
+  auto ea = edge_map(a, edge_threshold), eb = edge_map(b, edge_threshold);
+  size_t near_edge = 0;
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      bool near = false;
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dx = -1; dx <= 1 && !near; ++dx) {
+          int tx = x + dx, ty = y + dy;
+          near = tx >= 0 && ty >= 0 && tx < W && ty < H && (ea[size_t(ty) * W + tx] || eb[size_t(ty) * W + tx]);
+        }
+      if (near) ++near_edge;
+      else r.max_abs = std::max(r.max_abs, pixel_error(a, x, y, b, x, y));
+    }
+  r.near_edge_fraction = double(near_edge) / (double(W) * H);
   return r;
 }
 

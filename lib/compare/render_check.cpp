@@ -9,6 +9,12 @@ bool check_input_against_reference(render::Renderer& renderer, const render::Ren
                                    const render::RenderOptions& options, const CompareOptions& compare_options,
                                    double probe_tolerance, RenderCheck* out, render::RenderError* error) {
   if (!renderer.render(scene, input, options, &out->gpu, error)) return false;
+  return check_output_against_reference(style, scene, options, compare_options, probe_tolerance, out, error);
+}
+
+bool check_output_against_reference(const StyleModel& style, const render::Scene& scene,
+                                    const render::RenderOptions& options, const CompareOptions& compare_options,
+                                    double probe_tolerance, RenderCheck* out, render::RenderError* error) {
   reference::ReferenceOptions ref_options;
   ref_options.samples = options.samples;
   std::string ref_error;

@@ -39,4 +39,10 @@ bool check_input_against_reference(render::Renderer& renderer, const render::Ren
                                    const render::RenderOptions& options, const CompareOptions& compare_options,
                                    double probe_tolerance, RenderCheck* out, render::RenderError* error);
 
+// The last step of both: `out->gpu` already holds a render of `scene` made elsewhere (the
+// WebGPU render of the WGSL, lib/wgsl_render); renders the reference, compares, checks probes.
+bool check_output_against_reference(const StyleModel& style, const render::Scene& scene,
+                                    const render::RenderOptions& options, const CompareOptions& compare_options,
+                                    double probe_tolerance, RenderCheck* out, render::RenderError* error);
+
 }  // namespace toonc::compare

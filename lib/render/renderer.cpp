@@ -3,6 +3,7 @@
 // and frees everything again (a Cleanup list runs the vkDestroy calls in reverse order), so a
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
+#include "render/frame_blocks.h"
 #include "render/hatch_pass.h"
 #include "render/vulkan_util.h"
 
@@ -40,9 +41,7 @@ double ms_since(Clock::time_point t) {
 
 // Renderer::Impl, the resource helpers and make_shader live in render/vulkan_util.{h,cpp}.
 
-namespace {
-
-// --- uniform block filling by reflected member name -------------------------------------------
+// --- uniform block filling by reflected member name (render/frame_blocks.h) -------------------
 
 // find_member, write_member and mat_floats live in render/vulkan_util.{h,cpp}.
 
@@ -123,6 +122,8 @@ bool fill_material(uint8_t* base, const ResourceBinding& block, const PassInput&
   }
   return true;
 }
+
+namespace {
 
 // --- pipeline state -------------------------------------------------------------------------
 
@@ -270,6 +271,8 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
   return true;
 }
 
+}  // namespace
+
 // The resource a reflected binding stands for: the pass plan's entry with that binding number
 // (its name must match), or, for shaders that come without a plan, the table's by name.
 bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpec* out, RenderError* error) {
@@ -301,6 +304,8 @@ bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpe
                                            " pass plan does not list"};
   return false;
 }
+
+namespace {
 
 VkSampleCountFlagBits sample_bits(int n) {
   switch (n) {

@@ -10,22 +10,15 @@
 
 #include "compare/render_check.h"
 #include "render/preset_input.h"
+#include "render/preset_render_util.h"
 #include "render_test_util.h"
 #include "test_support.h"
 
 namespace toonc {
 namespace {
 
-constexpr int kSize = 96;
-constexpr int kTess = 128;
-
-render::Scene test_scene() {
-  render::Scene s = render::make_sphere_scene(kSize);
-  s.objects[0].tess = kTess;
-  return s;
-}
-
-std::string preset_name(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+using testing::preset_name;
+render::Scene test_scene() { return testing::preset_scene(); }
 
 class PresetRender : public ::testing::TestWithParam<std::string> {};
 
@@ -58,16 +51,7 @@ const compare::RenderCheck& checked(const std::string& preset, Target target) {
 }
 
 void expect_matches_reference(const std::string& preset, Target target) {
-  const compare::RenderCheck& c = checked(preset, target);
-  EXPECT_TRUE(c.report.pass) << preset << " " << target_name(target) << ": " << c.report.summary();
-  // Beyond the OR of tolerances: the picture as a whole must be close (PSNR) and band edges
-  // must sit where the reference puts them (sub-pixel on average).
-  EXPECT_GT(c.report.psnr, 30.0) << c.report.summary();
-  EXPECT_LT(c.report.edge_mean_px, 0.25) << c.report.summary();
-  EXPECT_GE(c.probes.size(), 4u) << "too few probe regions found";
-  for (auto& p : c.probes)
-    EXPECT_TRUE(p.pass) << preset << " " << target_name(target) << " probe " << p.probe.name << " at (" << p.probe.x
-                        << "," << p.probe.y << "): error " << p.error << " levels";
+  testing::expect_matches_reference(checked(preset, target), preset + " " + target_name(target));
 }
 
 TEST_P(PresetRender, GlslMatchesReference) { expect_matches_reference(GetParam(), Target::Glsl); }

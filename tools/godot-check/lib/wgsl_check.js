@@ -7,20 +7,7 @@
 
 const fs = require('node:fs');
 const path = require('node:path');
-const { startServer } = require('./server');
-const { findChromium } = require('./driver');
-
-const WEBGPU_ARGS = [
-  '--no-sandbox',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--enable-unsafe-webgpu',
-  '--enable-features=Vulkan,WebGPU',
-  '--use-webgpu-adapter=swiftshader',
-];
+const { parseArgs, withWebGpuPage } = require('./webgpu_page');
 
 // The render pipelines of one module: every fragment entry with the module's vertex entry.
 function pipelinesOf(code) {
@@ -36,45 +23,18 @@ function usage() {
 }
 
 async function main(argv) {
-  const files = [];
-  let json = false;
-  let timeoutMs = 120000;
-  // For the test that proves a browser without WebGPU fails the check (exit 3) instead of skipping.
-  let args = WEBGPU_ARGS;
-  for (let i = 0; i < argv.length; ++i) {
-    if (argv[i] === '--json') json = true;
-    else if (argv[i] === '--timeout-ms') timeoutMs = Number(argv[++i]);
-    else if (argv[i] === '--without-webgpu') args = WEBGPU_ARGS.slice(0, -3).concat(['--disable-webgpu']);
-    else if (argv[i].startsWith('--')) { process.stderr.write(usage()); return 2; }
-    else files.push(argv[i]);
-  }
-  if (!files.length) { process.stderr.write(usage()); return 2; }
-  const out = (o) => process.stdout.write(JSON.stringify(o) + '\n');
-  const t0 = Date.now();
-  const srv = await startServer({ extraRoutes: { '/wgsl.html': path.join(__dirname, 'wgsl_page.html') } });
-  const { chromium } = require('playwright-core');
-  let browser;
-  try {
-    browser = await chromium.launch({ executablePath: findChromium(), headless: true, args, timeout: 60000 });
-    const page = await browser.newPage();
-    page.setDefaultTimeout(timeoutMs);
-    await page.goto(srv.url + 'wgsl.html', { waitUntil: 'load' });
-    const open = await page.evaluate(() => window.wgslCheck.open());
-    if (open.error) {
-      const msg = 'WebGPU unavailable: ' + open.error + ' (Chromium flags: ' + args.filter((a) => /webgpu/i.test(a)).join(' ') + ')';
-      if (json) out({ boot: { ok: false, error: msg } });
-      else process.stderr.write('wgsl-check: error: ' + msg + '\n');
-      return 3;
-    }
-    if (json) out({ boot: { ok: true, adapter: open.adapter, ms: Date.now() - t0 } });
+  const options = parseArgs(argv);
+  if (!options) { process.stderr.write(usage()); return 2; }
+  const routes = { '/wgsl.html': path.join(__dirname, 'wgsl_page.html') };
+  return withWebGpuPage({ name: 'wgsl-check', api: 'wgslCheck', pagePath: '/wgsl.html', routes, options }, async (page, out) => {
     let failed = false;
-    for (const file of files) {
+    for (const file of options.inputs) {
       const t1 = Date.now();
       const code = fs.readFileSync(file, 'utf8');
       const r = await page.evaluate(([c, p]) => window.wgslCheck.check(c, p), [code, pipelinesOf(code)]);
       const bad = r.messages.some((m) => m.type === 'error' || m.type === 'warning') || r.pipelineErrors.length > 0;
       failed = failed || bad;
-      if (json) {
+      if (options.json) {
         out({ file, ok: !bad, ms: Date.now() - t1, messages: r.messages, pipeline_errors: r.pipelineErrors });
       } else {
         process.stdout.write((bad ? 'ERROR ' : 'OK ') + file + '\n');
@@ -83,10 +43,7 @@ async function main(argv) {
       }
     }
     return failed ? 1 : 0;
-  } finally {
-    if (browser) await browser.close().catch(() => {});
-    await srv.close();
-  }
+  });
 }
 
 module.exports = { main, pipelinesOf };

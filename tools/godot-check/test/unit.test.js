@@ -142,3 +142,16 @@ test('wgsl-check pairs every fragment entry with the vertex entry and counts its
   const toon = '@vertex\nfn toon_vs(@location(0) position: vec3f, @location(1) normal: vec3f) -> V {}\n@fragment\nfn toon_fs(in: V) -> @location(0) vec4f {}';
   assert.deepStrictEqual(pipelinesOf(toon), [{ vertex: 'toon_vs', fragment: 'toon_fs', vertexInputs: 2 }]);
 });
+
+test('wgsl-check and wgsl-render share one command line: inputs, --json, --timeout-ms, --without-webgpu', () => {
+  const { parseArgs, WEBGPU_ARGS } = require('../lib/webgpu_page');
+  const o = parseArgs(['--json', '--timeout-ms', '5000', 'a.json', 'b.json']);
+  assert.deepStrictEqual(o.inputs, ['a.json', 'b.json']);
+  assert.strictEqual(o.json, true);
+  assert.strictEqual(o.timeoutMs, 5000);
+  assert.deepStrictEqual(o.chromiumArgs, WEBGPU_ARGS);
+  const off = parseArgs(['--without-webgpu', 'a.json']).chromiumArgs;
+  assert.ok(off.includes('--disable-webgpu') && !off.some((a) => a.startsWith('--enable-unsafe-webgpu')));
+  assert.strictEqual(parseArgs(['--bogus', 'a.json']), null);
+  assert.strictEqual(parseArgs(['--json']), null);  // no input
+});

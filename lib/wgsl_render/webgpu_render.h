@@ -1,0 +1,42 @@
+// Frame packages (wgsl_render/frame_package.h) drawn by Chromium's WebGPU (Dawn, headless, on
+// SwiftShader), all in one browser boot: the node harness tools/godot-check/wgsl-render, which
+// builds the buffers, textures and bind groups of each package by binding number, draws its
+// passes, and reads the rgba8unorm-srgb target back. WebGPU unavailable is a loud failure
+// (EnvironmentMissing), never a skipped render.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "godot_engine/godot_engine.h"
+#include "image/image.h"
+#include "render/renderer.h"
+#include "wgsl_render/frame_package.h"
+
+namespace toonc::wgsl_render {
+
+struct WebGpuFrame {
+  ImageRGBA8 image;   // sRGB-encoded, as the lavapipe render's
+  double gpu_ms = 0;  // submit to readback in the page (SwiftShader: CPU rasterization)
+};
+
+struct WebGpuRun {
+  std::string adapter;     // e.g. "google swiftshader"
+  int boot_ms = 0, wall_ms = 0;
+  std::vector<WebGpuFrame> frames;  // one per package, in order
+};
+
+// Writes the packages to `work_dir` and runs `node <harness>/wgsl-render --json ...` (at most
+// `timeout_s` seconds). False with *error set unless every frame came back.
+bool render_frames(const godot_engine::EngineLocation& engine, const std::vector<FramePackage>& packages,
+                   const std::string& work_dir, int timeout_s, WebGpuRun* out, render::RenderError* error);
+
+// The default time for `frames` packages: the browser boot plus each frame's draw on SwiftShader.
+int default_timeout_s(size_t frames);
+
+// One built preset (GLSL and WGSL targets) on `scene`: packaged and drawn in one boot.
+bool render_preset(const godot_engine::EngineLocation& engine, const BuildResult& build, const render::Scene& scene,
+                   const render::RenderOptions& options, const std::string& work_dir, WebGpuFrame* out,
+                   std::string* adapter, render::RenderError* error);
+
+}  // namespace toonc::wgsl_render

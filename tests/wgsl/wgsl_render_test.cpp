@@ -1,0 +1,221 @@
+// The WGSL drawn by a real WebGPU (Chromium's Dawn, headless, on SwiftShader) from the frame the
+// Vulkan renderer draws (lib/wgsl_render), held against the lavapipe GLSL render with the
+// GLSL-vs-HLSL rule and against the CPU reference with the GLSL tolerances
+// (tests/render/preset_render_test.cpp). Same scene: 96 px, a 128-segment sphere. Needs the
+// harness scripts/install-godot-check.sh installs; without it, or without WebGPU, these fail.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <nlohmann/json.hpp>
+
+#include "compare/away_from_edges.h"
+#include "compare/render_check.h"
+#include "render/preset_input.h"
+#include "render/preset_render_util.h"
+#include "render/render_test_util.h"
+#include "test_support.h"
+#include "wgsl_render/frame_package.h"
+#include "wgsl_render/webgpu_render.h"
+
+namespace toonc {
+namespace {
+namespace fs = std::filesystem;
+namespace ge = toonc::godot_engine;
+
+using testing::preset_name;
+render::Scene test_scene() { return testing::preset_scene(); }
+
+std::string temp_dir(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("toonc_wgsl_render_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+bool locate_harness(ge::EngineLocation* engine, std::string* missing) {
+  std::vector<std::string> dirs = {(fs::path(TOONC_CLI_PATH).parent_path() / "godot-check").string()};
+  for (const auto& d : ge::harness_search_dirs("")) dirs.push_back(d);
+  return ge::locate_engine(dirs, engine, missing);
+}
+
+BuildResult build_for_wgsl_render(const std::string& preset) {
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Wgsl};
+  return compile_preset_file(preset, options);
+}
+
+// Every bundled preset drawn once by WebGPU (one browser boot for all) and once by lavapipe.
+struct PresetFrames {
+  compare::RenderCheck webgpu;  // the WebGPU picture against the CPU reference
+  render::RenderOutput lavapipe;
+  bool hatching = false;        // a pass samples the hatch pattern (trilinear, with mips)
+};
+struct AllFrames {
+  std::string error;  // why there are none
+  std::string adapter;
+  int wall_ms = 0;
+  std::map<std::string, PresetFrames> presets;  // by preset path
+};
+
+const AllFrames& all_frames() {
+  static AllFrames all = [] {
+    AllFrames a;
+    std::string missing;
+    ge::EngineLocation engine;
+    if (!locate_harness(&engine, &missing)) {
+      a.error = missing + "\nthe WebGPU render is not installed: run `bash scripts/install-godot-check.sh`";
+      return a;
+    }
+    render::Renderer* renderer = testing::shared_renderer(&missing);
+    if (!renderer) {
+      a.error = missing;
+      return a;
+    }
+    std::vector<std::string> presets = test::bundled_presets();
+    std::vector<BuildResult> builds;
+    std::vector<wgsl_render::FramePackage> packages(presets.size());
+    render::RenderError error;
+    for (size_t i = 0; i < presets.size(); ++i) {
+      builds.push_back(build_for_wgsl_render(presets[i]));
+      if (!builds.back().shaders_ok) {
+        a.error = presets[i] + ": shaders did not validate:\n" + builds.back().diagnostics.format();
+        return a;
+      }
+      if (!wgsl_render::make_preset_frame_package(builds.back(), test_scene(), {}, &packages[i], &error)) {
+        a.error = presets[i] + ": " + error.message;
+        return a;
+      }
+    }
+    std::string work = temp_dir("presets");
+    wgsl_render::WebGpuRun run;
+    if (!wgsl_render::render_frames(engine, packages, work, wgsl_render::default_timeout_s(packages.size()), &run,
+                                    &error)) {
+      a.error = error.message;
+      return a;
+    }
+    fs::remove_all(work);
+    a.adapter = run.adapter;
+    a.wall_ms = run.wall_ms;
+    for (size_t i = 0; i < presets.size(); ++i) {
+      PresetFrames& f = a.presets[presets[i]];
+      f.hatching = builds[i].plan.has(Feature::Hatching);
+      f.webgpu.gpu.image = run.frames[i].image;
+      if (!compare::check_output_against_reference(builds[i].style, test_scene(), {}, {}, compare::kProbeTolerance,
+                                                   &f.webgpu, &error)) {
+        a.error = presets[i] + ": " + error.message;
+        return a;
+      }
+      render::RenderInput input;
+      std::string why;
+      if (!render::make_render_input(builds[i], Target::Glsl, &input, &why) ||
+          !renderer->render(test_scene(), input, {}, &f.lavapipe, &error)) {
+        a.error = presets[i] + ": " + why + error.message;
+        return a;
+      }
+      std::string base = testing::test_output_dir() + "/" + preset_name(presets[i]) + "-webgpu";
+      write_png(base + ".png", f.webgpu.gpu.image, nullptr);
+      write_png(base + "-vs-lavapipe-diff.png", compare::diff_image(f.webgpu.gpu.image, f.lavapipe.image, {}), nullptr);
+    }
+    std::printf("WebGPU (%s): %zu presets drawn in one browser boot, %d ms\n", a.adapter.c_str(), presets.size(),
+                a.wall_ms);
+    return a;
+  }();
+  return all;
+}
+
+const PresetFrames& frames_of(const std::string& preset) {
+  const AllFrames& all = all_frames();
+  if (!all.error.empty()) throw std::runtime_error(all.error);
+  return all.presets.at(preset);
+}
+
+class WgslRender : public ::testing::TestWithParam<std::string> {};
+
+// The rule: within one 8-bit level away from band edges (compare/away_from_edges.h); at
+// the edges themselves the two GPUs may break a coverage or threshold tie the other way, so
+// there the pictures must pass the comparison's OR of criteria (an edge moved by at most a
+// pixel) with band edges where the other puts them. The hatch pattern's trilinear filtering
+// differs by up to 2 levels between SwiftShader and llvmpipe inside the strokes (measured: 32
+// of 9216 pixels for study_hatch; docs/rendering.md, "WebGPU"): held to 2 there, not hidden.
+TEST_P(WgslRender, WebGpuAgreesWithLavapipeGlslWithin1AwayFromBandEdges) {
+  const PresetFrames& f = frames_of(GetParam());
+  compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
+  compare::CompareReport r = compare::compare_images(f.webgpu.gpu.image, f.lavapipe.image, {});
+  std::printf("%s webgpu vs lavapipe glsl: max %d levels away from band edges (%.1f%% of the pixels near one), "
+              "everywhere: %s\n",
+              preset_name(GetParam()).c_str(), away.max_abs, away.near_edge_fraction * 100, r.summary().c_str());
+  EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << "the WebGPU and lavapipe renders differ away from band edges";
+  EXPECT_TRUE(r.pass) << "the WebGPU and lavapipe renders differ at band edges: " << r.summary();
+  EXPECT_LT(r.edge_mean_px, 0.25) << r.summary();
+}
+
+// The GLSL tolerances against the CPU reference (tests/render/preset_render_test.cpp).
+TEST_P(WgslRender, WebGpuMatchesReference) {
+  testing::expect_matches_reference(frames_of(GetParam()).webgpu, GetParam() + " webgpu");
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, WgslRender, ::testing::ValuesIn(test::bundled_presets()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return preset_name(info.param); });
+
+// The package is the renderer's frame: the passes in the renderer's order with its pipeline
+// state, and every binding the GLSL reflection declares, by number.
+TEST(WgslFramePackage, DescribesTheRenderersPassesAndBindings) {
+  BuildResult build = build_for_wgsl_render(test::source_path("style_presets/comic_ink.json"));
+  ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  wgsl_render::FramePackage package;
+  render::RenderError error;
+  ASSERT_TRUE(wgsl_render::make_preset_frame_package(build, test_scene(), {}, &package, &error)) << error.message;
+  nlohmann::json j = nlohmann::json::parse(package.json);
+  ASSERT_EQ(j["passes"].size(), 3u);
+  EXPECT_EQ(j["passes"][0]["name"], "toon");
+  EXPECT_EQ(j["passes"][1]["name"], "hatch");
+  EXPECT_EQ(j["passes"][1]["blend_over"], true);
+  EXPECT_EQ(j["passes"][2]["name"], "outline");
+  EXPECT_EQ(j["passes"][2]["cull"], "front");
+  EXPECT_EQ(j["passes"][2]["draws"][0]["hull"], true);
+  const PassPlan* toon = build.plan.pass(PassKind::Toon);
+  ASSERT_NE(toon, nullptr);
+  std::set<int> bound;
+  for (const auto& e : j["passes"][0]["draws"][0]["entries"]) bound.insert(e["binding"].get<int>());
+  for (const ResourceSpec& r : toon->resources)
+    for (int b : {r.binding, r.sampler_binding, r.block_binding})
+      if (b >= 0) EXPECT_TRUE(bound.count(b)) << r.name << " at binding " << b << " is not bound";
+  // 8x MSAA has no WebGPU equivalent: refused, not drawn single-sampled.
+  render::RenderOptions msaa8;
+  msaa8.samples = 8;
+  EXPECT_FALSE(wgsl_render::make_preset_frame_package(build, test_scene(), msaa8, &package, &error));
+  EXPECT_EQ(error.kind, render::RenderErrorKind::Unsupported);
+}
+
+// Without WebGPU the render fails loudly: the browser is started without it and the run says so.
+TEST(WgslRender, NoWebGpuIsAFailureNotASkip) {
+  ge::EngineLocation engine;
+  std::string missing;
+  ASSERT_TRUE(locate_harness(&engine, &missing)) << missing;
+  BuildResult build = build_for_wgsl_render(test::source_path("style_presets/study_step.json"));
+  ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  wgsl_render::FramePackage package;
+  render::RenderError error;
+  ASSERT_TRUE(wgsl_render::make_preset_frame_package(build, test_scene(), {}, &package, &error)) << error.message;
+  std::string work = temp_dir("nogpu");
+  std::ofstream(work + "/f.json", std::ios::binary) << package.json;
+  std::ofstream(work + "/f.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(package.blob.data()), std::streamsize(package.blob.size()));
+  // --without-webgpu (tools/godot-check/lib/wgsl_render.js) launches Chromium without WebGPU.
+  ge::HarnessProcess p = ge::run_harness_process(
+      engine, {engine.harness_dir + "/wgsl-render", "--json", "--without-webgpu", work + "/f.json"}, work + "/out",
+      work + "/err", 60);
+  EXPECT_EQ(p.exit_status, 3);
+  std::string out = test::read_text(work + "/out");
+  EXPECT_NE(out.find("\"ok\":false"), std::string::npos) << out;
+  EXPECT_NE(out.find("WebGPU unavailable"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(work + "/f.rgba"));
+  fs::remove_all(work);
+}
+
+}  // namespace
+}  // namespace toonc
