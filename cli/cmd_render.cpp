@@ -262,6 +262,8 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
+    // The WebGPU render does not draw the edge pass yet: say so where a script reads the result.
+    if (a.target == "wgsl" && build.plan.pass(PassKind::Edges)) j["not_drawn"] = {"edges"};
     if (a.compare) j["compare"] = toon_not_compared.empty() ? report_json(check)
                                                             : nlohmann::json{{"toon", "not compared: " + toon_not_compared}};
     if (a.compare && has_edges)

@@ -34,6 +34,19 @@ TEST(CliWgslRender, RendersTheWgslWithWebGpuAndComparesWithTheReference) {
   EXPECT_TRUE(j["compare"]["pass"].get<bool>()) << out;
 }
 
+// The edge pass is not drawn by WebGPU yet: an edge preset renders without its lines, and both
+// the warning and the JSON report say so.
+TEST(CliWgslRender, AnEdgePresetSaysItsEdgePassIsNotDrawn) {
+  std::string out, err;
+  int code = test::run_cli("--json render " + test::source_path("style_presets/study_edges.json") + " -o " +
+                               out_path("cli_wgsl_edges.png") + " --size 64 --target wgsl",
+                           &out, &err);
+  ASSERT_EQ(code, 0) << err << out;
+  EXPECT_NE(err.find("does not draw the edge pass yet"), std::string::npos) << err;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["not_drawn"], nlohmann::json::array({"edges"})) << out;
+}
+
 // WebGPU has 1 or 4 samples per pixel: 8 is refused (a usage error), not drawn with fewer.
 TEST(CliWgslRender, EightSamplesAreRefused) {
   std::string out, err;
