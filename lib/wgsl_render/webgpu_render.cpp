@@ -1,9 +1,10 @@
 #include "wgsl_render/webgpu_render.h"
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "io/file_io.h"
 
 namespace toonc::wgsl_render {
 namespace {
@@ -12,17 +13,10 @@ using nlohmann::json;
 using render::RenderError;
 using render::RenderErrorKind;
 
+// The harness's output; empty when it wrote none.
 std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool write_all(const std::string& path, const void* data, size_t size) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), std::streamsize(size));
-  return bool(out);
+  std::string text;
+  return read_file_text(path, &text) ? text : std::string();
 }
 
 }  // namespace
@@ -34,8 +28,9 @@ bool render_frames(const godot_engine::EngineLocation& engine, const std::vector
   std::vector<std::string> stems;
   for (size_t i = 0; i < packages.size(); ++i) {
     std::string stem = fs::absolute(fs::path(work_dir) / ("frame" + std::to_string(i))).string();
-    if (!write_all(stem + ".json", packages[i].json.data(), packages[i].json.size()) ||
-        !write_all(stem + ".bin", packages[i].blob.data(), packages[i].blob.size())) {
+    const std::vector<uint8_t>& blob = packages[i].blob;
+    if (!write_file_text(stem + ".json", packages[i].json) ||
+        !write_file_text(stem + ".bin", std::string(blob.begin(), blob.end()))) {
       *error = {RenderErrorKind::EnvironmentMissing, "cannot write the frame package " + stem + ".json"};
       return false;
     }
