@@ -48,6 +48,8 @@ BuildResult build_for_wgsl_render(const std::string& preset) {
   return compile_preset_file(preset, options);
 }
 
+std::string maps_all_input() { return test::source_path("tests/golden/inputs/maps_all.json"); }
+
 // Every bundled preset drawn once by WebGPU (one browser boot for all) and once by lavapipe.
 struct PresetFrames {
   compare::RenderCheck webgpu;  // the WebGPU picture against the CPU reference
@@ -76,6 +78,7 @@ const AllFrames& all_frames() {
       return a;
     }
     std::vector<std::string> presets = test::bundled_presets();
+    presets.push_back(maps_all_input());  // every map and control: tangents, vertex colors, cutout
     std::vector<BuildResult> builds;
     std::vector<wgsl_render::FramePackage> packages(presets.size());
     render::RenderError error;
@@ -151,6 +154,24 @@ TEST_P(WgslRender, WebGpuAgreesWithLavapipeGlslWithin1AwayFromBandEdges) {
   EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << "the WebGPU and lavapipe renders differ away from band edges";
   EXPECT_TRUE(r.pass) << "the WebGPU and lavapipe renders differ at band edges: " << r.summary();
   EXPECT_LT(r.edge_mean_px, 0.25) << r.summary();
+}
+
+// Every texture map and control at once (normal map with tangents, vertex colors, cutout in
+// every pass): the vertex inputs at locations 2 to 4 and bindings 9 to 18 as on Vulkan. The CPU
+// reference does not model all of them; lavapipe is the measure here. Within 1 level away from
+// band edges; at the edges the cutout's discard ties (alpha against the threshold, per pixel)
+// fall the other way on 0.6% of the pixels (measured), over the OR's 0.5%: the edges are held by
+// their displacement and the picture by its PSNR instead.
+TEST(WgslRender, EveryMapAndControlAgreesWithLavapipe) {
+  const PresetFrames& f = frames_of(maps_all_input());
+  compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
+  compare::CompareReport r = compare::compare_images(f.webgpu.gpu.image, f.lavapipe.image, {});
+  std::printf("maps_all webgpu vs lavapipe glsl: max %d levels away from band edges, everywhere: %s\n", away.max_abs,
+              r.summary().c_str());
+  EXPECT_LE(away.max_abs, 1) << r.summary();
+  EXPECT_LT(r.edge_mean_px, 0.25) << r.summary();
+  EXPECT_LT(r.fraction_over, 0.01) << r.summary();
+  EXPECT_GT(r.psnr, 45.0) << r.summary();
 }
 
 // The GLSL tolerances against the CPU reference (tests/render/preset_render_test.cpp).
