@@ -50,7 +50,8 @@ BuildResult build_for_wgsl_render(const std::string& preset) {
 
 std::string maps_all_input() { return test::source_path("tests/golden/inputs/maps_all.json"); }
 
-// Every bundled preset drawn once by WebGPU (one browser boot for all) and once by lavapipe.
+// Every bundled preset (and maps_all) drawn once by WebGPU, one browser boot for all, and once by
+// lavapipe.
 struct PresetFrames {
   compare::RenderCheck webgpu;  // the WebGPU picture against the CPU reference
   render::RenderOutput lavapipe;
@@ -130,30 +131,21 @@ const AllFrames& all_frames() {
   return all;
 }
 
-const PresetFrames& frames_of(const std::string& preset) {
-  const AllFrames& all = all_frames();
-  if (!all.error.empty()) throw std::runtime_error(all.error);
-  return all.presets.at(preset);
-}
-
-class WgslRender : public ::testing::TestWithParam<std::string> {};
-
 // The rule: within one 8-bit level away from band edges (compare/away_from_edges.h); at
 // the edges themselves the two GPUs may break a coverage or threshold tie the other way, so
 // there the pictures must pass the comparison's OR of criteria (an edge moved by at most a
 // pixel) with band edges where the other puts them. The hatch pattern's trilinear filtering
 // differs by up to 2 levels between SwiftShader and llvmpipe inside the strokes (measured: 32
 // of 9216 pixels for study_hatch; docs/rendering.md, "WebGPU"): held to 2 there, not hidden.
-TEST_P(WgslRender, WebGpuAgreesWithLavapipeGlslWithin1AwayFromBandEdges) {
-  const PresetFrames& f = frames_of(GetParam());
+void expect_agrees_with_lavapipe(const PresetFrames& f, const std::string& preset) {
   compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
   compare::CompareReport r = compare::compare_images(f.webgpu.gpu.image, f.lavapipe.image, {});
   std::printf("%s webgpu vs lavapipe glsl: max %d levels away from band edges (%.1f%% of the pixels near one), "
               "everywhere: %s\n",
-              preset_name(GetParam()).c_str(), away.max_abs, away.near_edge_fraction * 100, r.summary().c_str());
-  EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << "the WebGPU and lavapipe renders differ away from band edges";
-  EXPECT_TRUE(r.pass) << "the WebGPU and lavapipe renders differ at band edges: " << r.summary();
-  EXPECT_LT(r.edge_mean_px, 0.25) << r.summary();
+              preset_name(preset).c_str(), away.max_abs, away.near_edge_fraction * 100, r.summary().c_str());
+  EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << preset << ": the WebGPU and lavapipe renders differ away from band edges";
+  EXPECT_TRUE(r.pass) << preset << ": the WebGPU and lavapipe renders differ at band edges: " << r.summary();
+  EXPECT_LT(r.edge_mean_px, 0.25) << preset << ": " << r.summary();
 }
 
 // Every texture map and control at once (normal map with tangents, vertex colors, cutout in
@@ -162,25 +154,30 @@ TEST_P(WgslRender, WebGpuAgreesWithLavapipeGlslWithin1AwayFromBandEdges) {
 // band edges; at the edges the cutout's discard ties (alpha against the threshold, per pixel)
 // fall the other way on 0.6% of the pixels (measured), over the OR's 0.5%: the edges are held by
 // their displacement and the picture by its PSNR instead.
-TEST(WgslRender, EveryMapAndControlAgreesWithLavapipe) {
-  const PresetFrames& f = frames_of(maps_all_input());
+void expect_maps_all_agrees_with_lavapipe(const PresetFrames& f) {
   compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
   compare::CompareReport r = compare::compare_images(f.webgpu.gpu.image, f.lavapipe.image, {});
   std::printf("maps_all webgpu vs lavapipe glsl: max %d levels away from band edges, everywhere: %s\n", away.max_abs,
               r.summary().c_str());
-  EXPECT_LE(away.max_abs, 1) << r.summary();
-  EXPECT_LT(r.edge_mean_px, 0.25) << r.summary();
-  EXPECT_LT(r.fraction_over, 0.01) << r.summary();
-  EXPECT_GT(r.psnr, 45.0) << r.summary();
+  EXPECT_LE(away.max_abs, 1) << "maps_all: " << r.summary();
+  EXPECT_LT(r.edge_mean_px, 0.25) << "maps_all: " << r.summary();
+  EXPECT_LT(r.fraction_over, 0.01) << "maps_all: " << r.summary();
+  EXPECT_GT(r.psnr, 45.0) << "maps_all: " << r.summary();
 }
 
-// The GLSL tolerances against the CPU reference (tests/render/preset_render_test.cpp).
-TEST_P(WgslRender, WebGpuMatchesReference) {
-  testing::expect_matches_reference(frames_of(GetParam()).webgpu, GetParam() + " webgpu");
+// One test, so one process and one browser boot for every preset (CTest runs each test of the
+// binary in a process of its own): each bundled preset against lavapipe and, with the GLSL
+// tolerances, against the CPU reference (tests/render/preset_render_test.cpp); then maps_all.
+TEST(WgslRender, EveryBundledPresetAgreesWithLavapipeAndTheReference) {
+  const AllFrames& all = all_frames();
+  ASSERT_TRUE(all.error.empty()) << all.error;
+  for (const std::string& preset : test::bundled_presets()) {
+    const PresetFrames& f = all.presets.at(preset);
+    expect_agrees_with_lavapipe(f, preset);
+    testing::expect_matches_reference(f.webgpu, preset + " webgpu");
+  }
+  expect_maps_all_agrees_with_lavapipe(all.presets.at(maps_all_input()));
 }
-
-INSTANTIATE_TEST_SUITE_P(Bundled, WgslRender, ::testing::ValuesIn(test::bundled_presets()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return preset_name(info.param); });
 
 // The package is the renderer's frame: the passes in the renderer's order with its pipeline
 // state, and every binding the GLSL reflection declares, by number.
