@@ -44,7 +44,7 @@ PlanOptions plan_for_render_scene(const render::Scene& scene);
 // (kEnvironmentMissing when there is no device).
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
 
-// Compiles a preset for GLSL and HLSL. Prints diagnostics; false with *exit_code set on failure.
+// Compiles a preset for GLSL, HLSL and WGSL. Prints diagnostics; false with *exit_code set on failure.
 // With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost).
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
                         const PlanOptions& plan = {}, bool measure_cost = false);

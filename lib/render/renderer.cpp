@@ -3,6 +3,7 @@
 // and frees everything again (a Cleanup list runs the vkDestroy calls in reverse order), so a
 // failed render leaks nothing and renders do not influence each other.
 #include "render/renderer.h"
+#include "render/frame_blocks.h"
 #include "render/hatch_pass.h"
 #include "render/pipeline_state.h"
 #include "render/shadow_pass.h"
@@ -42,9 +43,7 @@ double ms_since(Clock::time_point t) {
 
 // Renderer::Impl, the resource helpers and make_shader live in render/vulkan_util.{h,cpp}.
 
-namespace {
-
-// --- uniform block filling by reflected member name -------------------------------------------
+// --- uniform block filling by reflected member name (render/frame_blocks.h) -------------------
 
 // find_member, write_member and mat_floats live in render/vulkan_util.{h,cpp}.
 
@@ -150,6 +149,8 @@ bool fill_material(uint8_t* base, const ResourceBinding& block, const PassInput&
   return true;
 }
 
+namespace {
+
 // --- pipeline state -------------------------------------------------------------------------
 
 VkDescriptorType descriptor_type(const std::string& kind) {
@@ -193,6 +194,7 @@ bool collect_bindings(const PassInput& pass, std::map<uint32_t, BindingUse>* out
          add(pass.fragment.reflection, VK_SHADER_STAGE_FRAGMENT_BIT);
 }
 
+}  // namespace
 
 // The resource a reflected binding stands for: the pass plan's entry with that binding number
 // (its name must match), or, for shaders that come without a plan, the table's by name.
@@ -225,8 +227,6 @@ bool bound_resource(const PassInput& in, const ResourceBinding& res, ResourceSpe
                                            " pass plan does not list"};
   return false;
 }
-
-}  // namespace
 
 // --- device selection ---------------------------------------------------------------------------
 
