@@ -23,6 +23,10 @@ find_package(spirv_cross_hlsl CONFIG REQUIRED)
 find_package(spirv_cross_reflect CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)             # model files (lib/model): Debian's libassimp-dev
+# stb_image decodes a model's base texture (TGA, JPEG, PNG, ...): Debian's libstb-dev.
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED)
 find_package(Vulkan REQUIRED)
 find_package(PNG REQUIRED)
 include(cmake/vulkan_loader.cmake)      # toonc_vulkan: volk, no link to libvulkan

@@ -156,6 +156,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << (bad_file ? "" : "toonc: error: ") << error << "\n";
     return bad_file ? kBadPreset : kUsageError;
   }
+  if (!a.scene.model.empty() && !use_model(a.scene.model, &scene.objects[0], &code, global.json)) return code;
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
   if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene))) return code;
@@ -227,6 +228,8 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
+    if (!a.scene.model.empty())
+      j["model"] = {{"file", a.scene.model}, {"triangles", scene.objects[0].model->indices.size() / 3}};
     if (a.compare) j["compare"] = toon_not_compared.empty() ? report_json(check)
                                                             : nlohmann::json{{"toon", "not compared: " + toon_not_compared}};
     if (a.compare && has_edges)
@@ -280,7 +283,8 @@ CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& globa
       ->capture_default_str();
   cmd->add_option("--device", a->device, "Use the Vulkan device whose name contains this text");
   cmd->add_flag("--compare", a->compare,
-                "Compare against the CPU reference (spheres, cubes, planes; several objects without outlines at 1 sample; the edge pass on any scene); exit 6 on mismatch");
+                "Compare against the CPU reference (the exact sphere; several spheres, cubes, planes without outlines at 1 "
+                "sample; the mesh reference for one other mesh or --model; the edge pass on any scene); exit 6 on mismatch");
   cmd->add_option("--diff", a->diff, "With --compare: write a diff image here");
   cmd->add_option("--reference-out", a->reference_out, "With --compare: write the reference image here");
   cmd->add_option("--probe-tolerance", a->probe_tolerance, "With --compare: probe tolerance in 8-bit levels")

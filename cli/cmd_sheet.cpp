@@ -1,6 +1,7 @@
 // `toonc sheet PRESET... -o sheet.png`: a contact sheet, one labelled row per preset with its
 // look on the sphere and on the cube standing on a floor (the cube shows the hard-edge outline
-// gaps, and the floor its cast shadow: the spot blacks comic looks depend on), so a person
+// gaps, and the floor its cast shadow: the spot blacks comic looks depend on) and on each
+// --model, so a person
 // can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
 // Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). Nothing generated is committed; docs/rendering.md shows how
 // to make one.
@@ -31,6 +32,7 @@ struct SheetArgs {
   std::string godot_shots;  // `toonc godot-check --screenshot-dir` output: <dir>/<preset name>.png
   bool godot = false;       // render the Godot column in Godot 4.6 on the sheet's sphere scene
   std::string engine_dir;
+  std::vector<std::string> models;  // --model: one more cell per model, after the cube
 };
 
 // The Godot column: every preset's material on the sheet's own sphere scene, rendered by Godot
@@ -85,8 +87,21 @@ std::vector<render::Scene> sheet_scenes(int size) {
   return {sphere, cube, plane};
 }
 
+// The sphere scene with each --model as its object, lit and framed like the sphere cell.
+bool model_scenes(const SheetArgs& a, std::vector<render::Scene>* out, int* code) {
+  for (const std::string& path : a.models) {
+    render::Scene scene = render::make_sphere_scene(a.size);
+    scene.camera.eye = {1.6, 1.2, 3.4};
+    if (!use_model(path, &scene.objects[0], code)) return false;
+    out->push_back(std::move(scene));
+  }
+  return true;
+}
+
 int run_sheet(const SheetArgs& a) {
   int code = kOk;
+  std::vector<render::Scene> models;
+  if (!model_scenes(a, &models, &code)) return code;
   auto renderer = open_renderer(a.device, &code);
   if (!renderer) return code;
   std::map<std::string, ImageRGBA8> godot_frames;
@@ -141,6 +156,8 @@ int run_sheet(const SheetArgs& a) {
       }
     }
     if (!draw(scenes[1], input)) return code;
+    for (const render::Scene& model : models)
+      if (!draw(model, input)) return code;
     if (build.plan.pass(PassKind::Edges)) {
       // A preset with edge lines gets one more cell: the edges scene through the edge pass.
       compare::EdgesCheck edges;
@@ -189,6 +206,9 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
                 "Also show the other shader language and the preset's Godot material rendered by Godot 4.6 on the "
                 "same sphere scene (one engine boot; see docs/godot.md)");
   cmd->add_option("--engine-dir", a->engine_dir, "With --godot: the installed Godot harness");
+  cmd->add_option("--model", a->models,
+                  "Also show every preset on this model file (repeatable; fitted into the unit sphere, docs/models.md)")
+      ->check(CLI::ExistingFile);
   return [a] { return run_sheet(*a); };
 });
 

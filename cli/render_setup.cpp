@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "exit_codes.h"
+#include "model/model.h"
 
 namespace toonc::cli {
 
@@ -32,6 +33,24 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--spot-light", a.spot_lights,
                   "Extra spot light x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation] (Godot's SpotLight3D cone: "
                   "d = where it points, angle = half angle in degrees; repeatable)");
+  cmd->add_option("--model", a.model,
+                  "Model file (glTF, OBJ, Collada, FBX, .blend, ...: what assimp reads) drawn instead of the sphere "
+                  "scene's sphere, fitted into the unit sphere (docs/models.md)");
+}
+
+bool use_model(const std::string& path, render::SceneObject* object, int* exit_code, bool quiet) {
+  auto m = std::make_shared<model::Model>();
+  std::string error;
+  if (!model::load_model(path, m.get(), &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    *exit_code = kBadPreset;
+    return false;
+  }
+  if (!quiet) std::cerr << "model: " << model::describe(*m) << "\n";
+  // The mesh shares the Model's lifetime (its base texture stays reachable for the maps).
+  object->model = std::shared_ptr<const render::Mesh>(m, &m->mesh);
+  object->model_path = path;
+  return true;
 }
 
 namespace {
@@ -69,6 +88,10 @@ std::string flag_for(const std::string& pointer, const render::Scene& scene) {
 
 bool make_scene(const SceneArgs& a, render::Scene* scene, std::string* error, bool* bad_file) {
   *bad_file = false;
+  if (!a.model.empty() && (a.scene != "sphere" || a.mesh_or_tess_given)) {
+    *error = "--model replaces the built-in sphere scene's sphere; it does not combine with --scene, --mesh or --tess";
+    return false;
+  }
   if (a.mesh_or_tess_given && a.scene != "sphere") {
     *error = "--mesh and --tess shape the built-in sphere scene; set `mesh` and `tess` per object in a scene file";
     return false;

@@ -27,6 +27,7 @@ struct SceneArgs {
   std::vector<double> light_color;  // r g b (linear, may exceed 1)
   std::vector<std::string> point_lights;  // "x,y,z,r,g,b,range"
   std::vector<std::string> spot_lights;   // "x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation]"
+  std::string model;                // --model FILE: the sphere scene's object becomes this model
 };
 
 void add_scene_options(CLI::App* cmd, SceneArgs& args);
@@ -39,6 +40,11 @@ bool make_scene(const SceneArgs& args, render::Scene* scene, std::string* error,
 // The scene description to plan shaders for a render scene: the default scene (docs/scene.md)
 // with as many spot lights as `scene` has, so their cones are emitted.
 PlanOptions plan_for_render_scene(const render::Scene& scene);
+
+// Loads a model file (lib/model) as the object of `scene`'s first object, fitted into the unit
+// sphere. On failure prints `toonc: error: FILE: cannot load model: ...` and sets *exit_code
+// (kBadPreset: an input file that does not read). Prints what was loaded on stderr unless quiet.
+bool use_model(const std::string& path, render::SceneObject* object, int* exit_code, bool quiet = false);
 
 // Opens the Vulkan device. On failure prints `toonc: error: ...` and sets *exit_code
 // (kEnvironmentMissing when there is no device).

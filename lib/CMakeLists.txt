@@ -101,6 +101,9 @@ toonc_layer(pipeline DIRS pipeline USES concurrency diag emit emit_godot emit_gl
             validate LIBS nlohmann_json::nlohmann_json)
 toonc_layer(godot_engine DIRS godot_engine USES diag emit image io pipeline plan)
 toonc_layer(render DIRS render USES image pipeline preset shader_interface texture validate LIBS toonc_vulkan)
+# Model files (assimp) into render's vertex layout, and `toonc smooth-normals` (docs/models.md).
+toonc_layer(model DIRS model USES image render LIBS assimp::assimp ${STB_LIBRARY})
+target_include_directories(toonc_model SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 toonc_layer(reference DIRS reference USES image plan render style texture)
 toonc_layer(compare DIRS compare USES image pipeline reference render)
 # Real-Godot renders of the emitted materials (issue 18): a resource pack, the mirrored scene,
@@ -109,5 +112,5 @@ toonc_layer(godot_render DIRS godot_render USES compare diag godot_engine image 
 
 # Everything, for the CLI, the tests and the benchmarks.
 add_library(toonc_lib INTERFACE)
-target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_compare toonc_godot_engine toonc_render toonc_reference
+target_link_libraries(toonc_lib INTERFACE toonc_godot_render toonc_compare toonc_godot_engine toonc_model toonc_render toonc_reference
                       toonc_pipeline toonc_validate toonc_scene)

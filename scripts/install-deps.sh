@@ -14,6 +14,8 @@ packages=(
   libvulkan-volk-dev                 # volk: the render path opens libvulkan.so.1 at run time
   libpng-dev
   python3-jsonschema                 # tests: bundled presets against the published schema
+  libassimp-dev libstb-dev           # model files (render --model, smooth-normals) and their textures
+  assimp-testmodels                  # tests: real models nobody here wrote (duck, Suzanne, glTF boxes)
 )
 # --sanitizers: also what the sanitizer and fuzzing builds need (scripts/test-sanitizers.sh,
 # scripts/fuzz.sh): clang 14, its runtimes (libclang_rt.fuzzer, .asan, .ubsan) and

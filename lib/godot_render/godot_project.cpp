@@ -153,9 +153,14 @@ bool make_godot_project(const std::vector<GodotRenderJob>& jobs, const ProjectOp
     }
     json objects = json::array();
     for (const auto& o : s.objects) {
-      std::string mesh_path = std::string("toonc/meshes/") + render::mesh_kind_name(o.mesh) + "_" +
-                              std::to_string(o.tess) + ".bin";
-      render::Mesh mesh = render::make_mesh(o.mesh, o.tess);
+      // A model's mesh is named by its path's FNV-1a hash (deterministic, one file per model).
+      uint64_t hash = 1469598103934665603ull;
+      for (char ch : o.model_path) hash = (hash ^ uint8_t(ch)) * 1099511628211ull;
+      std::string mesh_path = std::string("toonc/meshes/") +
+                              (o.model ? "model_" + std::to_string(hash)
+                                       : render::mesh_kind_name(o.mesh) + std::string("_") + std::to_string(o.tess)) +
+                              ".bin";
+      render::Mesh mesh = render::object_mesh(o);
       if (!by_path.count(mesh_path)) by_path[mesh_path] = mesh_bytes(mesh);
       objects.push_back({{"mesh", "res://" + mesh_path},
                          {"vertex_count", mesh.vertices.size()},

@@ -27,6 +27,7 @@ const std::vector<FeatureInfo>& all_features() {
       {Feature::OutlinePixels, "outline.pixels", false, ""},
       {Feature::OutlineModel, "outline.model", false, ""},
       {Feature::OutlineFade, "outline.fade", false, ""},
+      {Feature::OutlineSmoothed, "outline.smoothed", false, ""},
       {Feature::Ambient, "ambient", false, ""},
       {Feature::LightsPoint, "lights.point", false, ""},
       {Feature::LightsSpot, "lights.spot", false, ""},

@@ -33,6 +33,7 @@ enum class Feature {
   OutlinePixels,
   OutlineModel,
   OutlineFade,
+  OutlineSmoothed,
   Ambient,
   LightsPoint,
   LightsSpot,

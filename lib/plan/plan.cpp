@@ -138,6 +138,7 @@ PassPlan plan_outline_pass(const OutlineStyle& o, Plan& plan) {
   pass.material_block = "OutlineMaterial";
   plan.features.insert(Feature::Outline);
   plan.features.insert(o.unit == OutlineUnit::Pixels ? Feature::OutlinePixels : Feature::OutlineModel);
+  if (o.normals == OutlineNormals::Smoothed) plan.features.insert(Feature::OutlineSmoothed);
   std::vector<UniformSpec> u;
   u.push_back(field_uniform("/outline/color", o.color));
   bool pixels = o.unit == OutlineUnit::Pixels;

@@ -207,6 +207,7 @@ class PresetReader : PresetFieldReader {
     check_section(*s, p, p);
     o.enabled = boolean(*s, p, "/outline/enabled");
     o.unit = static_cast<OutlineUnit>(choice(*s, p, "/outline/unit"));
+    o.normals = static_cast<OutlineNormals>(choice(*s, p, "/outline/normals"));
     o.width = number(*s, p, "/outline/width");
     color(*s, p, "/outline/color", o.color);
     o.fade_distance = number(*s, p, "/outline/fade_distance");

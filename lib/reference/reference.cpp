@@ -151,20 +151,32 @@ Geometry geometry(const Context& c, double px, double py, bool extend) {
   return g;
 }
 
+Raw raw_at(const Context& c, const Vec3& p, const Vec3& n, double shadow, const SurfaceSample& surface);
+
 Raw raw_terms(const Context& c, const Geometry& g, double footprint) {
+  if (!g.hit) return Raw{};
+  SurfaceSample surface;
+  Vec3 n = g.n;
+  if (c.maps) {
+    surface = sample_surface(*c.style, c.images, g.n, g.t_view, g.n_object, g.u, g.v, footprint);
+    n = surface.normal;
+  }
+  // The shadow ray leaves the geometric surface.
+  Raw r = raw_at(c, g.p, n, key_shadow(c, g.p, g.n), surface);
+  r.object = g.object;
+  return r;
+}
+
+// The unstepped terms at view-space point p with unit normal n (the sphere's, or a triangle's
+// interpolated and renormalized normal), light 0's received shadow and what the maps give there.
+Raw raw_at(const Context& c, const Vec3& p, const Vec3& n, double shadow, const SurfaceSample& surface) {
   Raw r;
-  if (!g.hit) return r;
   const StyleModel& s = *c.style;
   r.hit = true;
-  Vec3 p = g.p;
-  r.n = g.n;
-  r.object = g.object;
-  r.shadow = key_shadow(c, g.p, g.n);  // the shadow ray leaves the geometric surface
-  if (c.maps) {
-    r.surface = sample_surface(s, c.images, g.n, g.t_view, g.n_object, g.u, g.v, footprint);
-    r.n = r.surface.normal;
-  }
-  r.v = -g.dir;
+  r.n = n;
+  r.v = safe_normalize(-p);
+  r.shadow = shadow;
+  r.surface = surface;
   double r0 = clamp01(1 - clamp01(dot(r.v, r.n)) + s.rim.lift);
   double rim_power = std::max(1 - s.rim.spread, 1e-3);
   double exponent = std::max(s.specular.gloss * s.specular.gloss, 1e-3);
@@ -358,10 +370,9 @@ double get_rim(const Raw& r, size_t i) { return r.rim[i]; }
 double get_d_sum(const Raw& r, size_t) { return r.d_sum; }
 double get_rim_sum(const Raw& r, size_t) { return r.rim_sum; }
 
-Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
-  auto fw = [&](double (*get)(const Raw&, size_t), size_t i) {
-    return std::hypot(quad_difference(grid, w, h, x, y, true, get, i), quad_difference(grid, w, h, x, y, false, get, i));
-  };
+// Every stepped quantity's |grad| from `fw(get, light)`, the gradient length of one quantity.
+template <typename GradientLength>
+Widths widths_from(size_t lights, GradientLength fw) {
   Widths out;
   for (size_t i = 0; i < lights; ++i) {
     out.d.push_back(fw(get_d, i));
@@ -371,6 +382,12 @@ Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_
   out.d_sum = fw(get_d_sum, 0);
   out.rim_sum = fw(get_rim_sum, 0);
   return out;
+}
+
+Widths widths_at(const std::vector<Raw>& grid, int w, int h, int x, int y, size_t lights) {
+  return widths_from(lights, [&](double (*get)(const Raw&, size_t), size_t i) {
+    return std::hypot(quad_difference(grid, w, h, x, y, true, get, i), quad_difference(grid, w, h, x, y, false, get, i));
+  });
 }
 
 // The projected silhouette of the sphere: its tangent circle, as a polygon in pixels.
@@ -437,6 +454,19 @@ double encode_srgb(double v) {
   return v <= 0.0031308 ? v * 12.92 : 1.055 * std::pow(v, 1 / 2.4) - 0.055;
 }
 
+// The linear color and its sRGB encoding, as an R8G8B8A8_SRGB target stores it.
+void store_pixel(ReferenceImage* out, int x, int y, const Vec3& color) {
+  size_t idx = size_t(y) * out->width + x;
+  out->linear[idx * 3] = color.x;
+  out->linear[idx * 3 + 1] = color.y;
+  out->linear[idx * 3 + 2] = color.z;
+  uint8_t* px = out->srgb.at(x, y);
+  px[0] = uint8_t(std::lround(encode_srgb(color.x) * 255));
+  px[1] = uint8_t(std::lround(encode_srgb(color.y) * 255));
+  px[2] = uint8_t(std::lround(encode_srgb(color.z) * 255));
+  px[3] = 255;
+}
+
 int band_index(const StyleModel& s, double d) {
   switch (s.diffuse.mode) {
     case BandMode::Step: return d > s.diffuse.threshold ? 1 : 0;
@@ -481,6 +511,294 @@ bool within_depth_range(const StyleModel& style, const render::Scene& scene, con
   return true;
 }
 
+// Whether the preset reads any texture map or control (docs/shading-model.md, "Maps").
+bool uses_maps(const StyleModel& style) {
+  const MapsStyle& m = style.maps;
+  return m.base.present || m.shade.present || m.normal.present || m.control.present || m.emission.present ||
+         m.shading_shift != ControlSource::None || m.specular_mask != ControlSource::None ||
+         m.rim_mask != ControlSource::None;
+}
+
+// What every scene shares: image size, camera, lights in view space, the preset's colors.
+void setup_context(const StyleModel& style, const render::Scene& scene, Context* c) {
+  c->style = &style;
+  c->width = scene.width;
+  c->height = scene.height;
+  c->tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
+  c->aspect = double(scene.width) / double(scene.height);
+  render::Mat4 view = scene.view();
+  for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
+    const render::Light& l = scene.lights[i];
+    LightView lv;
+    lv.directional = l.directional;
+    lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
+    lv.color = l.color;
+    lv.range = l.range;
+    lv.spot = l.spot();
+    if (lv.spot) {
+      lv.spot_axis = normalize(transform_direction(view, normalize(l.spot_direction)));
+      lv.cone_cos = std::cos(l.spot_angle_degrees * kPi / 180);
+      lv.cone_exponent = l.spot_attenuation;
+    }
+    c->lights.push_back(lv);
+  }
+  // "Received shadows": the hatch layer owns them when it draws (the toon pass then has none).
+  const bool hatch_owns = hatching_draws(style.hatching) && style.shadows != ShadowMode::None;
+  c->toon_shadows = hatch_owns ? ShadowMode::None : style.shadows;
+  c->hatch_shadows = hatch_owns;
+  c->base = lin(style.base_color);
+  c->shade = lin(style.shade_color);
+  c->ambient = lin(style.ambient_color);
+  c->spec_color = lin(style.specular.color);
+  c->rim_color = lin(style.rim.color);
+  c->outline_color = lin(style.outline.color);
+  c->background = scene.background;
+  for (auto& b : style.diffuse.bands) c->band_colors.push_back(lin(b.color));
+  if (style.diffuse.mode == BandMode::Curve) c->lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
+}
+
+// ---- Triangle meshes (docs/rendering.md, "The mesh reference") --------------------------------
+// The object's own triangles rasterized in double precision, one sample at each pixel center:
+// the toon pass (back faces culled) and the outline hull (front faces culled, drawn where it is
+// not behind the toon surface), with the pipeline state of docs/shader-interface.md. Attributes
+// are interpolated perspective-correctly (barycentrics weighted by 1/w), the normal renormalized,
+// and shaded with the same per-pixel model as the sphere.
+
+// A vertex after the vertex stage: framebuffer x, y, 1/w, and the view-space varyings.
+struct ScreenVertex {
+  double x = 0, y = 0, inv_w = 0;
+  Vec3 view_position, view_normal;
+};
+
+// The nearest fragment at one pixel center so far.
+struct MeshFragment {
+  double inv_w = -1;  // 1/w of the nearest toon fragment; -1: none
+  Vec3 p, n;
+  size_t triangle = 0;     // index of its first vertex in the index list
+  double hull_inv_w = -1;  // the nearest hull (outline) fragment
+};
+
+double edge_function(const ScreenVertex& a, const ScreenVertex& b, double px, double py) {
+  return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+}
+
+// Triangle (a, b, c)'s varyings at pixel center (px, py), perspective-correct, extrapolated past
+// its edges when the point lies outside: what a GPU helper invocation of the same triangle
+// computes for the other pixels of a 2x2 quad, and so what dFdx / dFdy difference against.
+void interpolate(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, double px, double py, Vec3* p,
+                 Vec3* n) {
+  double area = edge_function(a, b, c.x, c.y);
+  double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area, l2 = 1 - l0 - l1;
+  double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
+  double w0 = l0 * a.inv_w / inv_w, w1 = l1 * b.inv_w / inv_w, w2 = l2 * c.inv_w / inv_w;
+  *p = a.view_position * w0 + b.view_position * w1 + c.view_position * w2;
+  *n = a.view_normal * w0 + b.view_normal * w1 + c.view_normal * w2;
+}
+
+// "Feathers" on a mesh: |grad| of each stepped quantity from the differences to the other pixel
+// of the same quad column and row, both evaluated on this fragment's own triangle.
+Widths triangle_widths(const Context& c, const Raw& self, const Raw& along_x, const Raw& along_y) {
+  return widths_from(c.lights.size(), [&](double (*get)(const Raw&, size_t), size_t i) {
+    return std::hypot(get(along_x, i) - get(self, i), get(along_y, i) - get(self, i));
+  });
+}
+
+// Rasterizes triangle (a, b, c) at pixel centers. Front-facing, as the GPU decides it with
+// counter-clockwise front faces and a y-down framebuffer, is a negative signed area here.
+// `visit(x, y, inv_w, w0, w1, w2)` gets the perspective-correct barycentrics.
+template <typename Visit>
+void rasterize(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, bool want_front, int width,
+               int height, Visit visit) {
+  double area = edge_function(a, b, c.x, c.y);
+  if (area == 0 || (area < 0) != want_front) return;
+  int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
+  int x1 = std::min(width - 1, int(std::ceil(std::max({a.x, b.x, c.x}) - 0.5)));
+  int y0 = std::max(0, int(std::floor(std::min({a.y, b.y, c.y}) - 0.5)));
+  int y1 = std::min(height - 1, int(std::ceil(std::max({a.y, b.y, c.y}) - 0.5)));
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      double px = x + 0.5, py = y + 0.5;
+      double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area;
+      double l2 = 1 - l0 - l1;
+      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
+      visit(x, y, inv_w, l0 * a.inv_w / inv_w, l1 * b.inv_w / inv_w, l2 * c.inv_w / inv_w);
+    }
+}
+
+Vec3 vec3_of(const float* f) { return {f[0], f[1], f[2]}; }
+
+// The vertex stage of the toon pass (toon.vert) or of the outline hull (outline.vert,
+// docs/shading-model.md "Outline"), evaluated in double precision.
+struct VertexStage {
+  const render::Scene* scene;
+  render::Mat4 model_view, projection, normal_matrix;
+  bool project(const Vec3& view_position, const Vec3& view_normal, double dx_px, double dy_px, ScreenVertex* out,
+               std::string* error) const {
+    auto clip = transform4(projection, {view_position.x, view_position.y, view_position.z, 1});
+    const render::Camera& cam = scene->camera;
+    if (-view_position.z < cam.near_z || -view_position.z > cam.far_z) {
+      *error = "the mesh reaches outside the camera's near and far planes, where the GPU clips it; the CPU reference "
+               "does not clip: move the eye or change `near` / `far`";
+      return false;
+    }
+    double w = clip[3];
+    out->x = (clip[0] / w + 1) * scene->width / 2 + dx_px;
+    out->y = (clip[1] / w + 1) * scene->height / 2 + dy_px;
+    out->inv_w = 1 / w;
+    out->view_position = view_position;
+    out->view_normal = view_normal;
+    return true;
+  }
+  bool toon(const render::Vertex& v, ScreenVertex* out, std::string* error) const {
+    return project(transform_point(model_view, vec3_of(v.position)),
+                   transform_direction(normal_matrix, vec3_of(v.normal)), 0, 0, out, error);
+  }
+  // `n` is the normal the hull moves along (the mesh's own or the smoothed one).
+  bool hull(const render::Vertex& v, const Vec3& n, const OutlineStyle& o, ScreenVertex* out,
+            std::string* error) const {
+    if (o.unit == OutlineUnit::Model)
+      return project(transform_point(model_view, vec3_of(v.position) + n * o.width), {}, 0, 0, out, error);
+    Vec3 p = transform_point(model_view, vec3_of(v.position));
+    auto clip = transform4(projection, {p.x, p.y, p.z, 1});
+    Vec3 nv = transform_direction(normal_matrix, n);
+    auto n_clip = transform4(projection, {nv.x, nv.y, nv.z, 0});
+    // The normal's direction in pixels; the clip offset dir * width * 2 / viewport * w moves the
+    // vertex by `width` pixels on screen: the same as moving its framebuffer position.
+    double nx = n_clip[0] * scene->width, ny = n_clip[1] * scene->height, len = std::hypot(nx, ny);
+    double width = o.width;
+    if (o.fade_distance > 0) width *= std::min(1.0, o.fade_distance / std::max(clip[3], 1e-6));
+    double dx = len > 1e-6 ? nx / len * width : 0, dy = len > 1e-6 ? ny / len * width : 0;
+    return project(p, {}, dx, dy, out, error);
+  }
+};
+
+// Light 0's received shadow at view-space point p (normal n) of the mesh: 0 when a ray toward the
+// light meets one of its triangles turned toward the light (the faces the shadow pass stores, as
+// TracedScene decides it for the exact shapes), else 1. Möller-Trumbore against every triangle.
+double mesh_shadow(const Context& c, const std::vector<ScreenVertex>& v, const std::vector<uint32_t>& indices,
+                   const Vec3& p, const Vec3& n) {
+  if ((c.toon_shadows == ShadowMode::None && !c.hatch_shadows) || c.lights.empty()) return 1;
+  const LightView& key = c.lights[0];
+  const Vec3 toward = key.directional ? key.vec : safe_normalize(key.vec - p);
+  const double t_max = key.directional ? std::numeric_limits<double>::infinity() : length(key.vec - p);
+  const double offset = 1e-6 * (1 + length(p));  // off the surface: the point's own face does not count
+  const Vec3 origin = p + n * offset;
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Vec3 &a = v[indices[t]].view_position, &b = v[indices[t + 1]].view_position,
+               &d = v[indices[t + 2]].view_position;
+    Vec3 e1 = b - a, e2 = d - a;
+    if (dot(cross(e1, e2), toward) <= 0) continue;  // turned away from the light: culled there
+    Vec3 pv = cross(toward, e2);
+    double det = dot(e1, pv);
+    if (std::fabs(det) < 1e-30) continue;
+    double inv = 1 / det;
+    Vec3 tv = origin - a;
+    double u = dot(tv, pv) * inv;
+    if (u < 0 || u > 1) continue;
+    Vec3 qv = cross(tv, e1);
+    double w = dot(toward, qv) * inv;
+    if (w < 0 || u + w > 1) continue;
+    double hit = dot(e2, qv) * inv;
+    if (hit > offset && hit < t_max) return 0;
+  }
+  return 1;
+}
+
+bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
+                           ReferenceImage* out, std::string* error) {
+  if (options.samples != 1) {
+    *error = "the mesh reference models one sample per pixel; compare a mesh or model with --aa 1";
+    return false;
+  }
+  if (style.hatching.enabled) {
+    *error = "the mesh reference has no hatching layer yet; compare hatching on the sphere scene";
+    return false;
+  }
+  if (uses_maps(style)) {
+    *error = "the mesh reference does not sample texture maps yet; compare the maps on the sphere scene";
+    return false;
+  }
+  Context c;
+  setup_context(style, scene, &c);
+  const render::SceneObject& object = scene.objects[0];
+  const render::Mesh mesh = render::object_mesh(object);
+  VertexStage stage{&scene, scene.view() * scene.model(object), scene.projection(), {}};
+  stage.normal_matrix = transpose(inverse(stage.model_view));
+  const int W = scene.width, H = scene.height;
+  std::vector<MeshFragment> frags(size_t(W) * H);
+
+  std::vector<ScreenVertex> toon(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!stage.toon(mesh.vertices[i], &toon[i], error)) return false;
+  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    const ScreenVertex &a = toon[mesh.indices[t]], &b = toon[mesh.indices[t + 1]], &v2 = toon[mesh.indices[t + 2]];
+    rasterize(a, b, v2, true, W, H, [&](int x, int y, double inv_w, double w0, double w1, double w2) {
+      MeshFragment& f = frags[size_t(y) * W + x];
+      if (inv_w < f.inv_w) return;  // depth test less-or-equal: nearer is a larger 1/w
+      f.inv_w = inv_w;
+      f.triangle = t;
+      f.p = a.view_position * w0 + b.view_position * w1 + v2.view_position * w2;
+      f.n = a.view_normal * w0 + b.view_normal * w1 + v2.view_normal * w2;
+    });
+  }
+  const OutlineStyle& o = style.outline;
+  if (o.enabled && o.width > 0 && object.outline) {
+    const bool smoothed = o.normals == OutlineNormals::Smoothed || object.smooth_hull;
+    std::vector<ScreenVertex> hull(mesh.vertices.size());
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+      const render::Vertex& v = mesh.vertices[i];
+      if (!stage.hull(v, vec3_of(smoothed ? v.smooth_normal : v.normal), o, &hull[i], error)) return false;
+    }
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+      rasterize(hull[mesh.indices[t]], hull[mesh.indices[t + 1]], hull[mesh.indices[t + 2]], false, W, H,
+                [&](int x, int y, double inv_w, double, double, double) {
+                  MeshFragment& f = frags[size_t(y) * W + x];
+                  f.hull_inv_w = std::max(f.hull_inv_w, inv_w);
+                });
+  }
+
+  std::vector<Raw> grid(size_t(W) * H);
+  for (size_t i = 0; i < grid.size(); ++i)
+    if (frags[i].inv_w >= 0) {
+      Vec3 n = safe_normalize(frags[i].n);
+      grid[i] = raw_at(c, frags[i].p, n, mesh_shadow(c, toon, mesh.indices, frags[i].p, n), {});
+    }
+  out->width = W;
+  out->height = H;
+  out->linear.assign(size_t(W) * H * 3, 0);
+  out->info.assign(size_t(W) * H, PixelInfo{});
+  out->srgb = ImageRGBA8(W, H);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      size_t idx = size_t(y) * W + x;
+      const MeshFragment& f = frags[idx];
+      PixelInfo& info = out->info[idx];
+      Vec3 color = c.background;
+      // The hull is drawn after the toon pass with the same depth test: it shows where it is not
+      // behind the surface.
+      if (f.hull_inv_w >= 0 && f.hull_inv_w >= f.inv_w) {
+        info.region = Region::Outline;
+        color = c.outline_color;
+      } else if (f.inv_w >= 0) {
+        const ScreenVertex &a = toon[mesh.indices[f.triangle]], &b = toon[mesh.indices[f.triangle + 1]],
+                           &v2 = toon[mesh.indices[f.triangle + 2]];
+        auto partner_raw = [&](int px, int py) {
+          Vec3 p, n;
+          interpolate(a, b, v2, px + 0.5, py + 0.5, &p, &n);
+          n = safe_normalize(n);
+          return raw_at(c, p, n, mesh_shadow(c, toon, mesh.indices, p, n), {});
+        };
+        Raw rx = partner_raw(x % 2 == 0 ? x + 1 : x - 1, y), ry = partner_raw(x, y % 2 == 0 ? y + 1 : y - 1);
+        color = shade(c, grid[idx], triangle_widths(c, grid[idx], rx, ry), &info);
+        info.region = Region::Surface;
+        info.band = band_index(style, info.d);
+      }
+      store_pixel(out, x, y, color);
+    }
+  return true;
+}
+
 }  // namespace
 
 double feathered_step(double edge, double w, double x) { return smoothstep(edge, edge + std::max(w, kTieWidth), x); }
@@ -520,16 +838,26 @@ double sample_band_lut(const std::vector<double>& lut, double x) {
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error) {
   auto start = std::chrono::steady_clock::now();
-  Context c;
-  c.style = &style;
-  c.width = scene.width;
-  c.height = scene.height;
-  c.tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360);
-  c.aspect = double(scene.width) / double(scene.height);
   if (scene.objects.empty()) {
     *error = "the CPU reference needs at least one object";
     return false;
   }
+  // One object that is not a sphere (a cube, a plane, a torus, a model) is the mesh reference:
+  // its own triangles, with outlines; several objects are traced as exact shapes.
+  const render::SceneObject& first = scene.objects[0];
+  const bool sphere = !first.model && (first.mesh == render::MeshKind::UvSphere || first.mesh == render::MeshKind::IcoSphere);
+  if (scene.objects.size() == 1 && !sphere) {
+    if (!render_mesh_reference(style, scene, options, out, error)) return false;
+    out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return true;
+  }
+  for (const auto& o : scene.objects)
+    if (o.model) {
+      *error = "the CPU reference draws a model only as the scene's one object";
+      return false;
+    }
+  Context c;
+  setup_context(style, scene, &c);
   if (!c.scene.build(scene, error)) return false;
   c.lone = c.scene.lone_sphere(&c.center, &c.radius);
   // The outline hull and MSAA's off-surface shading are modelled for the lone sphere only.
@@ -552,40 +880,10 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
     return false;
   }
   if (!within_depth_range(style, scene, c, error)) return false;
-  // "Received shadows": the hatch layer owns them when it draws (the toon pass then has none).
-  const bool hatch_owns = hatching_draws(style.hatching) && style.shadows != ShadowMode::None;
-  c.toon_shadows = hatch_owns ? ShadowMode::None : style.shadows;
-  c.hatch_shadows = hatch_owns;
   render::Mat4 view = scene.view();
-  for (size_t i = 0; i < std::min<size_t>(scene.lights.size(), 4); ++i) {
-    const render::Light& l = scene.lights[i];
-    LightView lv;
-    lv.directional = l.directional;
-    lv.vec = l.directional ? normalize(transform_direction(view, normalize(l.direction))) : transform_point(view, l.position);
-    lv.color = l.color;
-    lv.range = l.range;
-    lv.spot = l.spot();
-    if (lv.spot) {
-      lv.spot_axis = normalize(transform_direction(view, normalize(l.spot_direction)));
-      lv.cone_cos = std::cos(l.spot_angle_degrees * kPi / 180);
-      lv.cone_exponent = l.spot_attenuation;
-    }
-    c.lights.push_back(lv);
-  }
-  c.base = lin(style.base_color);
-  c.shade = lin(style.shade_color);
-  c.ambient = lin(style.ambient_color);
-  c.spec_color = lin(style.specular.color);
-  c.rim_color = lin(style.rim.color);
-  c.outline_color = lin(style.outline.color);
-  c.background = scene.background;
-  for (auto& b : style.diffuse.bands) c.band_colors.push_back(lin(b.color));
-  if (style.diffuse.mode == BandMode::Curve) c.lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
   if (c.lone) build_silhouette(c);
   c.model_view = view * scene.model(scene.objects[0]);
-  c.maps = style.maps.base.present || style.maps.shade.present || style.maps.normal.present ||
-           style.maps.control.present || style.maps.emission.present || style.maps.shading_shift != ControlSource::None ||
-           style.maps.specular_mask != ControlSource::None || style.maps.rim_mask != ControlSource::None;
+  c.maps = uses_maps(style);
   // "Maps": the uv layout the reference samples is the sphere's (reference/map_reference.h).
   if (c.maps && !c.lone) {
     *error = "the CPU reference samples texture maps on a lone sphere only: compare a scene of several objects "
@@ -662,15 +960,7 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
           sum = sum + c.background;
         }
       }
-      Vec3 color = sum * (1.0 / double(samples.size()));
-      out->linear[idx * 3] = color.x;
-      out->linear[idx * 3 + 1] = color.y;
-      out->linear[idx * 3 + 2] = color.z;
-      uint8_t* px = out->srgb.at(x, y);
-      px[0] = uint8_t(std::lround(encode_srgb(color.x) * 255));
-      px[1] = uint8_t(std::lround(encode_srgb(color.y) * 255));
-      px[2] = uint8_t(std::lround(encode_srgb(color.z) * 255));
-      px[3] = 255;
+      store_pixel(out, x, y, sum * (1.0 / double(samples.size())));
     }
   out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return true;

@@ -1,8 +1,10 @@
 // An independent CPU reference renderer, in double precision. It implements
 // docs/shading-model.md on its own (it shares no code with lib/emit or templates/): rays through
 // pixel centers hit the scene's objects as exact shapes (reference/scene_trace.h: spheres,
-// cubes, planes), a shadow ray gives light 0's received shadow, and every term of the model is
-// evaluated per pixel. It exists to prove the GPU renders right (lib/compare measures the difference).
+// cubes, planes), or, for a scene of one object that is not a sphere (any mesh, a loaded model),
+// that object's own triangles are rasterized (the mesh reference); a shadow ray gives light 0's
+// received shadow, and every term of the model is evaluated per pixel. It exists to prove the
+// GPU renders right (lib/compare measures the difference).
 //
 // What it approximates, and so what a comparison must tolerate (docs/rendering.md):
 // - The sphere is exact; the GPU's is a tessellated mesh with interpolated normals.
@@ -54,9 +56,12 @@ struct ReferenceImage {
   double ms = 0;               // wall time of render_reference
 };
 
-// The scene's objects must be spheres (uvsphere, icosphere), cubes or planes; with more than one
-// object, outlines must be off, samples 1 and the preset without texture maps (the reference
-// samples them in the lone sphere's uv layout). Every object (the lone sphere with its `model`
+// A scene of one sphere (uvsphere, icosphere) is traced as the exact sphere, with outlines, MSAA
+// and texture maps. One object of any other mesh, or a loaded model (SceneObject::model), is the
+// mesh reference: its own triangles rasterized in double precision at pixel centers with
+// perspective-correct attributes, outlines and shadow rays against its triangles (one sample per
+// pixel, no hatching layer or texture maps yet). Several objects must be spheres, cubes or planes,
+// with outlines off, samples 1 and no texture maps. Every object (the lone sphere with its `model`
 // outline hull) must lie between the camera's near and far planes: the GPU clips there and the
 // reference does not. False with *error set otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,

@@ -26,6 +26,7 @@ void push_vertex(Mesh& m, double px, double py, double pz, double nx, double ny,
   double l = std::sqrt(nx * nx + ny * ny + nz * nz);
   if (l > 0) { nx /= l; ny /= l; nz /= l; }
   Vertex v{{float(px), float(py), float(pz)}, {float(nx), float(ny), float(nz)}};
+  std::copy(v.normal, v.normal + 3, v.smooth_normal);
   spherical_uv(px, py, pz, v.uv, v.tangent);
   v.color[0] = float(nx * 0.5 + 0.5), v.color[1] = float(ny * 0.5 + 0.5), v.color[2] = float(nz * 0.5 + 0.5);
   m.vertices.push_back(v);
@@ -38,6 +39,25 @@ void set_uv(Mesh& m, double u, double v, double tx, double ty, double tz, double
   if (l > 0) { tx /= l; ty /= l; tz /= l; }
   vert.uv[0] = float(u), vert.uv[1] = float(v);
   vert.tangent[0] = float(tx), vert.tangent[1] = float(ty), vert.tangent[2] = float(tz), vert.tangent[3] = float(w);
+}
+
+// The attributes every generator derives the same way, once its positions, normals and UVs stand.
+Mesh finished(Mesh m) {
+  m.has_uvs = true;
+  m.has_colors = true;  // painted as the object-space normal * 0.5 + 0.5 (docs/rendering.md)
+  compute_smooth_normals(m);  // the tangents are each generator's own, exact (set_uv)
+  return m;
+}
+
+using D3 = std::array<double, 3>;
+D3 sub(const float* a, const float* b) { return {double(a[0]) - b[0], double(a[1]) - b[1], double(a[2]) - b[2]}; }
+double dot3(const D3& a, const D3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+D3 cross3(const D3& a, const D3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+D3 unit_or(const D3& v, const D3& fallback) {
+  double l = std::sqrt(dot3(v, v));
+  return l > 1e-20 ? D3{v[0] / l, v[1] / l, v[2] / l} : fallback;
 }
 
 // Adds the two triangles of quad (a, b, c, d), given counter-clockwise seen from outside.
@@ -125,7 +145,7 @@ Mesh make_uv_sphere(double radius, int segments, int rings) {
       uint32_t a = r * row + s, b = (r + 1) * row + s, c = (r + 1) * row + s + 1, d = r * row + s + 1;
       push_quad(m, a, b, c, d);
     }
-  return m;
+  return finished(std::move(m));
 }
 
 Mesh make_icosphere(double radius, int subdivisions) {
@@ -165,9 +185,11 @@ Mesh make_icosphere(double radius, int subdivisions) {
   }
   Mesh m;
   m.name = "icosphere";
+  // The uv sphere's spherical layout (push_vertex); the shared vertices give a seam where u wraps
+  // (texture-free renders do not see it; a textured icosphere would need split seam vertices).
   for (auto& v : p) push_vertex(m, radius * v[0], radius * v[1], radius * v[2], v[0], v[1], v[2]);
   for (auto& tri : f) m.indices.insert(m.indices.end(), {tri[0], tri[1], tri[2]});
-  return m;
+  return finished(std::move(m));
 }
 
 Mesh make_torus(double R, int segments, double r, int sides) {
@@ -190,7 +212,7 @@ Mesh make_torus(double R, int segments, double r, int sides) {
       uint32_t a = i * row + j, b = (i + 1) * row + j, c = (i + 1) * row + j + 1, d = i * row + j + 1;
       push_quad(m, a, b, c, d);
     }
-  return m;
+  return finished(std::move(m));
 }
 
 // One face: a grid of (n+1)^2 vertices spanning origin + s*u + t*v for s, t in [-1, 1], with
@@ -223,7 +245,7 @@ Mesh make_cube(double h, int n) {
       {{0, h, 0}, {h, 0, 0}, {0, 0, -h}},  {{0, -h, 0}, {h, 0, 0}, {0, 0, h}},
       {{0, 0, h}, {h, 0, 0}, {0, h, 0}},   {{0, 0, -h}, {-h, 0, 0}, {0, h, 0}}};
   for (auto& f : faces) push_grid(m, f.o, f.u, f.v, n);
-  return m;
+  return finished(std::move(m));
 }
 
 Mesh make_plane(double h, int n) {
@@ -231,25 +253,64 @@ Mesh make_plane(double h, int n) {
   m.name = "plane";
   const double o[3] = {0, 0, 0}, u[3] = {h, 0, 0}, v[3] = {0, 0, -h};
   push_grid(m, o, u, v, std::max(n, 1));
-  return m;
+  return finished(std::move(m));
 }
 
 Mesh smooth_normals_for_hull(const Mesh& mesh) {
   Mesh out = mesh;
-  std::map<std::tuple<float, float, float>, std::array<double, 3>> sums;
-  for (auto& v : mesh.vertices) {
-    auto& s = sums[{v.position[0], v.position[1], v.position[2]}];
-    for (int k = 0; k < 3; ++k) s[k] += v.normal[k];
-  }
-  out.vertices.clear();
-  for (auto& v : mesh.vertices) {
-    auto& s = sums[{v.position[0], v.position[1], v.position[2]}];
-    double l = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    Vertex smooth = v;  // uv, tangent and color stay the vertex's own
-    for (int k = 0; k < 3; ++k) smooth.normal[k] = float(l > 0 ? s[k] / l : 0);
-    out.vertices.push_back(smooth);
-  }
+  for (Vertex& v : out.vertices) std::copy(v.smooth_normal, v.smooth_normal + 3, v.normal);
   return out;
+}
+
+// Each distinct normal at a position counts once (a cube corner: its three face normals), so a
+// position shared by many vertices with the same normal is not pulled toward it.
+void compute_smooth_normals(Mesh& mesh) {
+  std::map<std::tuple<float, float, float>, std::map<std::tuple<float, float, float>, bool>> normals;
+  for (const Vertex& v : mesh.vertices)
+    normals[{v.position[0], v.position[1], v.position[2]}][{v.normal[0], v.normal[1], v.normal[2]}] = true;
+  std::map<std::tuple<float, float, float>, D3> sums;
+  for (const auto& [position, set] : normals) {
+    D3 sum{0, 0, 0};
+    for (const auto& [n, unused] : set) {
+      sum[0] += std::get<0>(n);
+      sum[1] += std::get<1>(n);
+      sum[2] += std::get<2>(n);
+    }
+    sums[position] = sum;
+  }
+  for (Vertex& v : mesh.vertices) {
+    D3 n = unit_or(sums[{v.position[0], v.position[1], v.position[2]}], {v.normal[0], v.normal[1], v.normal[2]});
+    for (int k = 0; k < 3; ++k) v.smooth_normal[k] = float(n[k]);
+  }
+}
+
+void compute_tangents(Mesh& mesh) {
+  std::vector<D3> t(mesh.vertices.size(), D3{0, 0, 0}), b(mesh.vertices.size(), D3{0, 0, 0});
+  for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const uint32_t id[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
+    const Vertex &v0 = mesh.vertices[id[0]], &v1 = mesh.vertices[id[1]], &v2 = mesh.vertices[id[2]];
+    D3 e1 = sub(v1.position, v0.position), e2 = sub(v2.position, v0.position);
+    double du1 = double(v1.uv[0]) - v0.uv[0], dv1 = double(v1.uv[1]) - v0.uv[1];
+    double du2 = double(v2.uv[0]) - v0.uv[0], dv2 = double(v2.uv[1]) - v0.uv[1];
+    double det = du1 * dv2 - du2 * dv1;
+    if (std::fabs(det) < 1e-20) continue;  // no UV area: this triangle says nothing
+    double r = 1 / det;
+    D3 ft{(e1[0] * dv2 - e2[0] * dv1) * r, (e1[1] * dv2 - e2[1] * dv1) * r, (e1[2] * dv2 - e2[2] * dv1) * r};
+    D3 fb{(e2[0] * du1 - e1[0] * du2) * r, (e2[1] * du1 - e1[1] * du2) * r, (e2[2] * du1 - e1[2] * du2) * r};
+    for (uint32_t k : id)
+      for (int c = 0; c < 3; ++c) t[k][c] += ft[c], b[k][c] += fb[c];
+  }
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    Vertex& v = mesh.vertices[i];
+    D3 n{v.normal[0], v.normal[1], v.normal[2]};
+    // Any unit vector perpendicular to n when the UVs give no direction.
+    D3 any = unit_or(cross3(n, std::fabs(n[0]) < 0.9 ? D3{1, 0, 0} : D3{0, 1, 0}), {1, 0, 0});
+    double tn = dot3(t[i], n);
+    D3 tangent = unit_or({t[i][0] - n[0] * tn, t[i][1] - n[1] * tn, t[i][2] - n[2] * tn}, any);
+    double w = dot3(cross3(n, tangent), b[i]) < 0 ? -1 : 1;
+    for (int c = 0; c < 3; ++c) v.tangent[c] = float(tangent[c]);
+    v.tangent[3] = float(w);
+  }
 }
 
 }  // namespace toonc::render

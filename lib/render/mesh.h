@@ -5,7 +5,13 @@
 // The cube has hard edges: each face has its own vertices with the face normal, for both the
 // shading and the outline hull. Extruding along those normals splits the hull at every edge,
 // which is the known "outline gap" of inverted-hull outlines on hard-edged meshes; the cube is
-// here to show it. `smooth_normals_for_hull` gives the fix (averaged normals at shared positions).
+// here to show it. Every mesh also carries the averaged normal at each position
+// (`smooth_normal`, what `outline.normals: "smoothed"` reads), and `smooth_normals_for_hull`
+// gives a copy whose `normal` is that averaged one (the `smooth_hull` scene switch).
+//
+// One vertex layout for every mesh, procedural or loaded from a model file (lib/model): the GPU
+// vertex buffer is this struct as it stands, and docs/shader-interface.md ("Vertex inputs") gives
+// each member's location. A member a shader does not declare is simply not read.
 #pragma once
 
 #include <cstdint>
@@ -15,23 +21,34 @@
 namespace toonc::render {
 
 // The vertex inputs of docs/shader-interface.md ("Vertex inputs"), one interleaved buffer: a
-// shader declares the ones it reads (location 0 position, 1 normal, 2 uv, 3 tangent, 4 color).
+// shader declares the ones it reads (location 0 position, 1 normal, 2 uv, 3 tangent, 4 color,
+// 5 smooth normal).
 struct Vertex {
-  float position[3];
-  float normal[3];
-  float uv[2] = {0, 0};                // origin at the image's top-left texel (glTF, Vulkan)
-  float tangent[4] = {1, 0, 0, 1};     // MikkTSpace: xyz along +u, w: bitangent = cross(N, T) * w points to -v (image up)
-  float color[4] = {1, 1, 1, 1};       // linear RGBA
+  float position[3];                   // location 0: object space
+  float normal[3];                     // location 1: object space, unit length
+  float uv[2] = {0, 0};                // location 2: TEXCOORD_0; (0, 0) is the image's top-left corner (glTF, Vulkan)
+  float tangent[4] = {1, 0, 0, 1};     // location 3: MikkTSpace: xyz along +u, w: bitangent = cross(N, T) * w points to -v (image up)
+  float color[4] = {1, 1, 1, 1};       // location 4: vertex color, linear RGBA; (1, 1, 1, 1) when the mesh has none
+  float smooth_normal[3] = {0, 0, 1};  // location 5: the normals at this position averaged (unit length)
 };
 
 struct Mesh {
   std::string name;
   std::vector<Vertex> vertices;
   std::vector<uint32_t> indices;  // triangle list
-  // Whether `color` holds the mesh's own vertex colors. The procedural meshes paint theirs as
-  // the object-space normal * 0.5 + 0.5 (docs/rendering.md); a loaded model may have none.
-  bool has_colors = true;
+  bool has_uvs = false;  // procedural meshes have UVs; a model may not (then all 0)
+  // Whether `color` holds the mesh's own vertex colors: the procedural meshes paint theirs as the
+  // object-space normal * 0.5 + 0.5 (docs/rendering.md); a loaded model has them when its file does.
+  bool has_colors = false;
 };
+
+// Fills `tangent` from positions, normals and UVs (per-triangle tangents accumulated per vertex,
+// Gram-Schmidt against the normal, handedness from the UV winding; not MikkTSpace's exact
+// weighting) and `smooth_normal` (normals averaged over all vertices at the same position).
+// Model loading calls compute_tangents when a file has none (the generators set their own exact
+// tangents) and both generators and loading call compute_smooth_normals.
+void compute_tangents(Mesh& mesh);
+void compute_smooth_normals(Mesh& mesh);
 
 enum class MeshKind { UvSphere, IcoSphere, Torus, Cube, Plane };
 

@@ -5,6 +5,7 @@
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 
 #include <cstddef>
+#include <iterator>
 
 namespace toonc::render {
 
@@ -23,16 +24,17 @@ bool make_pipeline(Renderer::Impl& vk, Cleanup& cleanup, const PipelineDesc& d, 
 
   VkVertexInputBindingDescription binding{0, sizeof(Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
   // Every vertex input of docs/shader-interface.md; a shader reads the ones it declares.
-  VkVertexInputAttributeDescription attrs[5] = {
+  VkVertexInputAttributeDescription attrs[] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, position)},
       {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, normal)},
       {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(Vertex, uv)},
       {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, tangent)},
-      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)}};
+      {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(Vertex, color)},
+      {5, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(Vertex, smooth_normal)}};
   VkPipelineVertexInputStateCreateInfo vin{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vin.vertexBindingDescriptionCount = 1;
   vin.pVertexBindingDescriptions = &binding;
-  vin.vertexAttributeDescriptionCount = 5;
+  vin.vertexAttributeDescriptionCount = uint32_t(std::size(attrs));
   vin.pVertexAttributeDescriptions = attrs;
 
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};

@@ -469,7 +469,7 @@ bool Renderer::render(const Scene& scene, const RenderInput& input, const Render
   std::vector<MeshBuffers> meshes(scene.objects.size());
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& obj = scene.objects[i];
-    Mesh mesh = make_mesh(obj.mesh, obj.tess);
+    Mesh mesh = object_mesh(obj);
     for (const PassInput& pass : input.passes)
       if (!check_vertex_colors(pass, mesh, error)) return false;
     Mesh hull = obj.smooth_hull ? smooth_normals_for_hull(mesh) : mesh;

@@ -1,5 +1,6 @@
 #include "render/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -29,6 +30,17 @@ Mat4 Scene::model(const SceneObject& o) const {
          scaling({o.scale, o.scale, o.scale});
 }
 
+Mesh object_mesh(const SceneObject& o) { return o.model ? *o.model : make_mesh(o.mesh, o.tess); }
+
+double object_bound(const SceneObject& o) {
+  if (!o.model) return mesh_size(o.mesh).bound;
+  double r = 0;
+  for (const Vertex& v : o.model->vertices)
+    r = std::max(r, std::sqrt(double(v.position[0]) * v.position[0] + double(v.position[1]) * v.position[1] +
+                              double(v.position[2]) * v.position[2]));
+  return r;
+}
+
 Scene make_sphere_scene(int size) {
   Scene s;
   s.name = "sphere";
@@ -44,10 +56,10 @@ Scene make_objects_scene(int size) {
   s.camera.target = {0, 0.3, 0};
   s.camera.fov_y_degrees = 45;
   s.objects.clear();
-  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 3.0, 0, false, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-1.1, 0.1, 0.2}, 0.7, 0, true, false});
-  s.objects.push_back({MeshKind::Cube, 1, {0.2, 0.1, -0.5}, 1.0, 30, true, false});
-  s.objects.push_back({MeshKind::Torus, 48, {1.2, 0.0, 0.6}, 0.8, 0, true, false});
+  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 3.0, 0, false, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-1.1, 0.1, 0.2}, 0.7, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::Cube, 1, {0.2, 0.1, -0.5}, 1.0, 30, true, false, {}, {}});
+  s.objects.push_back({MeshKind::Torus, 48, {1.2, 0.0, 0.6}, 0.8, 0, true, false, {}, {}});
   return s;
 }
 
@@ -59,13 +71,13 @@ Scene make_edges_scene(int size) {
   s.camera.target = {0, 0.1, 0};
   s.camera.fov_y_degrees = 42;
   s.objects.clear();
-  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 4.0, 0, false, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-1.0, 0.15, 0.0}, 0.65, 0, true, false});
-  s.objects.push_back({MeshKind::UvSphere, 48, {-0.35, 0.0, 0.45}, 0.5, 0, true, false});  // overlaps the first
-  s.objects.push_back({MeshKind::Cube, 1, {1.05, 0.05, -0.3}, 0.9, 35, true, false});
+  s.objects.push_back({MeshKind::Plane, 8, {0, -0.6, 0}, 4.0, 0, false, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-1.0, 0.15, 0.0}, 0.65, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 48, {-0.35, 0.0, 0.45}, 0.5, 0, true, false, {}, {}});  // overlaps the first
+  s.objects.push_back({MeshKind::Cube, 1, {1.05, 0.05, -0.3}, 0.9, 35, true, false, {}, {}});
   // The boots: two small spheres whose surfaces are 0.02 apart.
-  s.objects.push_back({MeshKind::UvSphere, 32, {0.26, -0.38, 1.1}, 0.22, 0, true, false});
-  s.objects.push_back({MeshKind::UvSphere, 32, {0.72, -0.38, 1.1}, 0.22, 0, true, false});
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.26, -0.38, 1.1}, 0.22, 0, true, false, {}, {}});
+  s.objects.push_back({MeshKind::UvSphere, 32, {0.72, -0.38, 1.1}, 0.22, 0, true, false, {}, {}});
   return s;
 }
 

@@ -3,6 +3,7 @@
 // Scenes come from code (the two built-in scenes) or from a small JSON file (--scene).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,15 @@ struct SceneObject {
   double rotate_y_degrees = 0;
   bool outline = true;    // draw the outline pass for this object (a ground plane has none)
   bool smooth_hull = false;  // outline hull with averaged normals (closes hard-edge gaps)
+  // A mesh loaded from a model file (lib/model, `--model`): drawn instead of `mesh` / `tess`.
+  std::shared_ptr<const Mesh> model;
+  std::string model_path;    // for messages
 };
+
+// The triangles an object draws: its model's, or the procedural mesh of `mesh` and `tess`.
+Mesh object_mesh(const SceneObject& object);
+// The radius of a sphere about the object's origin that holds its mesh (object space, unscaled).
+double object_bound(const SceneObject& object);
 
 struct Scene {
   std::string name = "sphere";

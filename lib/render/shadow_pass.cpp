@@ -38,14 +38,14 @@ const ShaderModuleInput& shadow_vertex() {
 void scene_bounds(const Scene& scene, Vec3* center, double* radius) {
   Vec3 lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
   for (const SceneObject& o : scene.objects) {
-    double r = mesh_size(o.mesh).bound * o.scale;
+    double r = object_bound(o) * o.scale;
     lo = {std::min(lo.x, o.translate.x - r), std::min(lo.y, o.translate.y - r), std::min(lo.z, o.translate.z - r)};
     hi = {std::max(hi.x, o.translate.x + r), std::max(hi.y, o.translate.y + r), std::max(hi.z, o.translate.z + r)};
   }
   *center = (lo + hi) * 0.5;
   *radius = 1e-3;
   for (const SceneObject& o : scene.objects)
-    *radius = std::max(*radius, length(o.translate - *center) + mesh_size(o.mesh).bound * o.scale);
+    *radius = std::max(*radius, length(o.translate - *center) + object_bound(o) * o.scale);
 }
 
 Vec3 up_for(const Vec3& axis) { return std::fabs(axis.y) < 0.99 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}; }

@@ -268,6 +268,13 @@ constexpr FieldDef kPresetFields[] = {
             "study's vertex extrusion, in object-space units, so the line thins with distance and scales with the "
             "object.",
      .text = "pixels", .choices = "model|pixels", .doc_becomes = "feature `outline.pixels` / `outline.model`"},
+    {.path = "/outline/normals", .type = FieldType::Choice,
+     .doc = "Which normals push the hull out. `\"mesh\"`: the mesh's own, so the hull splits open at every hard edge "
+            "(a cube's corners show gaps). `\"smoothed\"`: the normals averaged at each position, read from a vertex "
+            "attribute (GLSL/HLSL: `smooth_normal` at location 5; Godot: `CUSTOM0.xyz`, which Godot's glTF importer "
+            "fills from TEXCOORD_2/3 as `toonc smooth-normals` writes them), so the hull stays closed "
+            "(docs/models.md).",
+     .text = "mesh", .choices = "mesh|smoothed", .doc_becomes = "feature `outline.smoothed` (none for `mesh`)"},
     {.path = "/outline/width", .type = FieldType::Number, .doc = "Line width: pixels (unit `pixels`) or object units "
      "(unit `model`). 0 leaves the outline pass out.", .min = 0, .max = 64, .number = 2,
      .when = {.field = "/outline/unit", .values = "pixels"}, .variant = true,

@@ -32,6 +32,7 @@ enum class BandShape { Flat, Graded };
 enum class ShadowMode { None, Fold, After };
 enum class MultiLightPolicy { PerLight, Accumulate };
 enum class OutlineUnit { Model, Pixels };
+enum class OutlineNormals { Mesh, Smoothed };  // field table order: mesh|smoothed
 
 struct Band {
   double threshold = 0.5;
@@ -76,6 +77,7 @@ struct RimStyle {
 struct OutlineStyle {
   bool enabled = false;
   OutlineUnit unit = static_cast<OutlineUnit>(field_default_choice("/outline/unit"));
+  OutlineNormals normals = static_cast<OutlineNormals>(field_default_choice("/outline/normals"));
   double width = field_default("/outline/width");  // pixels or object units, by `unit`
   Color color = default_color("/outline/color");
   double fade_distance = field_default("/outline/fade_distance");  // pixels unit: beyond this view depth the width shrinks; 0 = never

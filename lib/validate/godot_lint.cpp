@@ -21,6 +21,7 @@ const std::map<std::string, std::set<Scope>>& stage_builtins() {
       {"VERTEX_ID", {Scope::Vertex}},
       {"INSTANCE_ID", {Scope::Vertex}},
       {"INSTANCE_CUSTOM", {Scope::Vertex}},
+      {"CUSTOM0", {Scope::Vertex}},
       {"POINT_SIZE", {Scope::Vertex}},
       {"EMISSION", {Scope::Fragment}},
       {"NORMAL_MAP", {Scope::Fragment}},

@@ -23,7 +23,7 @@ json everything_on() {
     "rim": {"threshold": 0.3, "spread": 0.5, "shape": "graded", "feather_px": 1},
     "shadows": {"received": "after"},
     "lights": {"policy": "per_light", "clamp": true},
-    "outline": {"unit": "pixels", "width": 2, "fade_distance": 10}
+    "outline": {"unit": "pixels", "width": 2, "fade_distance": 10, "normals": "smoothed"}
   })");
 }
 
@@ -88,6 +88,8 @@ std::vector<StripCase> cases() {
        {"outline_color", "outline_width", "outline_fade_distance", "outline_offset_clip", "next_pass"},
        {"godot/outline.gdshader", "glsl/outline.vert", "glsl/outline.frag", "hlsl/outline.hlsl"}},
       {"outline_fade", [](json& p) { p["outline"].erase("fade_distance"); }, {"outline_fade_distance"}, {}},
+      {"outline_smoothed", [](json& p) { p["outline"].erase("normals"); },
+       {"smooth_normal", "outline_smoothed_normal", "CUSTOM0"}, {}},
       {"received_shadows", [](json& p) { p["shadows"]["received"] = "none"; },
        {"shadow_map", "shadow_sampler", "Shadow", "view_to_shadow", "toon_received_shadow", "key_shadow", "shadow",
 },

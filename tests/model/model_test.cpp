@@ -1,0 +1,362 @@
+// Real models nobody here wrote (Debian's assimp-testmodels: the textured Collada duck, Blender's
+// Suzanne, the glTF boxes, an OBJ cube with vertex colors): loading into the vertex layout, the
+// GPU renders of them against the CPU mesh reference, GLSL against HLSL, bad model files, and
+// smoothed outline normals (the `smooth-normals` command and the closed hull on the cube).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <tuple>
+
+#include "compare/render_check.h"
+#include "model/model.h"
+#include "render/preset_input.h"
+#include "render/render_test_util.h"
+#include "test_support.h"
+
+namespace toonc {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A file of the assimp-testmodels package; a missing package is a failure that says how to get
+// it, never a skip.
+std::string test_model(const std::string& relative) {
+  const std::string path = "/usr/share/assimp/models/" + relative;
+  if (!fs::exists(path))
+    ADD_FAILURE() << "missing " << path
+                  << ": the Debian package assimp-testmodels is not installed (bash scripts/install-deps.sh)";
+  return path;
+}
+
+std::string out_path(const std::string& name) { return testing::test_output_dir() + "/" + name; }
+
+model::Model load(const std::string& relative) {
+  model::Model m;
+  std::string error;
+  EXPECT_TRUE(model::load_model(test_model(relative), &m, &error)) << error;
+  return m;
+}
+
+double max_radius(const render::Mesh& mesh) {
+  double r = 0;
+  for (const auto& v : mesh.vertices)
+    r = std::max(r, std::sqrt(double(v.position[0]) * v.position[0] + double(v.position[1]) * v.position[1] +
+                              double(v.position[2]) * v.position[2]));
+  return r;
+}
+
+void expect_unit(const float* v, const char* what) {
+  double len = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+  EXPECT_NEAR(len, 1.0, 1e-3) << what;
+}
+
+TEST(ModelLoad, TexturedColladaDuck) {
+  model::Model duck = load("Collada/duck.dae");
+  EXPECT_GT(duck.info.triangles, 4000u) << model::describe(duck);
+  EXPECT_TRUE(duck.info.had_uvs);
+  EXPECT_FALSE(duck.info.had_tangents);  // Collada gives none: generated
+  EXPECT_NEAR(max_radius(duck.mesh), 1.0, 1e-4);  // fitted into the unit sphere
+  ASSERT_FALSE(duck.base_texture.image.empty()) << duck.base_texture.problem;
+  EXPECT_EQ(fs::path(duck.base_texture.resolved).filename(), "duckCM.tga");
+  EXPECT_EQ(duck.base_texture.image.width, 512);
+  for (const auto& v : duck.mesh.vertices) {
+    expect_unit(v.normal, "normal");
+    expect_unit(v.tangent, "tangent");
+    expect_unit(v.smooth_normal, "smooth normal");
+    ASSERT_TRUE(v.tangent[3] == 1 || v.tangent[3] == -1);
+    // tangent perpendicular to the normal
+    EXPECT_NEAR(v.normal[0] * v.tangent[0] + v.normal[1] * v.tangent[1] + v.normal[2] * v.tangent[2], 0, 1e-3);
+  }
+  std::set<std::pair<float, float>> uvs;
+  for (const auto& v : duck.mesh.vertices) uvs.insert({v.uv[0], v.uv[1]});
+  EXPECT_GT(uvs.size(), 1000u);  // real texture coordinates, not a constant
+}
+
+TEST(ModelLoad, BlenderSuzanneAndGltfBoxes) {
+  model::Model suzanne = load("BLEND/Suzanne_248.blend");
+  EXPECT_GE(suzanne.info.triangles, 968u) << model::describe(suzanne);
+  model::Model box = load("glTF2/BoxTextured-glTF/BoxTextured.gltf");
+  EXPECT_EQ(box.info.triangles, 12u) << model::describe(box);
+  EXPECT_TRUE(box.info.had_uvs);
+  ASSERT_FALSE(box.base_texture.image.empty()) << box.base_texture.problem;
+  EXPECT_EQ(fs::path(box.base_texture.resolved).filename(), "CesiumLogoFlat.png");
+  // The box's hard edges: at a corner the three face normals differ and the smoothed normal is
+  // their average, the diagonal.
+  for (const auto& v : box.mesh.vertices)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::fabs(v.smooth_normal[k]), 1 / std::sqrt(3.0), 1e-4);
+}
+
+TEST(ModelLoad, ObjVertexColors) {
+  model::Model cube = load("OBJ/cube_with_vertexcolors.obj");
+  EXPECT_TRUE(cube.mesh.has_colors) << model::describe(cube);
+  bool colored = false;
+  for (const auto& v : cube.mesh.vertices) colored |= v.color[0] != v.color[1] || v.color[1] != v.color[2];
+  EXPECT_TRUE(colored);
+}
+
+TEST(ModelLoad, BadFilesAreClearErrorsNamingTheFile) {
+  model::Model m;
+  std::string error;
+  EXPECT_FALSE(model::load_model("no/such/model.dae", &m, &error));
+  EXPECT_NE(error.find("no/such/model.dae: cannot load model"), std::string::npos) << error;
+  const std::string broken = out_path("broken.gltf");
+  std::ofstream(broken) << "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ { \"primitives\": 7 } ] ";
+  EXPECT_FALSE(model::load_model(broken, &m, &error));
+  EXPECT_NE(error.find(broken + ": cannot load model"), std::string::npos) << error;
+
+  std::string out, err;
+  int code = test::run_cli("render " + test::source_path("style_presets/study.json") + " -o " + out_path("x.png") +
+                               " --size 16 --model " + broken,
+                           &out, &err);
+  EXPECT_EQ(code, 3) << err;
+  EXPECT_NE(err.find(broken + ": cannot load model"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out_path("x.png")));
+}
+
+// ---- renders ----------------------------------------------------------------------------------
+
+BuildResult build_preset(const std::string& preset_json_or_path) {
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Hlsl};
+  BuildResult build = preset_json_or_path.front() == '{'
+                          ? compile_preset_text(preset_json_or_path, "inline.json", options)
+                          : compile_preset_file(preset_json_or_path, options);
+  EXPECT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  return build;
+}
+
+render::Scene model_scene(const std::string& relative, int size) {
+  render::Scene scene = render::make_sphere_scene(size);
+  scene.camera.eye = {1.6, 1.2, 3.4};
+  auto m = std::make_shared<model::Model>(load(relative));
+  scene.objects[0].model = std::shared_ptr<const render::Mesh>(m, &m->mesh);
+  scene.objects[0].model_path = relative;
+  return scene;
+}
+
+struct ModelCase {
+  const char* file;
+  const char* preset;
+};
+
+class ModelRender : public ::testing::TestWithParam<ModelCase> {};
+
+// Both languages against the mesh reference, then against each other (within 1/255).
+TEST_P(ModelRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  const ModelCase& c = GetParam();
+  BuildResult build = build_preset(test::source_path(std::string("style_presets/") + c.preset));
+  render::Scene scene = model_scene(c.file, 80);
+  compare::RenderCheck checks[2];
+  int i = 0;
+  for (Target t : {Target::Glsl, Target::Hlsl}) {
+    render::RenderError error;
+    ASSERT_TRUE(compare::check_against_reference(*renderer, build, t, scene, {}, {}, compare::kProbeTolerance,
+                                                 &checks[i], &error))
+        << error.message;
+    const std::string base = out_path(fs::path(c.file).stem().string() + "-" + target_name(t));
+    write_png(base + ".png", checks[i].gpu.image, nullptr);
+    write_png(base + "-reference.png", checks[i].reference.srgb, nullptr);
+    EXPECT_TRUE(checks[i].report.pass) << c.file << " " << target_name(t) << ": " << checks[i].report.summary();
+    EXPECT_GT(checks[i].report.psnr, 30.0) << checks[i].report.summary();
+    std::printf("%s %s: %s; reference %.0f ms\n", c.file, target_name(t), checks[i].report.summary().c_str(),
+                checks[i].reference.ms);
+    ++i;
+  }
+  compare::CompareReport r = compare::compare_images(checks[1].gpu.image, checks[0].gpu.image, {});
+  EXPECT_LE(r.max_abs, 1) << "GLSL and HLSL renders of " << c.file << " differ: " << r.summary();
+  // The model covers a real part of the picture (not an empty frame that trivially matches).
+  size_t surface = 0;
+  for (const auto& p : checks[0].reference.info) surface += p.region == reference::Region::Surface;
+  EXPECT_GT(surface, size_t(80 * 80) / 10);
+}
+
+INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
+                         ::testing::Values(ModelCase{"Collada/duck.dae", "anime_cel.json"},
+                                           ModelCase{"BLEND/Suzanne_248.blend", "study_step.json"},
+                                           ModelCase{"glTF2/BoxTextured-glTF/BoxTextured.gltf", "pastel_soft.json"}),
+                         [](const ::testing::TestParamInfo<ModelCase>& info) {
+                           return fs::path(info.param.file).stem().string();
+                         });
+
+// The commands: `render --model --compare` on the mesh reference, `sheet --model` one more cell.
+TEST(ModelCli, RenderCompareAndSheetOnTheDuck) {
+  const std::string duck = test_model("Collada/duck.dae");
+  std::string out, err;
+  EXPECT_EQ(test::run_cli("--json render " + test::source_path("style_presets/flat_minimal.json") + " --model " + duck +
+                              " --size 48 --eye 1.6 1.2 3.4 --compare -o " + out_path("duck_cli.png"),
+                          &out, &err),
+            0)
+      << err << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["model"]["triangles"], 4212);
+  EXPECT_TRUE(j["compare"]["pass"].get<bool>());
+  ASSERT_EQ(test::run_cli("sheet " + test::source_path("style_presets/flat_minimal.json") + " --size 32 --aa 1 --model " +
+                              duck + " -o " + out_path("sheet_model.png"),
+                          &out, &err),
+            0)
+      << err;
+  ImageRGBA8 sheet;
+  std::string error;
+  ASSERT_TRUE(read_png(out_path("sheet_model.png"), &sheet, &error)) << error;
+  EXPECT_GE(sheet.width, 3 * 32);  // sphere, cube, duck
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/flat_minimal.json") + " --model " + duck +
+                              " --scene objects -o " + out_path("x.png"),
+                          &out, &err),
+            2);  // --model replaces the sphere scene's sphere only
+}
+
+// ---- smoothed outline normals -----------------------------------------------------------------
+
+std::string outline_preset(const char* normals) {
+  return std::string(R"({"name": "hull", "base_color": "#c0c0c0", "shade_color": "#606060",
+    "diffuse": {"mode": "step", "threshold": 0.5},
+    "outline": {"unit": "pixels", "width": 3, "color": "#ff0000", "normals": ")") +
+         normals + R"("}})";
+}
+
+// Background pixels that touch (8-neighbourhood) a pixel of the object itself: holes between the
+// object and its hull, which a closed hull never leaves.
+int background_touching_object(const ImageRGBA8& img, const uint8_t background[3]) {
+  auto is = [&](int x, int y, const uint8_t c[3]) {
+    const uint8_t* p = img.at(x, y);
+    return std::abs(p[0] - c[0]) <= 2 && std::abs(p[1] - c[1]) <= 2 && std::abs(p[2] - c[2]) <= 2;
+  };
+  const uint8_t red[3] = {255, 0, 0};
+  auto object = [&](int x, int y) { return !is(x, y, background) && !is(x, y, red) && img.at(x, y)[0] < 250; };
+  int count = 0;
+  for (int y = 1; y + 1 < img.height; ++y)
+    for (int x = 1; x + 1 < img.width; ++x) {
+      if (!is(x, y, background)) continue;
+      bool touches = false;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) touches |= object(x + dx, y + dy);
+      count += touches;
+    }
+  return count;
+}
+
+ImageRGBA8 render_cube(const char* normals, Target target) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  if (!renderer) throw std::runtime_error(why);
+  BuildResult build = build_preset(outline_preset(normals));
+  render::Scene scene = render::make_sphere_scene(96);
+  scene.objects[0].mesh = render::MeshKind::Cube;
+  scene.objects[0].tess = 2;
+  scene.objects[0].rotate_y_degrees = 35;
+  scene.camera.eye = {0, 1.8, 3.6};
+  render::RenderInput input;
+  std::string error;
+  if (!render::make_render_input(build, target, &input, &error)) throw std::runtime_error(error);
+  render::RenderOutput out;
+  render::RenderError rerr;
+  if (!renderer->render(scene, input, {}, &out, &rerr)) throw std::runtime_error(rerr.message);
+  return out.image;
+}
+
+TEST(SmoothedOutline, CubeHullHasNoGapsAlongItsEdges) {
+  const render::Vec3 bg = render::Scene{}.background;
+  const uint8_t background[3] = {render::linear_to_srgb8(float(bg.x)), render::linear_to_srgb8(float(bg.y)),
+                                 render::linear_to_srgb8(float(bg.z))};
+  for (Target t : {Target::Glsl, Target::Hlsl}) {
+    ImageRGBA8 mesh = render_cube("mesh", t), smoothed = render_cube("smoothed", t);
+    write_png(out_path(std::string("cube_hull_mesh-") + target_name(t) + ".png"), mesh, nullptr);
+    write_png(out_path(std::string("cube_hull_smoothed-") + target_name(t) + ".png"), smoothed, nullptr);
+    // The mesh's own normals split the hull at the cube's edges (the test can fail)...
+    EXPECT_GT(background_touching_object(mesh, background), 0) << target_name(t);
+    // ...the averaged ones do not.
+    EXPECT_EQ(background_touching_object(smoothed, background), 0) << target_name(t);
+  }
+}
+
+TEST(SmoothedOutline, CubeMatchesTheMeshReference) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  BuildResult build = build_preset(outline_preset("smoothed"));
+  render::Scene scene = render::make_sphere_scene(96);
+  scene.objects[0].mesh = render::MeshKind::Cube;
+  scene.objects[0].tess = 2;
+  scene.objects[0].rotate_y_degrees = 35;
+  scene.camera.eye = {0, 1.8, 3.6};
+  compare::RenderCheck check;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, build, Target::Glsl, scene, {}, {},
+                                               compare::kProbeTolerance, &check, &error))
+      << error.message;
+  EXPECT_TRUE(check.report.pass) << check.report.summary();
+}
+
+// The emitted outline shaders read the smoothed normal from location 5 (GLSL/HLSL) and CUSTOM0
+// (Godot) only when asked; "mesh" is byte-identical to a preset without the field.
+TEST(SmoothedOutline, EmittedShadersReadTheAttribute) {
+  BuildOptions options;
+  options.targets = {Target::Godot, Target::Glsl, Target::Hlsl};
+  auto text = [](const BuildResult& b, const std::string& suffix) {
+    for (const auto& f : b.files)
+      if (f.path.size() >= suffix.size() && f.path.compare(f.path.size() - suffix.size(), suffix.size(), suffix) == 0)
+        return f.text;
+    return std::string();
+  };
+  std::string absent = outline_preset("mesh");
+  absent.replace(absent.find(", \"normals\": \"mesh\""), std::string(", \"normals\": \"mesh\"").size(), "");
+  BuildResult none = compile_preset_text(absent, "inline.json", options);
+  BuildResult mesh = compile_preset_text(outline_preset("mesh"), "inline.json", options);
+  BuildResult smoothed = compile_preset_text(outline_preset("smoothed"), "inline.json", options);
+  ASSERT_TRUE(none.shaders_ok && mesh.shaders_ok && smoothed.shaders_ok) << smoothed.diagnostics.format();
+  for (const char* file : {"outline.vert", "outline.hlsl", "outline.gdshader"}) {
+    EXPECT_EQ(text(none, file), text(mesh, file)) << file;
+    EXPECT_EQ(text(none, file).find("smooth"), std::string::npos) << file;
+  }
+  EXPECT_NE(text(smoothed, "outline.vert").find("layout(location = 5) in vec3 smooth_normal;"), std::string::npos);
+  EXPECT_NE(text(smoothed, "outline.hlsl").find("[[vk::location(5)]] float3 smooth_normal"), std::string::npos);
+  EXPECT_NE(text(smoothed, "outline.gdshader").find("outline_smoothed_normal(CUSTOM0.xyz, NORMAL)"), std::string::npos);
+}
+
+// `toonc smooth-normals`: the glTF it writes carries TEXCOORD_2/3 (what Godot keeps as CUSTOM0),
+// and reading it back gives the averaged normals, the same at every vertex of one position.
+TEST(SmoothNormalsCommand, WritesTexcoord2And3ThatReadBackAsTheAveragedNormals) {
+  const std::string out = out_path("box_smoothed.gltf");
+  fs::remove(out);
+  std::string stdout_text, err;
+  ASSERT_EQ(test::run_cli("--json smooth-normals " + test_model("glTF2/BoxTextured-glTF/BoxTextured.gltf") + " -o " + out,
+                          &stdout_text, &err),
+            0)
+      << err;
+  auto report = nlohmann::json::parse(stdout_text);
+  EXPECT_EQ(report["hard_edge_positions"], 8);  // the box's eight corners
+  std::ifstream in(out);
+  auto gltf = nlohmann::json::parse(in);
+  for (const auto& mesh : gltf["meshes"])
+    for (const auto& prim : mesh["primitives"])
+      for (const char* attribute : {"TEXCOORD_0", "TEXCOORD_1", "TEXCOORD_2", "TEXCOORD_3"})
+        EXPECT_TRUE(prim["attributes"].contains(attribute)) << attribute << " in " << prim["attributes"].dump();
+  model::Model back;
+  std::string error;
+  ASSERT_TRUE(model::load_model(out, &back, &error)) << error;
+  EXPECT_TRUE(back.info.smooth_normals_from_file) << model::describe(back);
+  for (const auto& v : back.mesh.vertices) {
+    expect_unit(v.smooth_normal, "smooth normal read back");
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(std::fabs(v.smooth_normal[k]), 1 / std::sqrt(3.0), 1e-4);
+      // pointing outward, like the corner it sits on
+      EXPECT_GT(v.smooth_normal[k] * v.position[k], 0);
+    }
+  }
+  // Not a glTF name: a usage error; a model that does not load: exit 3 naming it.
+  EXPECT_EQ(test::run_cli("smooth-normals " + test_model("Collada/duck.dae") + " -o " + out_path("duck.obj"), &stdout_text,
+                          &err),
+            2);
+  EXPECT_EQ(test::run_cli("smooth-normals no_such.dae -o " + out, &stdout_text, &err), 3);
+  EXPECT_NE(err.find("no_such.dae: cannot load model"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace toonc
