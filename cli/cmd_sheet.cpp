@@ -1,6 +1,7 @@
 // `toonc sheet PRESET... -o sheet.png`: a contact sheet, one labelled row per preset with its
 // look on the sphere and on the cube standing on a floor (the cube shows the hard-edge outline
-// gaps, and the floor its cast shadow: the spot blacks comic looks depend on), so a person
+// gaps, and the floor its cast shadow: the spot blacks comic looks depend on) and on each
+// --model, so a person
 // can compare every look at once. With --godot-shots DIR each row also shows the HLSL render and
 // Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). With --target wgsl the cells
 // are the WGSL drawn by Chromium's WebGPU (lib/wgsl_render, every cell in one browser boot).
@@ -33,6 +34,7 @@ struct SheetArgs {
   std::string godot_shots;  // `toonc godot-check --screenshot-dir` output: <dir>/<preset name>.png
   bool godot = false;       // render the Godot column in Godot 4.6 on the sheet's sphere scene
   std::string engine_dir;
+  std::vector<std::string> models;  // --model: one more cell per model, after the cube
 };
 
 // The Godot column: every preset's material on the sheet's own sphere scene, rendered by Godot
@@ -130,9 +132,26 @@ std::vector<render::Scene> sheet_scenes(int size) {
   return {sphere, cube, plane};
 }
 
+// The sphere scene with each --model as its object, lit and framed like the sphere cell.
+bool model_scenes(const SheetArgs& a, std::vector<render::Scene>* out, int* code) {
+  for (const std::string& path : a.models) {
+    render::Scene scene = render::make_sphere_scene(a.size);
+    scene.camera.eye = {1.6, 1.2, 3.4};
+    if (!use_model(path, &scene.objects[0], code)) return false;
+    out->push_back(std::move(scene));
+  }
+  return true;
+}
+
 int run_sheet(const SheetArgs& a) {
   int code = kOk;
   const bool webgpu = a.target == "wgsl";
+  if (webgpu && !a.models.empty()) {
+    std::cerr << "toonc: error: sheet --target wgsl does not draw --model cells through WebGPU yet; drop one\n";
+    return kUsageError;
+  }
+  std::vector<render::Scene> models;
+  if (!model_scenes(a, &models, &code)) return code;
   std::map<std::pair<std::string, int>, ImageRGBA8> webgpu_cells;
   if (webgpu && (code = render_wgsl_cells(a, &webgpu_cells)) != kOk) return code;
   // Vulkan draws every cell, or with --target wgsl the other-language column only.
@@ -153,13 +172,7 @@ int run_sheet(const SheetArgs& a) {
     }
     std::vector<ImageRGBA8> cells;
     auto scenes = sheet_scenes(a.size);
-    // Scene `i` of the sheet: from WebGPU (--target wgsl, not for the other-language column), else Vulkan.
-    auto draw = [&](int i, const render::RenderInput& in, bool other_language = false) {
-      if (webgpu && !other_language) {
-        cells.push_back(webgpu_cells.at({preset, i}));
-        return true;
-      }
-      const render::Scene& scene = scenes[i];
+    auto draw_scene = [&](const render::Scene& scene, const render::RenderInput& in) {
       render::RenderOptions options;
       options.samples = a.aa;
       render::RenderOutput out;
@@ -171,6 +184,14 @@ int run_sheet(const SheetArgs& a) {
       }
       cells.push_back(out.image);
       return true;
+    };
+    // Scene `i` of the sheet: from WebGPU (--target wgsl, not for the other-language column), else Vulkan.
+    auto draw = [&](int i, const render::RenderInput& in, bool other_language = false) {
+      if (webgpu && !other_language) {
+        cells.push_back(webgpu_cells.at({preset, i}));
+        return true;
+      }
+      return draw_scene(scenes[i], in);
     };
     if (!draw(0, input)) return code;
     if (a.godot || !a.godot_shots.empty()) {
@@ -197,6 +218,8 @@ int run_sheet(const SheetArgs& a) {
       }
     }
     if (!draw(1, input)) return code;
+    for (const render::Scene& model : models)
+      if (!draw_scene(model, input)) return code;
     if (build.plan.pass(PassKind::Edges) && !webgpu) {
       // A preset with edge lines gets one more cell: the edges scene through the edge pass.
       compare::EdgesCheck edges;
@@ -245,6 +268,9 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
                 "Also show the other shader language and the preset's Godot material rendered by Godot 4.6 on the "
                 "same sphere scene (one engine boot; see docs/godot.md)");
   cmd->add_option("--engine-dir", a->engine_dir, "With --godot or --target wgsl: the installed harness");
+  cmd->add_option("--model", a->models,
+                  "Also show every preset on this model file (repeatable; fitted into the unit sphere, docs/models.md)")
+      ->check(CLI::ExistingFile);
   return [a] { return run_sheet(*a); };
 });
 

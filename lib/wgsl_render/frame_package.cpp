@@ -112,12 +112,13 @@ bool make_frame_package(const render::Scene& scene, const render::RenderInput& i
       {{"location", 2}, {"format", "float32x2"}, {"offset", offsetof(render::Vertex, uv)}},
       {{"location", 3}, {"format", "float32x4"}, {"offset", offsetof(render::Vertex, tangent)}},
       {{"location", 4}, {"format", "float32x4"}, {"offset", offsetof(render::Vertex, color)}},
+      {{"location", 5}, {"format", "float32x3"}, {"offset", offsetof(render::Vertex, smooth_normal)}},
   });
 
   // Meshes: the renderer's (render/mesh.h), with the hull variant for the outline.
   ordered_json meshes = ordered_json::array();
   for (const render::SceneObject& obj : scene.objects) {
-    render::Mesh mesh = render::make_mesh(obj.mesh, obj.tess);
+    render::Mesh mesh = render::object_mesh(obj);
     if (!render::check_vertex_colors(*surface, mesh, error)) return false;
     render::Mesh hull = obj.smooth_hull ? render::smooth_normals_for_hull(mesh) : mesh;
     size_t vbytes = mesh.vertices.size() * sizeof(render::Vertex);

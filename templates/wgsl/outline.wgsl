@@ -30,20 +30,24 @@ fn outline_to_webgpu_clip(clip: vec4f) -> vec4f {
 	return vec4f(clip.x, -clip.y, clip.z, clip.w);
 }
 
+{{#outline_smoothed}}
+// smooth_normal: the normals at this position averaged, so the hull stays closed at hard edges
+// (outline.normals "smoothed", vertex input 5).
+{{/outline_smoothed}}
 @vertex
-fn outline_vs(@location(0) position: vec3f, @location(1) normal: vec3f{{#maps_alpha_cutout}}, @location(2) texcoord: vec2f{{/maps_alpha_cutout}}) -> OutlineVaryings {
+fn outline_vs(@location(0) position: vec3f, {{#outline_smoothed}}@location(5) smooth_normal: vec3f{{/outline_smoothed}}{{^outline_smoothed}}@location(1) normal: vec3f{{/outline_smoothed}}{{#maps_alpha_cutout}}, @location(2) texcoord: vec2f{{/maps_alpha_cutout}}) -> OutlineVaryings {
 	var varyings: OutlineVaryings;
 {{#maps_alpha_cutout}}
 	varyings.uv = texcoord;
 {{/maps_alpha_cutout}}
 {{#outline_model}}
 	// Width in object units.
-	varyings.clip_position = outline_to_webgpu_clip(frame.projection * (frame.model_view * vec4f(position + normal * {{mat}}outline_width, 1.0)));
+	varyings.clip_position = outline_to_webgpu_clip(frame.projection * (frame.model_view * vec4f(position + {{#outline_smoothed}}smooth_normal{{/outline_smoothed}}{{^outline_smoothed}}normal{{/outline_smoothed}} * {{mat}}outline_width, 1.0)));
 {{/outline_model}}
 {{#outline_pixels}}
 	// Width in screen pixels: offset in clip space along the projected normal.
 	let clip = frame.projection * (frame.model_view * vec4f(position, 1.0));
-	let normal_clip = frame.projection * vec4f((frame.normal_matrix * vec4f(normal, 0.0)).xyz, 0.0);
+	let normal_clip = frame.projection * vec4f((frame.normal_matrix * vec4f({{#outline_smoothed}}smooth_normal{{/outline_smoothed}}{{^outline_smoothed}}normal{{/outline_smoothed}}, 0.0)).xyz, 0.0);
 	varyings.clip_position = outline_to_webgpu_clip(outline_offset_clip(clip, normal_clip.xy, frame.viewport.xy));
 {{/outline_pixels}}
 	return varyings;

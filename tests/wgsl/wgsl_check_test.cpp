@@ -72,6 +72,18 @@ TEST(WgslCheck, EveryBundledPresetCompilesInTintWithoutWarnings) {
   // Every map and control at once (normal map, vertex colors, cutout in all three passes).
   results.push_back(compile_preset_file(test::source_path("tests/golden/inputs/maps_all.json"), o));
   ASSERT_TRUE(results.back().preset_ok && results.back().shaders_ok) << results.back().diagnostics.format();
+  // A smoothed outline (vertex input 5) on both width units.
+  for (const char* unit : {"pixels", "model"}) {
+    std::string dir = temp_dir(std::string("smoothed_") + unit);
+    std::string path = dir + "/smoothed_" + unit + ".json";
+    std::ofstream(path) << "{\"name\": \"smoothed_" << unit << "\", \"outline\": {\"unit\": \"" << unit
+                        << "\", \"width\": 0.02, \"normals\": \"smoothed\"}}\n";
+    results.push_back(compile_preset_file(path, o));
+    ASSERT_TRUE(results.back().preset_ok && results.back().shaders_ok) << results.back().diagnostics.format();
+    bool smoothed = false;
+    for (const auto& f : results.back().files) smoothed = smoothed || f.text.find("@location(5) smooth_normal") != std::string::npos;
+    EXPECT_TRUE(smoothed) << unit;
+  }
   BuildOptions baked = o;
   baked.plan.bake = true;
   results.push_back(compile_preset_file(test::source_path("style_presets/study_hatch.json"), baked));

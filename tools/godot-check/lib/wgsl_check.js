@@ -14,7 +14,8 @@ function pipelinesOf(code) {
   const vertex = [...code.matchAll(/@vertex\s+fn\s+(\w+)\s*\(([\s\S]*?)\)\s*->/g)];  // name, parameters
   const fragments = [...code.matchAll(/@fragment\s+fn\s+(\w+)\s*\(/g)].map((m) => m[1]);
   if (vertex.length !== 1) return [];
-  const vertexInputs = (vertex[0][2].match(/@location\(/g) || []).length;
+  // The locations the vertex entry reads (0, 1 and, e.g., 5 for a smoothed outline: not always 0..n-1).
+  const vertexInputs = [...vertex[0][2].matchAll(/@location\((\d+)\)/g)].map((m) => Number(m[1]));
   return fragments.map((f) => ({ vertex: vertex[0][1], fragment: f, vertexInputs }));
 }
 
