@@ -10,6 +10,7 @@
 #include "diagnostics_format.h"
 #include "exit_codes.h"
 #include "pipeline/targets.h"
+#include "pipeline/validator_warmup.h"
 #include "preset/preset_schema.h"
 #include "validate/shader_file_check.h"
 
@@ -19,6 +20,8 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
                                        const std::string& out_dir, const RunOptions& run_options) {
   std::vector<PresetRun> runs(paths.size());
   std::mutex progress_mutex;
+  ValidatorWarmup warmup;  // pipeline/validator_warmup.h; -j1 stays on one thread
+  bool warm = options.validate && process_jobs() > 1;
   // Presets compile on worker threads (-j), each into its own slot: the report's order is the
   // command line's at any -j.
   parallel_for(paths.size(), [&](size_t i) {
@@ -51,6 +54,7 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
         return;
       }
     }
+    if (warm) warmup.start(o.targets);  // only once a preset needs compiling: a no-op build never waits for it
     run.result = compile_preset_file(path, o);
   });
   // Schema files are noted, in the command line's order, and leave the report.

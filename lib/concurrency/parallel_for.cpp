@@ -22,8 +22,10 @@ int default_jobs() {
 
 void set_default_jobs(int jobs) { g_jobs = std::max(1, jobs); }
 
+int process_jobs() { return g_jobs.load() > 0 ? g_jobs.load() : default_jobs(); }
+
 void parallel_for(size_t n, const std::function<void(size_t)>& body, int jobs) {
-  if (jobs <= 0) jobs = g_jobs.load() > 0 ? g_jobs.load() : default_jobs();
+  if (jobs <= 0) jobs = process_jobs();
   size_t threads = std::min<size_t>(static_cast<size_t>(jobs), n);
   if (threads <= 1 || t_inside_parallel) {
     for (size_t i = 0; i < n; ++i) body(i);

@@ -45,6 +45,11 @@ class Backend {
   // target compiles to SPIR-V) and returns positioned messages, `path:line:col: severity: text`.
   virtual std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const = 0;
 
+  // Sets up, once per process, what validate() needs before its first file (glslang's built-in
+  // tables). The pipeline calls it on a spare thread while the first preset is emitted, so that
+  // a one-preset build does not wait for it; validate() works without it.
+  virtual void prepare_validation() const {}
+
   // Whether this target reads a generated texture from a file beside the shaders (Godot keeps
   // the band curve as a CurveTexture inside its material instead).
   virtual bool reads_texture_file(const ResourceSpec& texture) const {

@@ -151,9 +151,10 @@ TemplateContext map_context(const TemplateContext& ctx, ResourceId id) {
 }
 
 // templates/common/toon_surface.glsl with the coordinates (map_uv.glsl) of each map `bound` keeps,
-// in ResourceId order, checked. toon_normal_mapped calls the helpers, which every skeleton that
-// prints the surface prints above it.
-shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const std::function<bool(ResourceId)>& bound) {
+// in ResourceId order, checked against `helpers` (toon_normal_mapped calls them; the toon and
+// hatch skeletons, which print the surface, print the helpers above it).
+shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const shading::Library& helpers,
+                               const std::function<bool(ResourceId)>& bound) {
   std::string uvs;
   for (ResourceId id : kMapResources) {
     if (!bound(id)) continue;
@@ -163,7 +164,6 @@ shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const std:
     uvs += (uvs.empty() ? "\n" : "\n\n") + text;
   }
   ctx.values["map_uvs"] = uvs;
-  shading::Library helpers = parse_common("toon_helpers.glsl", ctx, plan);
   return parse_common("toon_surface.glsl", ctx, plan, {&helpers});
 }
 
@@ -180,7 +180,8 @@ void add_map_values(const Plan& plan, TemplateContext& ctx) {
   ctx.values["surface_parameters"] = params;
 }
 
-void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target) {
+void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target,
+                   const shading::Library& helpers) {
   // Each map's flags only where this pass binds it (from the plan's features, so the previous
   // pass's settings never leak into this one).
   bool any_map = false;
@@ -210,7 +211,7 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
   ctx.values["map_texels"] = texels;
   bool library = any_map || ctx.flags.count("maps_surface");
   auto bound = [&](ResourceId id) { return pass.uses(id); };
-  ctx.values["surface"] = library ? write_common(target, plan, parse_surface(ctx, plan, bound)) : "";
+  ctx.values["surface"] = library ? write_common(target, plan, parse_surface(ctx, plan, helpers, bound)) : "";
   // The skeletons' call of toon_surface (GLSL, HLSL and WGSL; Godot passes UV and COLOR itself).
   std::string prefix = target.varyings;
   std::string args = ctx.flags.count("maps_uv") ? prefix + "uv" : "";
@@ -220,7 +221,7 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
 }
 
 std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTraits& target, TemplateContext& ctx,
-                                              const char* fragment_stage,
+                                              const shading::Library& helpers, const char* fragment_stage,
                                               std::string (*entry)(const std::string& program, const std::string& stage),
                                               const std::function<void(const PassPlan&)>& declare) {
   auto stage = [&](const std::string& program, const std::string& kind) {
@@ -233,7 +234,7 @@ std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTrai
   std::vector<EmittedFile> files;
   for (const auto& pass : plan.passes) {
     declare(pass);
-    set_pass_maps(ctx, plan, pass, target);
+    set_pass_maps(ctx, plan, pass, target, helpers);
     if (pass.kind == PassKind::Edges) {
       set_edges_values(ctx, plan, target, ctx);
       ctx.values["edge_fetches"] = render_target_piece(target, "edge_fetches", ctx);
@@ -264,14 +265,15 @@ std::string render_target_piece(const TargetTraits& target, const std::string& n
   return text;
 }
 
-void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan) {
+shading::Library add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan) {
   // In the order the skeletons print them: each piece may call the functions of those above it.
   shading::Library helpers = parse_common("toon_helpers.glsl", ctx, plan);
   // The maps' ToonSurface, which lighting and host take, is printed between them per pass
   // (set_pass_maps); here it is parsed for the plan's maps so that they can name it.
   shading::Library surface;
   if (ctx.flags.count("maps_surface"))
-    surface = parse_surface(ctx, plan, [&](ResourceId id) { return plan.has("maps." + std::string(map_prefix(id))); });
+    surface = parse_surface(ctx, plan, helpers,
+                            [&](ResourceId id) { return plan.has("maps." + std::string(map_prefix(id))); });
   shading::Library lighting = parse_common("toon_lighting.glsl", ctx, plan, {&helpers, &surface});
   ctx.values["helpers"] = write_common(target, plan, helpers);
   ctx.values["lighting"] = write_common(target, plan, lighting);
@@ -286,6 +288,7 @@ void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const
       ctx.flags.count("hatching") ? write_common(target, plan, parse_common("hatch_math.glsl", ctx, plan, {&helpers})) : "";
   ctx.values["band_curve_sampler"] = render_target_piece(target, "band_curve_sampler", ctx);
   ctx.values["received_shadow"] = target.engine_lights ? "" : render_target_piece(target, "received_shadow", ctx);
+  return helpers;
 }
 
 }  // namespace toonc

@@ -54,8 +54,9 @@ std::vector<shading::Global> library_globals(const Plan& plan);
 std::string render_target_piece(const TargetTraits& target, const std::string& name, const TemplateContext& ctx);
 
 // Sets ctx's `helpers`, `lighting`, `host`, `outline_math`, `hatch_math` (the shading library in
-// the target's language), `band_curve_sampler` and `received_shadow`.
-void add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan);
+// the target's language), `band_curve_sampler` and `received_shadow`. Returns the checked
+// helpers, which each pass's surface (set_pass_maps) is checked against.
+shading::Library add_shading_library(TemplateContext& ctx, const TargetTraits& target, const Plan& plan);
 
 // The maps' values for the whole plan: the control expressions and toon_surface's parameters.
 void add_map_values(const Plan& plan, TemplateContext& ctx);
@@ -64,7 +65,9 @@ void add_map_values(const Plan& plan, TemplateContext& ctx);
 // cutout), and the pass's `surface` (templates/common/toon_surface.glsl in the target's
 // language) and `map_texels` (templates/<target>/map_texels.<ext>) values; `pass_maps` is on when
 // the pass reads any map or vertex-color control.
-void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target);
+// `helpers`: add_shading_library's.
+void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass, const TargetTraits& target,
+                   const shading::Library& helpers);
 
 // The per-pass loop of the targets that write one module per pass, its entries named by `entry`
 // (HLSL, WGSL): for each pass `declare` sets the pass's own declarations (blocks, textures), then
@@ -72,7 +75,7 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
 // a vertex and a fragment entry (`fragment_stage`: "pixel" / "fragment"), and the edge pass's
 // dilation program where lines are wider than a pixel.
 std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTraits& target, TemplateContext& ctx,
-                                              const char* fragment_stage,
+                                              const shading::Library& helpers, const char* fragment_stage,
                                               std::string (*entry)(const std::string& program, const std::string& stage),
                                               const std::function<void(const PassPlan&)>& declare);
 

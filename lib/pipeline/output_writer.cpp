@@ -247,11 +247,29 @@ struct ListedOutput {
 
 // The files an earlier build wrote, from its manifest: `build.outputs`, or for a manifest of a
 // toonc before it, the `files` and texture `file` entries. Empty when there is none.
+// The manifest's build record when it is the document's last member, as toonc writes it, parsed
+// alone: a no-op rebuild of 30 presets spent a quarter of its time lexing the ~70 KB of interface
+// description before it. Anything else (a record moved or nested by an edit, a manifest of an
+// older toonc) gives null, and the caller parses the whole document.
+nlohmann::json trailing_build_record(const std::string& text) {
+  static constexpr std::string_view kMember = "\n  \"build\": ";
+  size_t at = text.rfind(kMember);
+  size_t close = text.find_last_not_of(" \t\r\n");
+  if (at == std::string::npos || close == std::string::npos || text[close] != '}' || close < at) return nullptr;
+  // Between the member and the document's final '}' there must be exactly one JSON object: a
+  // "build" deeper in the document would leave its parents' closing braces in the range.
+  auto record = nlohmann::json::parse(text.begin() + static_cast<std::ptrdiff_t>(at + kMember.size()),
+                                      text.begin() + static_cast<std::ptrdiff_t>(close), nullptr, false);
+  if (!record.is_object()) return nullptr;
+  return nlohmann::json{{"build", std::move(record)}};
+}
+
 std::vector<ListedOutput> listed_outputs(const fs::path& folder, std::string* fingerprint = nullptr) {
   std::string text;
   std::vector<ListedOutput> out;
   if (!read_file_text((folder / kManifest).string(), &text)) return out;
-  const auto m = nlohmann::json::parse(text, nullptr, false);
+  auto m = trailing_build_record(text);
+  if (m.is_null()) m = nlohmann::json::parse(text, nullptr, false);
   if (!m.is_object()) return out;
   // A manifest is input here (a user may have edited it): every member is looked up, never assumed.
   auto member = [](const nlohmann::json& j, const char* key) -> const nlohmann::json* {

@@ -41,6 +41,16 @@ std::vector<std::string> positioned_messages(const std::string& log, const std::
 
 }  // namespace
 
+void prepare_compiler(SourceLanguage language) {
+  static std::once_flag glsl, hlsl;
+  std::call_once(language == SourceLanguage::Hlsl ? hlsl : glsl, [language] {
+    // glslang builds the tables of every stage of a language at once, on the first compile.
+    const char* source = language == SourceLanguage::Hlsl ? "float4 main() : SV_Target { return 0; }\n"
+                                                          : "#version 450\nvoid main() {}\n";
+    compile_to_spirv(source, language, ShaderStage::Fragment, "main", "<prepare>");
+  });
+}
+
 ShaderStage stage_from_name(const std::string& stage) {
   return stage == "vertex" ? ShaderStage::Vertex : ShaderStage::Fragment;
 }

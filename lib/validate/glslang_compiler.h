@@ -24,4 +24,9 @@ CompileOutput compile_to_spirv(const std::string& source, SourceLanguage languag
 
 ShaderStage stage_from_name(const std::string& stage);  // "vertex" / "fragment" / "pixel"
 
+// Builds glslang's built-in symbol tables for `language` (about 100 ms for GLSL 450/Vulkan, 30 ms
+// for HLSL, once per process) by compiling a trivial shader, so that a spare thread can pay that
+// while the first preset is still being emitted. Later calls for the same language return at once.
+void prepare_compiler(SourceLanguage language);
+
 }  // namespace toonc

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 
 #include "test_support.h"
 
@@ -98,6 +99,44 @@ TEST_F(IncrementalCli, EveryJobCountGivesTheSameBytes) {
   EXPECT_NE(one["comic_ink/manifest.json"].find("\"cost\""), std::string::npos);
   ASSERT_EQ(run_cli("build -j2 " + presets + "-o " + (dir_ / "plain").string(), &out), 0) << out;
   EXPECT_EQ(files_in(dir_ / "plain")["comic_ink/manifest.json"].find("\"cost\""), std::string::npos);
+  // One preset at -j2 prepares glslang on a second thread while it emits (validator_warmup.h).
+  std::string comic = test::source_path("style_presets/comic_ink.json");
+  ASSERT_EQ(run_cli("build -j1 --cost " + comic + " -o " + (dir_ / "one_j1").string(), &out), 0) << out;
+  ASSERT_EQ(run_cli("build -j2 --cost " + comic + " -o " + (dir_ / "one_j2").string(), &out), 0) << out;
+  EXPECT_TRUE(files_in(dir_ / "one_j1") == files_in(dir_ / "one_j2")) << "one preset at -j2 wrote other bytes";
+}
+
+// The no-op check reads the build record, the manifest's last member, without the rest
+// (output_writer.cpp); a manifest laid out otherwise must still be read whole, and a "build"
+// that is not the document's own must not be taken for its record.
+TEST_F(IncrementalCli, AManifestLaidOutOtherwiseIsStillReadWhole) {
+  std::string preset = test::source_path("style_presets/flat_minimal.json");
+  std::string out_dir = (dir_ / "out").string(), out;
+  fs::path manifest = dir_ / "out/flat_minimal/manifest.json";
+  ASSERT_EQ(run_cli("build " + preset + " -o " + out_dir, &out), 0) << out;
+  std::string original = test::read_text(manifest.string());
+  auto doc = nlohmann::ordered_json::parse(original);
+
+  // The record first, four-space indentation: still up to date.
+  nlohmann::ordered_json reordered = {{"build", doc["build"]}};
+  for (auto it = doc.begin(); it != doc.end(); ++it)
+    if (it.key() != "build") reordered[it.key()] = it.value();
+  std::ofstream(manifest, std::ios::binary | std::ios::trunc) << reordered.dump(4) << "\n";
+  ASSERT_EQ(run_cli("build " + preset + " -o " + out_dir, &out), 0) << out;
+  EXPECT_NE(out.find("up to date " + out_dir + "/flat_minimal/"), std::string::npos) << out;
+
+  // The record moved into another member, last in the document and indented as the real one
+  // would be: there is no record, so the preset is rebuilt and the manifest rewritten.
+  const std::string member = "\n  \"build\": ";
+  size_t at = original.rfind(member), close = original.rfind('}');
+  ASSERT_NE(at, std::string::npos);
+  std::string nested = original.substr(0, at) + "\n  \"notes_by_hand\": {" + member +
+                       original.substr(at + member.size(), close - at - member.size()) + "}\n}\n";
+  ASSERT_TRUE(nlohmann::json::accept(nested));
+  std::ofstream(manifest, std::ios::binary | std::ios::trunc) << nested;
+  ASSERT_EQ(run_cli("build " + preset + " -o " + out_dir, &out), 0) << out;
+  EXPECT_NE(out.find("wrote " + out_dir + "/flat_minimal/"), std::string::npos) << out;
+  EXPECT_EQ(test::read_text(manifest.string()), original);
 }
 
 TEST_F(IncrementalCli, TheNextBuildFinishesAKilledOne) {

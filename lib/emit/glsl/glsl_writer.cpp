@@ -46,13 +46,13 @@ std::string edge_textures(const PassPlan& pass, bool dilate_program) {
   return without_last_newline(out);
 }
 
-void set_pass_values(TemplateContext& ctx, const PassPlan& pass, const Plan& plan) {
+void set_pass_values(TemplateContext& ctx, const PassPlan& pass, const Plan& plan, const shading::Library& helpers) {
   ctx.values["frame_block"] = frame_block(pass, glsl_block_syntax());
   ctx.values["material_block"] = material_block(pass, glsl_block_syntax(), plan.baked);
   std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
   ctx.set_flag("texture_declarations", !textures.empty());
   ctx.values["texture_declarations"] = textures;
-  set_pass_maps(ctx, plan, pass, kTraits);
+  set_pass_maps(ctx, plan, pass, kTraits, helpers);
 }
 
 // The edge pass's values for the detection program (edges.frag) or the dilation program
@@ -97,10 +97,10 @@ class GlslBackend final : public Backend {
 
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
-    add_shading_library(ctx, kTraits, plan);
+    shading::Library helpers = add_shading_library(ctx, kTraits, plan);
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {
-      set_pass_values(ctx, pass, plan);
+      set_pass_values(ctx, pass, plan, helpers);
       std::string program = pass_name(pass.kind);
       if (pass.kind == PassKind::Edges) set_edge_program_values(ctx, plan, pass, false);
       for (const char* stage : {"vert", "frag"}) files.push_back(stage_file(ctx, pass.kind, program, stage));
@@ -115,6 +115,8 @@ class GlslBackend final : public Backend {
   std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const override {
     return validate_spirv_file(file, SourceLanguage::Glsl, ctx);
   }
+
+  void prepare_validation() const override { prepare_compiler(SourceLanguage::Glsl); }
 };
 
 }  // namespace

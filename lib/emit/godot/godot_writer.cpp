@@ -11,6 +11,7 @@
 #include "emit/uniform_blocks.h"
 #include "plan/plan_edges.h"
 #include "style/preset_fields.h"
+#include "validate/glslang_compiler.h"
 #include "validate/godot_lint.h"
 #include "validate/godot_scene_check.h"
 
@@ -308,7 +309,7 @@ class GodotBackend final : public Backend {
     ctx.set_flag("lights_accumulate", false);
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
     ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
-    add_shading_library(ctx, kTraits, plan);
+    shading::Library helpers = add_shading_library(ctx, kTraits, plan);
 
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {
@@ -316,7 +317,7 @@ class GodotBackend final : public Backend {
       ctx.set_flag("texture_declarations", !textures.empty());
       ctx.values["texture_declarations"] = textures;
       ctx.values["uniforms"] = godot_uniforms(pass, plan.baked);
-      set_pass_maps(ctx, plan, pass, kTraits);
+      set_pass_maps(ctx, plan, pass, kTraits, helpers);
       if (pass.kind == PassKind::Edges) {
         set_edges_values(ctx, plan, kTraits, ctx);
         ctx.values["edge_textures"] = edge_textures(pass);
@@ -355,6 +356,9 @@ class GodotBackend final : public Backend {
     file.valid = messages.empty();
     return messages;
   }
+
+  // The shader lint compiles the library's functions as GLSL (validate/godot_lint.h).
+  void prepare_validation() const override { prepare_compiler(SourceLanguage::Glsl); }
 
   // Godot holds the band curve as a CurveTexture inside toon_material.tres.
   bool reads_texture_file(const ResourceSpec& texture) const override { return texture.id != ResourceId::BandCurve; }

@@ -64,8 +64,8 @@ class HlslBackend final : public Backend {
 
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
-    add_shading_library(ctx, kTraits, plan);
-    return emit_module_per_pass(plan, kTraits, ctx, "pixel", hlsl_entry, [&](const PassPlan& pass) {
+    shading::Library helpers = add_shading_library(ctx, kTraits, plan);
+    return emit_module_per_pass(plan, kTraits, ctx, helpers, "pixel", hlsl_entry, [&](const PassPlan& pass) {
       ctx.values["frame_block"] = frame_block(pass, kSyntax);
       ctx.values["material_block"] = material_block(pass, kSyntax, plan.baked);
       std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
@@ -78,6 +78,8 @@ class HlslBackend final : public Backend {
   std::vector<std::string> validate(EmittedFile& file, const ValidationContext& ctx) const override {
     return validate_spirv_file(file, SourceLanguage::Hlsl, ctx);
   }
+
+  void prepare_validation() const override { prepare_compiler(SourceLanguage::Hlsl); }
 };
 
 }  // namespace

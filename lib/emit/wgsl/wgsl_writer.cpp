@@ -150,11 +150,11 @@ class WgslBackend final : public Backend {
 
   std::vector<EmittedFile> generate(const StyleModel&, const Plan& plan) const override {
     TemplateContext ctx = make_shader_context(plan, kTraits);
-    add_shading_library(ctx, kTraits, plan);
+    shading::Library helpers = add_shading_library(ctx, kTraits, plan);
     // What the skeletons put before a uniform's name: baked, uniforms are module-scope constants.
     ctx.values["mat"] = plan.baked ? "" : "material.";
     ctx.values["hatch_texture"] = render_target_piece(kTraits, "hatch_texture", ctx);
-    return emit_module_per_pass(plan, kTraits, ctx, "fragment", wgsl_entry, [&](const PassPlan& pass) {
+    return emit_module_per_pass(plan, kTraits, ctx, helpers, "fragment", wgsl_entry, [&](const PassPlan& pass) {
       ctx.values["frame_block"] = frame_block(pass);
       ctx.values["material_block"] = material_block(pass, plan.baked);
       std::string textures = pass.kind == PassKind::Edges ? "" : texture_declarations(pass);
