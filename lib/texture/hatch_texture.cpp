@@ -11,6 +11,7 @@
 #include "concurrency/parallel_for.h"
 
 #include "image/png_fast.h"
+#include "texture/large_buffer.h"
 
 namespace toonc {
 namespace {
@@ -146,11 +147,11 @@ int samples_per_texel(int size) { return std::clamp(512 / std::max(size, 1), 1, 
 // depends on): 4 bytes a texel, not 8, because at 1024² first touching the memory costs more than
 // drawing the field. Rows run on worker threads; each writes only its own texels, so the result
 // does not depend on the thread count.
-std::vector<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, int size) {
+LargeBuffer<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, int size) {
   const int s = samples_per_texel(size), samples = size * s;
   std::vector<SampledSet> prepared;
   for (size_t i = 0; i < sets.size(); ++i) prepared.emplace_back(sets[i], int(i), samples);
-  std::vector<uint32_t> keys(size_t(size) * size);
+  LargeBuffer<uint32_t> keys(size_t(size) * size);  // every texel written below
   parallel_for(size_t(size), [&](size_t j) {
     std::vector<double> row(samples), sum(size, 0.0);
     for (int sj = 0; sj < s; ++sj) {
@@ -170,9 +171,9 @@ std::vector<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, in
 // Ranked with a two-pass radix sort of the keys, linear time (a comparison sort was most of a
 // 1024² texture's cost). A rank is (2k + m) / 2n for integers k, m: exact in a float while
 // 2n < 2^24 (up to 2048² texels), so floats give the same bytes as doubles at half the memory.
-std::vector<float> equalized(const std::vector<uint32_t>& key) {
+LargeBuffer<float> equalized(const LargeBuffer<uint32_t>& key) {
   const size_t n = key.size();
-  std::vector<uint32_t> order(n), scratch(n);
+  LargeBuffer<uint32_t> order(n), scratch(n);
   for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
   for (int shift : {0, 16}) {  // stable counting sort by 16 bits, low half first
     std::vector<uint32_t> count(65537, 0);
@@ -181,7 +182,7 @@ std::vector<float> equalized(const std::vector<uint32_t>& key) {
     for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & 0xFFFF]++] = order[i];
     order.swap(scratch);
   }
-  std::vector<float> out(n);
+  LargeBuffer<float> out(n);  // every texel gets its rank below
   for (size_t start = 0; start < n;) {
     size_t end = start;
     while (end < n && key[order[end]] == key[order[start]]) ++end;
@@ -192,14 +193,14 @@ std::vector<float> equalized(const std::vector<uint32_t>& key) {
   return out;
 }
 
-std::vector<float> calibrated_field(HatchPattern pattern, int size) {
+LargeBuffer<float> calibrated_field(HatchPattern pattern, int size) {
   return equalized(filtered_field_keys(stroke_sets(pattern), size));
 }
 
 }  // namespace
 
 ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
-  std::vector<float> field = calibrated_field(pattern, size);
+  LargeBuffer<float> field = calibrated_field(pattern, size);
   ImageRGBA8 image(size, size);
   for (size_t i = 0; i < field.size(); ++i) {
     uint8_t v = to_byte(field[i]);
@@ -210,7 +211,7 @@ ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
 }
 
 ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) {
-  std::vector<float> field = calibrated_field(pattern, size);
+  LargeBuffer<float> field = calibrated_field(pattern, size);
   ImageRGBA8 image(size, size);
   for (size_t i = 0; i < field.size(); ++i) {
     uint8_t* p = &image.pixels[i * 4];
