@@ -84,6 +84,26 @@ def every_section_presets(folder, count):
     return out
 
 
+def texture_presets(folder):
+    """study_hatch with a generated 256² and 1024² `lines` texture, and the same preset without
+    hatching: `toonc textures` of the first less the last is what drawing the texture costs."""
+    base = json.load(open(os.path.join(ROOT, "style_presets", "study_hatch.json")))
+    base.pop("$schema", None)
+    out = {}
+    for size in (256, 1024):
+        p = json.loads(json.dumps(base))
+        p["name"] = "texture_%d" % size
+        p["hatching"]["source"].update({"texture": "generated", "pattern": "lines", "texture_size": size})
+        out[size] = os.path.join(folder, p["name"] + ".json")
+        json.dump(p, open(out[size], "w"), indent=2)
+    bare = json.loads(json.dumps(base))
+    bare["name"] = "texture_none"
+    bare.pop("hatching")
+    out[0] = os.path.join(folder, "texture_none.json")
+    json.dump(bare, open(out[0], "w"), indent=2)
+    return out
+
+
 def shell_commands(out_dir, work):
     """Per emitted GLSL/HLSL stage, the command-line tools' commands (from each manifest)."""
     jobs = []
@@ -169,6 +189,10 @@ def main():
             entry["shell_1"] = median_ms(args.runs, lambda: run_shell(jobs, 1), label + " shell")
             entry["shell_2"] = median_ms(args.runs, lambda: run_shell(jobs, 2))
             numbers["sets"].append(entry)
+        textures = texture_presets(work)
+        numbers["textures"] = {str(size): median_ms(args.runs, lambda: timed([args.toonc, "textures", path, "-o", fresh_dir()]),
+                                                    "textures %s" % (size or "none"))
+                               for size, path in textures.items()}
 
         print("glslang floor (one trivial GLSL fragment + one trivial HLSL pixel shader, one process): %.0f ms\n" % floor)
         print("| job | stages | toonc -j1 | toonc -j2 | shell, 1 at a time | shell, 2 at a time | shell / toonc (1 vs -j1, 2 vs -j2) |")
@@ -182,6 +206,10 @@ def main():
                 e["set"], e["stages"], e["build_j1"], e["build_j2"], e["build_j1"] / e["build_j2"]))
         for e in numbers["sets"]:
             print("| no-op rebuild, %s | | %.0f ms | | | | |" % (e["set"], e["noop_rebuild"]))
+        t = numbers["textures"]
+        for size in ("256", "1024"):
+            print("| `textures`, a generated %s² hatch texture | | %.0f ms (%.0f ms above the same preset without hatching) | | | | |" % (
+                size, t[size], t[size] - t["0"]))
         print("\nCPU time (user + system of the processes, medians; less disturbed by other load than wall time):\n")
         print("| job | CPU ms |")
         print("|---|---|")

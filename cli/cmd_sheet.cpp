@@ -119,8 +119,13 @@ std::vector<render::Scene> sheet_scenes(int size) {
   cube.objects[0].rotate_y_degrees = 35;
   cube.camera.eye = {0, 1.8, 3.6};
   // The floor it stands on receives its cast shadow (light 0's depth pass, docs/rendering.md).
-  cube.objects.push_back({render::MeshKind::Plane, 2, {0, -render::mesh_size(render::MeshKind::Cube).size, 0}, 3.0,
-                          0, false, false});
+  render::SceneObject floor;
+  floor.mesh = render::MeshKind::Plane;
+  floor.tess = 2;
+  floor.translate = {0, -render::mesh_size(render::MeshKind::Cube).size, 0};
+  floor.scale = 3.0;
+  floor.outline = false;
+  cube.objects.push_back(floor);
   // Flat geometry, for the hatching layer (the study found hatching poor on flat faces): a
   // ground plane under a low light, seen from above.
   render::Scene plane = render::make_sphere_scene(size);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "exit_codes.h"
+#include "render_setup.h"
 
 namespace toonc::cli {
 namespace fs = std::filesystem;
@@ -12,18 +13,7 @@ namespace fs = std::filesystem;
 bool compile_for_godot_render(const std::string& preset, BuildResult* result, int* exit_code) {
   BuildOptions options;
   options.targets = {Target::Glsl, Target::Hlsl, Target::Godot};
-  *result = compile_preset_file(preset, options);
-  if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
-  if (!result->preset_ok) {
-    *exit_code = kBadPreset;
-    return false;
-  }
-  if (!result->shaders_ok) {
-    std::cerr << "toonc: error: " << preset << ": emitted shaders did not validate\n";
-    *exit_code = kValidationFailed;
-    return false;
-  }
-  return true;
+  return compile_validated(preset, options, result, exit_code);
 }
 
 bool locate_godot(const std::string& engine_dir, godot_engine::EngineLocation* engine, int* exit_code) {

@@ -189,13 +189,7 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
   return renderer;
 }
 
-bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
-                        bool measure_cost) {
-  BuildOptions options;
-  // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
-  options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
-  options.plan = plan;
-  options.measure_cost = measure_cost;
+bool compile_validated(const std::string& preset, const BuildOptions& options, BuildResult* result, int* exit_code) {
   *result = compile_preset_file(preset, options);
   if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
   if (!result->preset_ok) {
@@ -208,6 +202,16 @@ bool compile_for_render(const std::string& preset, BuildResult* result, int* exi
     return false;
   }
   return true;
+}
+
+bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
+                        bool measure_cost) {
+  BuildOptions options;
+  // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
+  options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
+  options.plan = plan;
+  options.measure_cost = measure_cost;
+  return compile_validated(preset, options, result, exit_code);
 }
 
 int render_error_exit_code(const render::RenderError& error) {

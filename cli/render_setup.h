@@ -50,6 +50,10 @@ bool use_model(const std::string& path, render::SceneObject* object, int* exit_c
 // (kEnvironmentMissing when there is no device).
 std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* exit_code);
 
+// Compiles a preset with `options`. Prints diagnostics; false with *exit_code set (kBadPreset,
+// kValidationFailed) unless it read and validated cleanly.
+bool compile_validated(const std::string& preset, const BuildOptions& options, BuildResult* result, int* exit_code);
+
 // Compiles a preset for GLSL, HLSL and WGSL. Prints diagnostics; false with *exit_code set on failure.
 // With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost).
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,

@@ -16,6 +16,7 @@ cmake --build "$build_dir" -j"$(nproc)"
 # The Godot harness the suite's tests/godot use: the normal build's copy when there is one.
 if [ -d build/godot-check ]; then export TOONC_GODOT_CHECK_DIR="$PWD/build/godot-check"
 else TOONC_BUILD_DIR="$build_dir" bash scripts/install-godot-check.sh; fi
+TOONC_BUILD_DIR="$build_dir" bash scripts/install-sarif-schema.sh  # tests/cli/sarif_schema_test.py's schema
 source scripts/sanitizer-env.sh
 exclude=()
 if [ "${TOONC_SANITIZE_SUBSET:-}" = ci ]; then exclude=(-E 'Godot|godot'); fi

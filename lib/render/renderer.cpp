@@ -250,6 +250,7 @@ std::unique_ptr<Renderer> Renderer::create(const std::string& device_filter, Ren
     return nullptr;
   }
   volkLoadInstance(vk->instance);
+  keep_vulkan_drivers_named_for_leak_reports();
   uint32_t count = 0;
   vkEnumeratePhysicalDevices(vk->instance, &count, nullptr);
   std::vector<VkPhysicalDevice> devices(count);

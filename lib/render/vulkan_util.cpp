@@ -3,10 +3,35 @@
 // Vulkan create-info structs are initialized as `T x{sType}` with the rest zeroed.
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <algorithm>
 #include <cstring>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define TOONC_LEAK_CHECKED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define TOONC_LEAK_CHECKED 1
+#endif
+#endif
+
 namespace toonc::render {
+
+void keep_vulkan_drivers_named_for_leak_reports() {
+#ifdef TOONC_LEAK_CHECKED
+  std::vector<std::string> drivers;  // collected first: dlopen may not run inside dl_iterate_phdr
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        if (info->dlpi_name && std::strstr(info->dlpi_name, "/libvulkan_"))  // ICDs: libvulkan_lvp.so, ...
+          static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
+        return 0;
+      },
+      &drivers);
+  for (const auto& d : drivers) dlopen(d.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
+}
 
 std::string vk_error(const char* what, VkResult r) {
   return std::string(what) + " failed (VkResult " + std::to_string(static_cast<int>(r)) + ")";

@@ -20,6 +20,12 @@
 
 namespace toonc::render {
 
+// In a build with AddressSanitizer: pins every Vulkan driver the loader has opened
+// (RTLD_NODELETE), so that LeakSanitizer's report at exit still names it. Mesa's lavapipe keeps a
+// few bytes past vkDestroyInstance; once the loader has closed it, its frames read "<unknown
+// module>" and sanitizers/lsan.supp, which names the driver, cannot match them. Elsewhere nothing.
+void keep_vulkan_drivers_named_for_leak_reports();
+
 // Runs destroy calls in reverse order of registration when it goes out of scope.
 struct Cleanup {
   std::vector<std::function<void()>> steps;
