@@ -175,11 +175,17 @@ LargeBuffer<float> equalized(const LargeBuffer<uint32_t>& key) {
   const size_t n = key.size();
   LargeBuffer<uint32_t> order(n), scratch(n);
   for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
-  for (int shift : {0, 16}) {  // stable counting sort by 16 bits, low half first
-    std::vector<uint32_t> count(65537, 0);
-    for (size_t i = 0; i < n; ++i) ++count[((key[order[i]] >> shift) & 0xFFFF) + 1];
+  // Stable counting sorts by digits, lowest first: 16-bit digits (two passes) for large tiles,
+  // 8-bit (four passes) below 2^18 texels, where a 16-bit pass's 256 KiB count table would cost
+  // more than the keys. Any digit width sorts the same way, so the ranks are the same.
+  const int digit = n >= (size_t(1) << 18) ? 16 : 8;
+  const uint32_t mask = (uint32_t(1) << digit) - 1;
+  std::vector<uint32_t> count(size_t(mask) + 2);
+  for (int shift = 0; shift < 32; shift += digit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (size_t i = 0; i < n; ++i) ++count[((key[order[i]] >> shift) & mask) + 1];
     for (size_t b = 1; b < count.size(); ++b) count[b] += count[b - 1];
-    for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & 0xFFFF]++] = order[i];
+    for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & mask]++] = order[i];
     order.swap(scratch);
   }
   LargeBuffer<float> out(n);  // every texel gets its rank below

@@ -14,8 +14,11 @@ function pipelinesOf(code) {
   const vertex = [...code.matchAll(/@vertex\s+fn\s+(\w+)\s*\(([\s\S]*?)\)\s*->/g)];  // name, parameters
   const fragments = [...code.matchAll(/@fragment\s+fn\s+(\w+)\s*\(/g)].map((m) => m[1]);
   if (vertex.length !== 1) return [];
-  // The locations the vertex entry reads (0, 1 and, e.g., 5 for a smoothed outline: not always 0..n-1).
-  const vertexInputs = [...vertex[0][2].matchAll(/@location\((\d+)\)/g)].map((m) => Number(m[1]));
+  // The attributes the vertex entry reads, each at its location (0, 1 and, e.g., 5 for a smoothed
+  // outline: not always 0..n-1) in the vertex format of its declared type (vec2f: float32x2).
+  const vertexInputs = [...vertex[0][2].matchAll(/@location\((\d+)\)\s*\w+\s*:\s*(f32|vec([234])(?:f|<f32>))/g)].map((m) => ({
+    location: Number(m[1]), components: m[3] ? Number(m[3]) : 1,
+  }));
   return fragments.map((f) => ({ vertex: vertex[0][1], fragment: f, vertexInputs }));
 }
 

@@ -139,8 +139,13 @@ test('wgsl-check pairs every fragment entry with the vertex entry and lists its 
     { vertex: 'edges_vs', fragment: 'edges_fs', vertexInputs: [] },
     { vertex: 'edges_vs', fragment: 'edges_dilate_fs', vertexInputs: [] },
   ]);
-  const toon = '@vertex\nfn toon_vs(@location(0) position: vec3f, @location(1) normal: vec3f) -> V {}\n@fragment\nfn toon_fs(in: V) -> @location(0) vec4f {}';
-  assert.deepStrictEqual(pipelinesOf(toon), [{ vertex: 'toon_vs', fragment: 'toon_fs', vertexInputs: [0, 1] }]);
+  const toon = '@vertex\nfn toon_vs(@location(0) position: vec3f, @location(1) normal: vec3<f32>, @location(2) texcoord: vec2f,\n' +
+    '  @location(4) color: vec4f, @location(6) weight: f32) -> V {}\n@fragment\nfn toon_fs(in: V) -> @location(0) vec4f {}';
+  assert.deepStrictEqual(pipelinesOf(toon), [{
+    vertex: 'toon_vs', fragment: 'toon_fs',
+    vertexInputs: [{ location: 0, components: 3 }, { location: 1, components: 3 }, { location: 2, components: 2 },
+      { location: 4, components: 4 }, { location: 6, components: 1 }],
+  }]);
 });
 
 test('wgsl-check and wgsl-render share one command line: inputs, --json, --timeout-ms, --without-webgpu', () => {
