@@ -44,7 +44,8 @@ target_link_libraries(toonc_layering_probe PRIVATE toonc_emit)
 add_test(NAME layering.upward_include_fails
          COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target toonc_layering_probe)
 set_tests_properties(layering.upward_include_fails PROPERTIES
-                     PASS_REGULAR_EXPRESSION "pipeline/pipeline.h: No such file or directory")
+                     # GCC's words, then clang's (the sanitizer build)
+                     PASS_REGULAR_EXPRESSION "pipeline/pipeline.h: No such file or directory;'pipeline/pipeline.h' file not found")
 
 
 # Issue 15, build systems and CI. The installed CMake package, end to end: install the toonc

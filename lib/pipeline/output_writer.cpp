@@ -245,8 +245,6 @@ struct ListedOutput {
   std::string hash;
 };
 
-// The files an earlier build wrote, from its manifest: `build.outputs`, or for a manifest of a
-// toonc before it, the `files` and texture `file` entries. Empty when there is none.
 // The manifest's build record when it is the document's last member, as toonc writes it, parsed
 // alone: a no-op rebuild of 30 presets spent a quarter of its time lexing the ~70 KB of interface
 // description before it. Anything else (a record moved or nested by an edit, a manifest of an
@@ -264,6 +262,8 @@ nlohmann::json trailing_build_record(const std::string& text) {
   return nlohmann::json{{"build", std::move(record)}};
 }
 
+// The files an earlier build wrote, from its manifest: `build.outputs`, or for a manifest of a
+// toonc before it, the `files` and texture `file` entries. Empty when there is none.
 std::vector<ListedOutput> listed_outputs(const fs::path& folder, std::string* fingerprint = nullptr) {
   std::string text;
   std::vector<ListedOutput> out;
