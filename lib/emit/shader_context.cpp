@@ -151,8 +151,9 @@ TemplateContext map_context(const TemplateContext& ctx, ResourceId id) {
 }
 
 // templates/common/toon_surface.glsl with the coordinates (map_uv.glsl) of each map `bound` keeps,
-// in ResourceId order, checked against `helpers` (toon_normal_mapped calls them; the toon and
-// hatch skeletons, which print the surface, print the helpers above it).
+// in ResourceId order, checked against `helpers`: toon_normal_mapped calls them. The toon and
+// hatch skeletons print the helpers above the surface; the outline prints no helpers, and its
+// surface calls none (it binds the base map alone, for a cutout).
 shading::Library parse_surface(TemplateContext ctx, const Plan& plan, const shading::Library& helpers,
                                const std::function<bool(ResourceId)>& bound) {
   std::string uvs;
