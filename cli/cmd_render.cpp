@@ -150,14 +150,10 @@ int run_render_godot(const RenderArgs& a, const render::Scene& scene, const Glob
 }
 
 // `--target wgsl`: the frame the Vulkan renderer would draw, drawn from the WGSL by Chromium's
-// WebGPU (lib/wgsl_render). The edge pass is not drawn there yet: an edge preset's picture is its
-// toon, hatch and outline passes, and a warning says so.
+// WebGPU (lib/wgsl_render); with an edge pass, also its G-buffer and the edge outputs.
 bool render_wgsl(const RenderArgs& a, const BuildResult& build, const render::Scene& scene,
-                 const render::RenderOptions& options, render::RenderOutput* out, std::string* device,
+                 const render::RenderOptions& options, wgsl_render::WebGpuFrame* frame, std::string* device,
                  render::RenderError* error, int* code) {
-  if (build.plan.pass(PassKind::Edges))
-    std::cerr << "toonc: warning: " << a.preset << ": the WebGPU render does not draw the edge pass yet "
-              << "(docs/rendering.md, \"WebGPU\"): the picture has no edge lines\n";
   godot_engine::EngineLocation engine;
   if (!locate_godot(a.engine_dir, &engine, code)) {
     *error = {render::RenderErrorKind::EnvironmentMissing, "the WebGPU harness is not installed (scripts/install-godot-check.sh)"};
@@ -168,11 +164,8 @@ bool render_wgsl(const RenderArgs& a, const BuildResult& build, const render::Sc
     *error = {render::RenderErrorKind::VulkanFailure, "cannot create a work folder for the WebGPU render"};
     return false;
   }
-  wgsl_render::WebGpuFrame frame;
   std::string adapter;
-  if (!wgsl_render::render_preset(engine, build, scene, options, work.path(), &frame, &adapter, error)) return false;
-  out->image = std::move(frame.image);
-  out->gpu_ms = out->total_ms = frame.gpu_ms;
+  if (!wgsl_render::render_preset(engine, build, scene, options, work.path(), frame, &adapter, error)) return false;
   *device = "WebGPU (" + adapter + ")";
   return true;
 }
@@ -196,16 +189,31 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   render::RenderError rerr;
   compare::RenderCheck check;
   bool ok;
-  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr && a.target != "wgsl";
+  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
+  if (edge_pass && a.aa != 1) {
+    std::cerr << "toonc: error: the edge pass renders single-sampled (its G-buffer has one sample); drop --aa\n";
+    return kUsageError;
+  }
   std::string toon_not_compared;  // an edge preset on a scene the toon reference cannot draw: why
   const Target target = parse_render_target(a.target);
   std::unique_ptr<render::Renderer> renderer;
   std::string device;
+  wgsl_render::WebGpuFrame webgpu;
   if (a.target == "wgsl") {
-    ok = render_wgsl(a, build, scene, options, &check.gpu, &device, &rerr, &code);
+    ok = render_wgsl(a, build, scene, options, &webgpu, &device, &rerr, &code);
+    if (ok) {
+      // The toon picture compared with the toon reference: under the edge pass, its G-buffer color.
+      check.gpu.image = webgpu.has_edges ? webgpu.toon_image : webgpu.image;
+      check.gpu.gpu_ms = check.gpu.total_ms = webgpu.gpu_ms;
+    }
     if (ok && a.compare)
       ok = compare::check_output_against_reference(build.style, scene, options, compare::CompareOptions{},
                                                    a.probe_tolerance, &check, &rerr);
+    if (!ok && edge_pass && rerr.kind == render::RenderErrorKind::Unsupported) {
+      toon_not_compared = rerr.message;  // the edge pass is still compared, on any scene
+      ok = true;
+      rerr = {};
+    }
   } else if (!(renderer = open_renderer(a.device, &code))) {
     return code;
   } else if (device = renderer->device_name(); a.compare) {
@@ -226,11 +234,12 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   // the CPU edge reference with --compare (compare/edges_check.h).
   compare::EdgesCheck edges;
   bool has_edges = ok && edge_pass;
-  if (has_edges && a.aa != 1) {
-    std::cerr << "toonc: error: the edge pass renders single-sampled (its G-buffer has one sample); drop --aa\n";
-    return kUsageError;
-  }
-  if (has_edges && (ok = compare::check_edges(*renderer, build, target, scene, &edges, &rerr))) {
+  if (has_edges && a.target == "wgsl") {  // WebGPU drew the G-buffer and the edge pass itself
+    edges.gbuffer = std::move(webgpu.gbuffer);
+    edges.gpu = std::move(webgpu.edges);
+    compare::compare_with_edge_reference(build.style.edges, scene, &edges);
+    check.gpu.image = edges.gpu.image;
+  } else if (has_edges && (ok = compare::check_edges(*renderer, build, target, scene, &edges, &rerr))) {
     check.gpu.image = edges.gpu.image;
     check.gpu.gpu_ms += edges.gpu.gpu_ms;
   }
@@ -265,8 +274,6 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
                         {"output", a.out},         {"width", scene.width},        {"height", scene.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
-    // The WebGPU render does not draw the edge pass yet: say so where a script reads the result.
-    if (a.target == "wgsl" && build.plan.pass(PassKind::Edges)) j["not_drawn"] = {"edges"};
     if (!a.scene.model.empty())
       j["model"] = {{"file", a.scene.model}, {"triangles", scene.objects[0].model->indices.size() / 3}};
     if (a.compare) j["compare"] = toon_not_compared.empty() ? report_json(check)

@@ -68,10 +68,11 @@ int render_godot_column(const SheetArgs& a, const render::Scene& sphere, std::ma
 }
 
 std::vector<render::Scene> sheet_scenes(int size);
+constexpr int kEdgesCell = 3;  // after sheet_scenes' sphere, cube and plane
 
-// --target wgsl: every preset's cells (sphere, cube, and the plane when it hatches) drawn by
-// WebGPU in one browser boot, keyed by (preset, scene index). The edge pass is not drawn there
-// yet: an edge preset's edges cell is left out (said on stderr).
+// --target wgsl: every preset's cells (sphere, cube, the plane when it hatches, and the edges
+// scene through the edge pass when it has one) drawn by WebGPU in one browser boot, keyed by
+// (preset, kEdgesCell or the scene index).
 int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, ImageRGBA8>* cells) {
   int code = kOk;
   std::vector<wgsl_render::FramePackage> packages;
@@ -82,19 +83,23 @@ int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, 
   for (const std::string& preset : a.presets) {
     BuildResult build;
     if (!compile_for_render(preset, &build, &code)) return code;
-    if (build.plan.pass(PassKind::Edges))
-      std::cerr << "sheet: " << build.style.name << ": the WebGPU render does not draw the edge pass yet; its edges "
-                << "cell is left out\n";
-    for (int i = 0; i < 3; ++i) {
-      if (i == 2 && !build.plan.has(Feature::Hatching)) continue;
+    auto add = [&](int key, const render::Scene& scene, const render::RenderOptions& opts, bool edge_pass) {
       packages.emplace_back();
       render::RenderError rerr;
-      if (!wgsl_render::make_preset_frame_package(build, scenes[i], options, &packages.back(), &rerr)) {
+      if (!wgsl_render::make_preset_frame_package(build, scene, opts, &packages.back(), &rerr, edge_pass)) {
         std::cerr << "toonc: error: " << preset << ": " << rerr.message << "\n";
-        return render_error_exit_code(rerr);
+        code = render_error_exit_code(rerr);
+        return false;
       }
-      keys.emplace_back(preset, i);
+      keys.emplace_back(preset, key);
+      return true;
+    };
+    for (int i = 0; i < 3; ++i) {
+      if (i == 2 && !build.plan.has(Feature::Hatching)) continue;
+      if (!add(i, scenes[i], options, false)) return code;
     }
+    // The edge pass renders single-sampled whatever --aa says, as on Vulkan (its G-buffer has one sample).
+    if (build.plan.pass(PassKind::Edges) && !add(kEdgesCell, render::make_edges_scene(a.size), {}, true)) return code;
   }
   godot_engine::EngineLocation engine;
   if (!locate_godot(a.engine_dir, &engine, &code)) return code;
@@ -225,7 +230,9 @@ int run_sheet(const SheetArgs& a) {
     if (!draw(1, input)) return code;
     for (const render::Scene& model : models)
       if (!draw_scene(model, input)) return code;
-    if (build.plan.pass(PassKind::Edges) && !webgpu) {
+    if (build.plan.pass(PassKind::Edges) && webgpu) {
+      cells.push_back(webgpu_cells.at({preset, kEdgesCell}));
+    } else if (build.plan.pass(PassKind::Edges)) {
       // A preset with edge lines gets one more cell: the edges scene through the edge pass.
       compare::EdgesCheck edges;
       render::RenderError rerr;

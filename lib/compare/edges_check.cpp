@@ -46,10 +46,14 @@ bool check_edges_on(render::Renderer& renderer, const BuildResult& build, Target
     return false;
   }
   if (!render::render_edges(renderer, scene, c->gbuffer, input, &c->gpu, error)) return false;
-  c->reference = reference_edges(build.style.edges, c->gbuffer, scene.projection());
+  compare_with_edge_reference(build.style.edges, scene, c);
+  return true;
+}
+
+void compare_with_edge_reference(const EdgeStyle& style, const render::Scene& scene, EdgesCheck* c) {
+  c->reference = reference_edges(style, c->gbuffer, scene.projection());
   c->detection = compare_mask(c->gpu.first_pass, c->reference.mask, c->reference.ambiguous);
   c->final = compare_mask(c->gpu.final_rgba, c->reference.dilated, c->reference.ambiguous_dilated);
-  return true;
 }
 
 bool check_edges(render::Renderer& renderer, const BuildResult& build, Target target, const render::Scene& scene,

@@ -51,4 +51,8 @@ bool check_edges(render::Renderer& renderer, const BuildResult& build, Target ta
 bool check_edges_on(render::Renderer& renderer, const BuildResult& build, Target target, const render::Scene& scene,
                     EdgesCheck* check, render::RenderError* error);
 
+// The CPU edge reference on `check->gbuffer` and its masks against `check->gpu`, both already
+// filled (by check_edges_on, or by the WebGPU render, which draws both itself).
+void compare_with_edge_reference(const EdgeStyle& style, const render::Scene& scene, EdgesCheck* check);
+
 }  // namespace toonc::compare

@@ -45,8 +45,8 @@ ShaderModuleInput compile_prepass(const char* source, ShaderStage stage, const c
   return {out.spirv, reflect_spirv(out.spirv)};
 }
 
-// Frame for the screen pass: the camera's projection and the viewport; the object and light
-// members are identity / zero (the pass draws no object and no light).
+}  // namespace
+
 bool fill_screen_frame(const Scene& scene, const ResourceBinding& block, uint8_t* data, RenderError* error) {
   for (const BlockMember& m : block.members) {
     bool ok = true;
@@ -82,8 +82,6 @@ bool fill_edges_material(const std::vector<BlockValue>& values, const ResourceBi
   return true;
 }
 
-}  // namespace
-
 const ShaderModuleInput& gbuffer_prepass_vertex() {
   static const ShaderModuleInput m = compile_prepass(kPrepassVertex, ShaderStage::Vertex, "gbuffer_prepass.vert");
   return m;
@@ -94,6 +92,21 @@ const ShaderModuleInput& gbuffer_prepass_fragment() {
   return m;
 }
 
+Scene gbuffer_prepass_scene(const Scene& scene) {
+  Scene prepass = scene;
+  prepass.background = {0.5, 0.5, 1.0};  // the sky faces the camera: normal (0, 0, 1)
+  return prepass;
+}
+
+RenderInput gbuffer_prepass_input() {
+  RenderInput prepass;
+  PassInput& surface = prepass.passes.emplace_back();
+  surface.vertex = gbuffer_prepass_vertex();
+  surface.fragment = gbuffer_prepass_fragment();
+  surface.material_block = "none";
+  return prepass;
+}
+
 bool render_gbuffer(Renderer& renderer, const Scene& scene, const RenderInput& passes, GBuffer* g,
                     RenderError* error) {
   RenderOptions color_options;
@@ -101,14 +114,8 @@ bool render_gbuffer(Renderer& renderer, const Scene& scene, const RenderInput& p
   RenderOutput color;
   if (!renderer.render(scene, passes, color_options, &color, error)) return false;
 
-  // The prepass: same scene and camera, the renderer's own normal/depth shader, no outline hull.
-  Scene prepass_scene = scene;
-  prepass_scene.background = {0.5, 0.5, 1.0};  // the sky faces the camera: normal (0, 0, 1)
-  RenderInput prepass;
-  PassInput& surface = prepass.passes.emplace_back();
-  surface.vertex = gbuffer_prepass_vertex();
-  surface.fragment = gbuffer_prepass_fragment();
-  surface.material_block = "none";
+  const Scene prepass_scene = gbuffer_prepass_scene(scene);
+  const RenderInput prepass = gbuffer_prepass_input();
   RenderOptions prepass_options;
   prepass_options.float_target = true;
   prepass_options.clear_alpha = scene.camera.reversed_z ? 0.0f : 1.0f;  // the far plane's depth
@@ -155,11 +162,7 @@ bool render_edges(Renderer& renderer, const Scene& scene, const GBuffer& g, cons
     if (!run_screen_pass(renderer, pass, &out->final_rgba, &ms, error)) return false;
     out->gpu_ms += ms;
   }
-  out->image = ImageRGBA8(g.width, g.height);
-  for (size_t i = 0; i < size_t(g.width) * g.height; ++i) {
-    for (int c = 0; c < 3; ++c) out->image.pixels[i * 4 + c] = linear_to_srgb8(out->final_rgba[i * 4 + c]);
-    out->image.pixels[i * 4 + 3] = 255;
-  }
+  out->image = opaque_srgb_image(g.width, g.height, out->final_rgba);
   return true;
 }
 

@@ -49,4 +49,17 @@ bool make_edges_input(const BuildResult& build, Target target, EdgesPassInput* i
 const ShaderModuleInput& gbuffer_prepass_vertex();
 const ShaderModuleInput& gbuffer_prepass_fragment();
 
+// The prepass drawn after the scene's passes: the same scene and camera with the sky's normal
+// as its background, the renderer's own normal/depth shader as the only pass (no outline hull).
+// The WebGPU render (lib/wgsl_render) draws the same prepass from these.
+Scene gbuffer_prepass_scene(const Scene& scene);
+RenderInput gbuffer_prepass_input();
+
+// The uniform blocks of the edge screen passes: Frame gets the scene's projection and viewport
+// (object and light members identity / zero: the pass draws no object and no light),
+// EdgesMaterial the preset's values. False with *error for a member they do not know.
+bool fill_screen_frame(const Scene& scene, const ResourceBinding& block, uint8_t* data, RenderError* error);
+bool fill_edges_material(const std::vector<BlockValue>& values, const ResourceBinding& block, uint8_t* data,
+                         RenderError* error);
+
 }  // namespace toonc::render

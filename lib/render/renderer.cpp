@@ -889,4 +889,13 @@ uint8_t linear_to_srgb8(float v) {
   return uint8_t(std::lround(s * 255));
 }
 
+ImageRGBA8 opaque_srgb_image(int width, int height, const std::vector<float>& rgba) {
+  ImageRGBA8 image(width, height);
+  for (size_t i = 0; i < size_t(width) * height; ++i) {
+    for (int c = 0; c < 3; ++c) image.pixels[i * 4 + c] = linear_to_srgb8(rgba[i * 4 + c]);
+    image.pixels[i * 4 + 3] = 255;
+  }
+  return image;
+}
+
 }  // namespace toonc::render

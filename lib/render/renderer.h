@@ -158,4 +158,8 @@ std::string spirv_entry_point(const std::vector<uint32_t>& spirv);
 // Linear float -> 8-bit sRGB, rounding like a UNORM_SRGB store (NaN -> 0, clamped to [0, 1]).
 uint8_t linear_to_srgb8(float linear);
 
+// RGBA linear floats (top row first) -> an opaque sRGB-encoded image (alpha 255): how the edge
+// pass's float outputs become pictures.
+ImageRGBA8 opaque_srgb_image(int width, int height, const std::vector<float>& rgba);
+
 }  // namespace toonc::render

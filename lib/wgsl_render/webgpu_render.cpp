@@ -1,5 +1,6 @@
 #include "wgsl_render/webgpu_render.h"
 
+#include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -17,6 +18,45 @@ using render::RenderErrorKind;
 std::string read_all(const std::string& path) {
   std::string text;
   return read_file_text(path, &text) ? text : std::string();
+}
+
+// `stem.<name>`: `count` values of T (the page's texels, little-endian as this host), or false.
+template <typename T>
+bool read_texels(const std::string& stem, const std::string& name, size_t count, std::vector<T>* out,
+                 RenderError* error) {
+  std::string bytes = read_all(stem + "." + name);
+  if (bytes.size() != count * sizeof(T)) {
+    *error = {RenderErrorKind::VulkanFailure, "the WebGPU render wrote " + std::to_string(bytes.size()) + " bytes of " +
+                                                  name + ", not " + std::to_string(count * sizeof(T))};
+    return false;
+  }
+  out->resize(count);
+  std::memcpy(out->data(), bytes.data(), bytes.size());
+  return true;
+}
+
+// The edge package's outputs as the Vulkan edge pass gives them (render/edges_pass.h): the
+// normals as the 8-bit values the shaders read, the depth per pixel, the pictures encoded.
+bool read_edge_outputs(const std::string& stem, WebGpuFrame* f, RenderError* error) {
+  render::GBuffer& g = f->gbuffer;
+  const int w = f->image.width, h = f->image.height;
+  const size_t pixels = size_t(w) * h;
+  std::vector<uint8_t> normal8;
+  if (!read_texels(stem, "color.f32", pixels * 4, &g.color, error) ||
+      !read_texels(stem, "normal.rgba", pixels * 4, &normal8, error) ||
+      !read_texels(stem, "depth.f32", pixels, &g.depth, error) ||
+      !read_texels(stem, "edges_first.f32", pixels * 4, &f->edges.first_pass, error) ||
+      !read_texels(stem, "edges.f32", pixels * 4, &f->edges.final_rgba, error))
+    return false;
+  g.width = w;
+  g.height = h;
+  g.normal.resize(pixels * 4);
+  for (size_t i = 0; i < normal8.size(); ++i) g.normal[i] = normal8[i] / 255.0f;
+  f->has_edges = true;
+  f->edges.image = render::opaque_srgb_image(w, h, f->edges.final_rgba);
+  f->toon_image = render::opaque_srgb_image(w, h, g.color);
+  f->image = f->edges.image;
+  return true;
 }
 
 }  // namespace
@@ -90,6 +130,12 @@ bool render_frames(const godot_engine::EngineLocation& engine, const std::vector
     json package = json::parse(packages[i].json);
     WebGpuFrame f;
     f.image = ImageRGBA8(package.value("width", 0), package.value("height", 0));
+    f.gpu_ms = r.value("ms", 0.0);
+    if (package.contains("edges")) {
+      if (!read_edge_outputs(stems[i], &f, error)) return false;
+      out->frames.push_back(std::move(f));
+      continue;
+    }
     std::string pixels = read_all(stems[i] + ".rgba");
     if (pixels.size() != f.image.pixels.size()) {
       *error = {RenderErrorKind::VulkanFailure, "the WebGPU render of frame " + std::to_string(i) + " returned " +
@@ -98,7 +144,6 @@ bool render_frames(const godot_engine::EngineLocation& engine, const std::vector
       return false;
     }
     std::copy(pixels.begin(), pixels.end(), f.image.pixels.begin());
-    f.gpu_ms = r.value("ms", 0.0);
     out->frames.push_back(std::move(f));
   }
   return true;
@@ -110,7 +155,8 @@ bool render_preset(const godot_engine::EngineLocation& engine, const BuildResult
                    const render::RenderOptions& options, const std::string& work_dir, WebGpuFrame* out,
                    std::string* adapter, RenderError* error) {
   FramePackage package;
-  if (!make_preset_frame_package(build, scene, options, &package, error)) return false;
+  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
+  if (!make_preset_frame_package(build, scene, options, &package, error, edge_pass)) return false;
   WebGpuRun run;
   if (!render_frames(engine, {package}, work_dir, default_timeout_s(1), &run, error)) return false;
   *out = std::move(run.frames[0]);

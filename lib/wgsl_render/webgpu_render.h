@@ -10,14 +10,21 @@
 
 #include "godot_engine/godot_engine.h"
 #include "image/image.h"
+#include "render/edges_pass.h"
 #include "render/renderer.h"
 #include "wgsl_render/frame_package.h"
 
 namespace toonc::wgsl_render {
 
 struct WebGpuFrame {
-  ImageRGBA8 image;   // sRGB-encoded, as the lavapipe render's
+  ImageRGBA8 image;   // sRGB-encoded, as the lavapipe render's (with the edge pass: its picture)
   double gpu_ms = 0;  // submit to readback in the page (SwiftShader: CPU rasterization)
+  // A package with the edge pass: what render_gbuffer and render_edges give on Vulkan, read
+  // back from WebGPU, and the scene without its lines (the G-buffer color, sRGB-encoded here).
+  bool has_edges = false;
+  render::GBuffer gbuffer;
+  render::EdgesOutput edges;
+  ImageRGBA8 toon_image;
 };
 
 struct WebGpuRun {
@@ -34,7 +41,8 @@ bool render_frames(const godot_engine::EngineLocation& engine, const std::vector
 // The default time for `frames` packages: the browser boot plus each frame's draw on SwiftShader.
 int default_timeout_s(size_t frames);
 
-// One built preset (GLSL and WGSL targets) on `scene`: packaged and drawn in one boot.
+// One built preset (GLSL and WGSL targets) on `scene`: packaged and drawn in one boot, with its
+// edge pass when the plan has one.
 bool render_preset(const godot_engine::EngineLocation& engine, const BuildResult& build, const render::Scene& scene,
                    const render::RenderOptions& options, const std::string& work_dir, WebGpuFrame* out,
                    std::string* adapter, render::RenderError* error);

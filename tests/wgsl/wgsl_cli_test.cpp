@@ -34,17 +34,25 @@ TEST(CliWgslRender, RendersTheWgslWithWebGpuAndComparesWithTheReference) {
   EXPECT_TRUE(j["compare"]["pass"].get<bool>()) << out;
 }
 
-// The edge pass is not drawn by WebGPU yet: an edge preset renders without its lines, and both
-// the warning and the JSON report say so.
-TEST(CliWgslRender, AnEdgePresetSaysItsEdgePassIsNotDrawn) {
+// An edge preset is drawn with its edge pass, over WebGPU's own G-buffer, and its masks are
+// compared with the CPU edge reference, on the edges scene as on Vulkan.
+TEST(CliWgslRender, AnEdgePresetIsDrawnWithItsEdgePassAndCompared) {
   std::string out, err;
-  int code = test::run_cli("--json render " + test::source_path("style_presets/study_edges.json") + " -o " +
-                               out_path("cli_wgsl_edges.png") + " --size 64 --target wgsl",
+  int code = test::run_cli("--json render " + test::source_path("style_presets/comic_ink.json") + " -o " +
+                               out_path("cli_wgsl_edges.png") + " --size 64 --scene edges --target wgsl --compare",
                            &out, &err);
   ASSERT_EQ(code, 0) << err << out;
-  EXPECT_NE(err.find("does not draw the edge pass yet"), std::string::npos) << err;
   auto j = nlohmann::json::parse(out);
-  EXPECT_EQ(j["not_drawn"], nlohmann::json::array({"edges"})) << out;
+  EXPECT_FALSE(j.contains("not_drawn")) << out;
+  EXPECT_TRUE(j["compare"]["edges"]["pass"].get<bool>()) << out;
+  EXPECT_GT(j["compare"]["edges"]["line_pixels"].get<int>(), 100) << out;
+  EXPECT_EQ(j["compare"]["edges"]["unexplained"].get<int>(), 0) << out;
+  // Like the Vulkan edge pass, it has one sample.
+  code = test::run_cli("render " + test::source_path("style_presets/comic_ink.json") + " -o " +
+                           out_path("cli_wgsl_edges_aa.png") + " --size 64 --target wgsl --aa 4",
+                       &out, &err);
+  EXPECT_EQ(code, 2) << out << err;
+  EXPECT_NE(err.find("single-sampled"), std::string::npos) << err;
 }
 
 // WebGPU has 1 or 4 samples per pixel: 8 is refused (a usage error), not drawn with fewer.
@@ -58,8 +66,7 @@ TEST(CliWgslRender, EightSamplesAreRefused) {
 }
 
 // The same sheet through WebGPU and through Vulkan (4x MSAA, the sheet's default): the cells
-// are the same frames, cast shadows included, so the sheets agree. An edge preset's edges cell is left out of the WebGPU
-// sheet, and stderr says so.
+// are the same frames, cast shadows included, so the sheets agree, edges cells included.
 TEST(CliWgslSheet, AgreesWithTheVulkanSheet) {
   std::string webgpu = out_path("sheet_wgsl.png"), vulkan = out_path("sheet_glsl.png"), out, err;
   const std::string presets = test::source_path("style_presets/anime_cel.json") + " " +
@@ -83,12 +90,22 @@ TEST(CliWgslSheet, AgreesWithTheVulkanSheet) {
   EXPECT_TRUE(r.pass) << r.summary();
   EXPECT_GT(r.psnr, 40.0) << r.summary();
 
-  ASSERT_EQ(test::run_cli("sheet " + test::source_path("style_presets/study_edges.json") + " -o " +
-                              out_path("sheet_wgsl_edges.png") + " --size 48 --aa 1 --target wgsl",
-                          &out, &err),
+  // An edge preset's sheet has its edges cell from WebGPU's edge pass: the same as Vulkan's by
+  // the same rule. Single-sampled (--aa 1), its silhouettes break coverage ties the other way at
+  // full contrast on a few pixels (measured 37.2 dB), so 35 dB here.
+  const std::string edges_wgsl = out_path("sheet_wgsl_edges.png"), edges_vulkan = out_path("sheet_glsl_edges.png");
+  const std::string edges_preset = test::source_path("style_presets/study_edges.json");
+  ASSERT_EQ(test::run_cli("sheet " + edges_preset + " -o " + edges_wgsl + " --size 48 --aa 1 --target wgsl", &out, &err),
             0)
       << err;
-  EXPECT_NE(err.find("does not draw the edge pass yet"), std::string::npos) << err;
+  ASSERT_EQ(test::run_cli("sheet " + edges_preset + " -o " + edges_vulkan + " --size 48 --aa 1", &out, &err), 0) << err;
+  ASSERT_TRUE(read_png(edges_wgsl, &a, &error)) << error;
+  ASSERT_TRUE(read_png(edges_vulkan, &b, &error)) << error;
+  ASSERT_EQ(a.width, b.width);
+  EXPECT_GE(a.width, 3 * 48) << "the sheet has no edges cell";
+  compare::CompareReport edges = compare::compare_images(a, b, options);
+  EXPECT_TRUE(edges.pass) << edges.summary();
+  EXPECT_GT(edges.psnr, 35.0) << edges.summary();
 }
 
 }  // namespace

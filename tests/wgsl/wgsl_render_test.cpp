@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/away_from_edges.h"
+#include "compare/edges_check.h"
 #include "compare/render_check.h"
 #include "render/preset_input.h"
 #include "render/preset_render_util.h"
@@ -56,13 +57,38 @@ struct PresetFrames {
   compare::RenderCheck webgpu;  // the WebGPU picture against the CPU reference
   render::RenderOutput lavapipe;
   bool hatching = false;        // a pass samples the hatch pattern (trilinear, with mips)
+  // A preset with edge lines: both edge pictures, and WebGPU's masks against the CPU edge
+  // reference on WebGPU's own G-buffer (compare/edges_check.h), as the GLSL edge tests do.
+  bool edges = false;
+  compare::EdgesCheck webgpu_edges;
+  ImageRGBA8 lavapipe_edges;
 };
 struct AllFrames {
   std::string error;  // why there are none
   std::string adapter;
   int wall_ms = 0;
   std::map<std::string, PresetFrames> presets;  // by preset path
+  compare::EdgesCheck misregistered_edges;      // study_edges with its lines moved by one pixel
 };
+
+// study_edges's edge package with the detection pass reading one pixel to the left of the
+// fragment: lines one pixel off, which the comparison with the CPU edge reference must catch.
+bool misregistered_edge_package(const BuildResult& build, wgsl_render::FramePackage* package,
+                                render::RenderError* error) {
+  if (!wgsl_render::make_preset_frame_package(build, test_scene(), {}, package, error, true)) return false;
+  nlohmann::json j = nlohmann::json::parse(package->json);
+  std::string& code = j["edges"]["screen_passes"][0]["code"].get_ref<std::string&>();
+  const std::string fragment = "fn edges_fs(@builtin(position) frag_coord: vec4f) -> @location(0) vec4f {\n"
+                               "\tlet p = vec2i(frag_coord.xy);";
+  size_t at = code.find(fragment);
+  if (at == std::string::npos) {
+    *error = {render::RenderErrorKind::BadInput, "edges_fs no longer starts with `let p = vec2i(frag_coord.xy);`"};
+    return false;
+  }
+  code.insert(at + fragment.size() - 1, " - vec2i(1, 0)");
+  package->json = j.dump();
+  return true;
+}
 
 const AllFrames& all_frames() {
   static AllFrames all = [] {
@@ -89,10 +115,17 @@ const AllFrames& all_frames() {
         a.error = presets[i] + ": shaders did not validate:\n" + builds.back().diagnostics.format();
         return a;
       }
-      if (!wgsl_render::make_preset_frame_package(builds.back(), test_scene(), {}, &packages[i], &error)) {
+      const bool edges = builds.back().plan.pass(PassKind::Edges) != nullptr;
+      if (!wgsl_render::make_preset_frame_package(builds.back(), test_scene(), {}, &packages[i], &error, edges)) {
         a.error = presets[i] + ": " + error.message;
         return a;
       }
+    }
+    const BuildResult study_edges = build_for_wgsl_render(test::source_path("style_presets/study_edges.json"));
+    packages.emplace_back();
+    if (!misregistered_edge_package(study_edges, &packages.back(), &error)) {
+      a.error = "study_edges, misregistered: " + error.message;
+      return a;
     }
     std::string work = temp_dir("presets");
     wgsl_render::WebGpuRun run;
@@ -107,7 +140,9 @@ const AllFrames& all_frames() {
     for (size_t i = 0; i < presets.size(); ++i) {
       PresetFrames& f = a.presets[presets[i]];
       f.hatching = builds[i].plan.has(Feature::Hatching);
-      f.webgpu.gpu.image = run.frames[i].image;
+      f.edges = run.frames[i].has_edges;
+      // The toon picture (under the edge pass: the G-buffer's color) against the toon reference.
+      f.webgpu.gpu.image = f.edges ? run.frames[i].toon_image : run.frames[i].image;
       if (!compare::check_output_against_reference(builds[i].style, test_scene(), {}, {}, compare::kProbeTolerance,
                                                    &f.webgpu, &error)) {
         a.error = presets[i] + ": " + error.message;
@@ -123,7 +158,22 @@ const AllFrames& all_frames() {
       std::string base = testing::test_output_dir() + "/" + preset_name(presets[i]) + "-webgpu";
       write_png(base + ".png", f.webgpu.gpu.image, nullptr);
       write_png(base + "-vs-lavapipe-diff.png", compare::diff_image(f.webgpu.gpu.image, f.lavapipe.image, {}), nullptr);
+      if (!f.edges) continue;
+      f.webgpu_edges.gbuffer = run.frames[i].gbuffer;
+      f.webgpu_edges.gpu = run.frames[i].edges;
+      compare::compare_with_edge_reference(builds[i].style.edges, test_scene(), &f.webgpu_edges);
+      compare::EdgesCheck vulkan_edges;
+      if (!compare::check_edges(*renderer, builds[i], Target::Glsl, test_scene(), &vulkan_edges, &error)) {
+        a.error = presets[i] + ": lavapipe's edge pass: " + error.message;
+        return a;
+      }
+      f.lavapipe_edges = vulkan_edges.gpu.image;
+      write_png(base + "-edges.png", f.webgpu_edges.gpu.image, nullptr);
     }
+    const wgsl_render::WebGpuFrame& misregistered = run.frames.back();
+    a.misregistered_edges.gbuffer = misregistered.gbuffer;
+    a.misregistered_edges.gpu = misregistered.edges;
+    compare::compare_with_edge_reference(study_edges.style.edges, test_scene(), &a.misregistered_edges);
     std::printf("WebGPU (%s): %zu presets drawn in one browser boot, %d ms\n", a.adapter.c_str(), presets.size(),
                 a.wall_ms);
     return a;
@@ -145,6 +195,26 @@ void expect_agrees_with_lavapipe(const PresetFrames& f, const std::string& prese
               preset_name(preset).c_str(), away.max_abs, away.near_edge_fraction * 100, r.summary().c_str());
   EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << preset << ": the WebGPU and lavapipe renders differ away from band edges";
   EXPECT_TRUE(r.pass) << preset << ": the WebGPU and lavapipe renders differ at band edges: " << r.summary();
+  EXPECT_LT(r.edge_mean_px, 0.25) << preset << ": " << r.summary();
+}
+
+// The edge pass drawn by WebGPU from its own G-buffer: its masks (the detection pass and, for
+// lines wider than a pixel, the dilation) agree with the CPU edge reference on that G-buffer
+// under the GLSL edge tests' rule (no unexplained pixel, at most 0.5% flipped at a threshold),
+// and its picture agrees with lavapipe's edge picture by the rule of the toon pictures above.
+void expect_edges_agree(const PresetFrames& f, const std::string& preset) {
+  const compare::EdgesCheck& e = f.webgpu_edges;
+  std::printf("%s webgpu edges: %d line pixels, %d unexplained, %d near-threshold\n", preset_name(preset).c_str(),
+              e.final.line_pixels, e.detection.unexplained + e.final.unexplained,
+              e.detection.near_threshold + e.final.near_threshold);
+  EXPECT_GT(e.final.line_pixels, 100) << preset << ": the WebGPU edge pass drew no lines";
+  EXPECT_TRUE(e.pass()) << preset << ": the WebGPU edge masks differ from the CPU edge reference";
+  compare::AwayFromEdges away = compare::compare_away_from_edges(e.gpu.image, f.lavapipe_edges);
+  compare::CompareReport r = compare::compare_images(e.gpu.image, f.lavapipe_edges, {});
+  std::printf("%s webgpu vs lavapipe edge picture: max %d levels away from edges, everywhere: %s\n",
+              preset_name(preset).c_str(), away.max_abs, r.summary().c_str());
+  EXPECT_LE(away.max_abs, 1) << preset << ": the WebGPU and lavapipe edge pictures differ away from edges";
+  EXPECT_TRUE(r.pass) << preset << ": " << r.summary();
   EXPECT_LT(r.edge_mean_px, 0.25) << preset << ": " << r.summary();
 }
 
@@ -175,8 +245,46 @@ TEST(WgslRender, EveryBundledPresetAgreesWithLavapipeAndTheReference) {
     const PresetFrames& f = all.presets.at(preset);
     expect_agrees_with_lavapipe(f, preset);
     testing::expect_matches_reference(f.webgpu, preset + " webgpu");
+    if (f.edges) expect_edges_agree(f, preset);
   }
   expect_maps_all_agrees_with_lavapipe(all.presets.at(maps_all_input()));
+  // The comparison can fail: lines one pixel off do not pass for the reference's.
+  const compare::EdgesCheck& wrong = all.misregistered_edges;
+  EXPECT_FALSE(wrong.pass()) << "lines moved by a pixel passed the edge comparison";
+  EXPECT_GT(wrong.detection.unexplained, 50) << "lines moved by a pixel: " << wrong.detection.unexplained
+                                             << " unexplained pixels";
+}
+
+// With the edge pass, the package draws the scene into the G-buffer's float color, then the
+// renderer's prepass, then the edge shaders (detection, and dilation for wide lines) with the
+// bindings of the GLSL reflection.
+TEST(WgslFramePackage, DescribesTheEdgePass) {
+  BuildResult build = build_for_wgsl_render(test::source_path("style_presets/comic_ink.json"));
+  ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();
+  wgsl_render::FramePackage package;
+  render::RenderError error;
+  ASSERT_TRUE(wgsl_render::make_preset_frame_package(build, test_scene(), {}, &package, &error, true)) << error.message;
+  nlohmann::json j = nlohmann::json::parse(package.json);
+  EXPECT_EQ(j["color_format"], "rgba32float");
+  ASSERT_TRUE(j.contains("edges"));
+  EXPECT_EQ(j["edges"]["prepass"]["draws"].size(), 1u);
+  ASSERT_EQ(j["edges"]["screen_passes"].size(), 2u);  // comic_ink's lines are wider than a pixel
+  EXPECT_EQ(j["edges"]["screen_passes"][0]["fragment_entry"], "edges_fs");
+  EXPECT_EQ(j["edges"]["screen_passes"][1]["fragment_entry"], "edges_dilate_fs");
+  std::set<std::string> textures;
+  for (const auto& e : j["edges"]["screen_passes"][1]["entries"])
+    if (e.contains("texture")) textures.insert(e["texture"].get<std::string>());
+  EXPECT_TRUE(textures.count("edge_mask")) << "the dilation pass reads the detection pass's output";
+  // Without it the same build draws the toon frame only, into the sRGB picture.
+  ASSERT_TRUE(wgsl_render::make_preset_frame_package(build, test_scene(), {}, &package, &error)) << error.message;
+  j = nlohmann::json::parse(package.json);
+  EXPECT_EQ(j["color_format"], "rgba8unorm-srgb");
+  EXPECT_FALSE(j.contains("edges"));
+  // The edge pass has one sample (as on Vulkan): 4x MSAA is refused, not drawn single-sampled.
+  render::RenderOptions msaa4;
+  msaa4.samples = 4;
+  EXPECT_FALSE(wgsl_render::make_preset_frame_package(build, test_scene(), msaa4, &package, &error, true));
+  EXPECT_EQ(error.kind, render::RenderErrorKind::Unsupported);
 }
 
 // The package is the renderer's frame: the passes in the renderer's order with its pipeline

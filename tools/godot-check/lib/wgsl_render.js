@@ -2,7 +2,8 @@
 // wgsl-render: draws frame packages written by toonc (lib/wgsl_render/frame_package.h) with
 // Chromium's WebGPU on SwiftShader, one browser boot for all of them. For `frame.json` it serves
 // `frame.bin` (the bytes the package's ranges point into) and writes `frame.rgba` (the
-// rgba8unorm-srgb target, width x height x 4 bytes, rows top first). WebGPU unavailable is a
+// rgba8unorm-srgb target, width x height x 4 bytes, rows top first), or for a package with the
+// edge pass the G-buffer and the edge outputs as raw texels (floats little-endian). WebGPU unavailable is a
 // loud failure (exit 3), never a skip.
 
 const fs = require('node:fs');
@@ -33,10 +34,15 @@ async function main(argv) {
         else process.stderr.write(`${frame}: error: ${r.error}\n`);
         continue;
       }
-      const target = frame.replace(/\.json$/, '.rgba');
-      fs.writeFileSync(target, Buffer.from(r.pixels, 'base64'));
-      if (options.json) out({ frame, ok: true, ms: r.ms });
-      else process.stdout.write(`OK ${frame} -> ${target} (${r.ms.toFixed(1)} ms)\n`);
+      // Each output beside the package: frame.rgba (the picture), or with the edge pass the
+      // G-buffer and both edge outputs (frame.color.f32, .normal.rgba, .depth.f32, .edges_first.f32, .edges.f32).
+      const written = Object.entries(r.outputs).map(([name, base64]) => {
+        const target = frame.replace(/\.json$/, '.' + name);
+        fs.writeFileSync(target, Buffer.from(base64, 'base64'));
+        return target;
+      });
+      if (options.json) out({ frame, ok: true, ms: r.ms, outputs: Object.keys(r.outputs) });
+      else process.stdout.write(`OK ${frame} -> ${written.join(', ')} (${r.ms.toFixed(1)} ms)\n`);
     }
     return failed ? 1 : 0;
   });
