@@ -357,9 +357,9 @@ bool make_frame_package(const render::Scene& scene, const render::RenderInput& i
     *error = {RenderErrorKind::Unsupported, "the edge pass renders single-sampled (its G-buffer has one sample)"};
     return false;
   }
-  if (options.float_target) {
-    *error = {RenderErrorKind::Unsupported, "the WebGPU render chooses its target itself (rgba32float under the edge "
-                                            "pass, else rgba8unorm-srgb)"};
+  if (options.float_target && options.samples != 1) {
+    *error = {RenderErrorKind::Unsupported, "WebGPU has no multisampled rgba32float target: the float target has one "
+                                            "sample"};
     return false;
   }
   out->blob.clear();
@@ -368,9 +368,9 @@ bool make_frame_package(const render::Scene& scene, const render::RenderInput& i
   j["width"] = scene.width;
   j["height"] = scene.height;
   j["samples"] = options.samples;
-  // Under the edge pass the scene is the G-buffer's color: linear floats, as the Vulkan
-  // renderer's RGBA32F target (render_gbuffer); else the sRGB picture itself.
-  j["color_format"] = edges ? "rgba32float" : "rgba8unorm-srgb";
+  // The float target (and under the edge pass the G-buffer's color): linear floats, as the
+  // Vulkan renderer's RGBA32F target; else the sRGB picture itself.
+  j["color_format"] = edges || options.float_target ? "rgba32float" : "rgba8unorm-srgb";
   j["clear"] = {scene.background.x, scene.background.y, scene.background.z, options.clear_alpha};
   j["depth_clear"] = scene.camera.reversed_z ? 0.0 : 1.0;  // the far plane
   j["depth_compare"] = scene.camera.reversed_z ? "greater-equal" : "less-equal";

@@ -36,7 +36,9 @@ struct FramePackage {
 };
 
 // False with *error set when the input cannot be described (an unknown block member, a missing
-// texture, a sample count WebGPU does not have: it offers 1 and 4). With `edges`, the scene's
+// texture, a sample count WebGPU does not have: it offers 1 and 4, and 1 only for the float
+// target). `options.float_target` draws into rgba32float, as the Vulkan renderer's RGBA32F
+// target, and the page returns its floats. With `edges`, the scene's
 // passes draw the G-buffer's color (rgba32float) and the edge pass follows, as
 // render_gbuffer + render_edges do on Vulkan; the page then returns the G-buffer and both
 // edge outputs (webgpu_render.h).

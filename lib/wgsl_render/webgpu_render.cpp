@@ -136,6 +136,13 @@ bool render_frames(const godot_engine::EngineLocation& engine, const std::vector
       out->frames.push_back(std::move(f));
       continue;
     }
+    if (package.value("color_format", std::string()) == "rgba32float") {
+      const int w = f.image.width, h = f.image.height;
+      if (!read_texels(stems[i], "color.f32", size_t(w) * h * 4, &f.linear, error)) return false;
+      f.image = render::opaque_srgb_image(w, h, f.linear);
+      out->frames.push_back(std::move(f));
+      continue;
+    }
     std::string pixels = read_all(stems[i] + ".rgba");
     if (pixels.size() != f.image.pixels.size()) {
       *error = {RenderErrorKind::VulkanFailure, "the WebGPU render of frame " + std::to_string(i) + " returned " +

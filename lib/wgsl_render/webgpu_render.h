@@ -18,6 +18,7 @@ namespace toonc::wgsl_render {
 
 struct WebGpuFrame {
   ImageRGBA8 image;   // sRGB-encoded, as the lavapipe render's (with the edge pass: its picture)
+  std::vector<float> linear;  // the float target's RGBA, as the shaders wrote it (`image` encodes it)
   double gpu_ms = 0;  // submit to readback in the page (SwiftShader: CPU rasterization)
   // A package with the edge pass: what render_gbuffer and render_edges give on Vulkan, read
   // back from WebGPU, and the scene without its lines (the G-buffer color, sRGB-encoded here).

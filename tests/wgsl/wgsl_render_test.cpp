@@ -51,11 +51,19 @@ BuildResult build_for_wgsl_render(const std::string& preset) {
 
 std::string maps_all_input() { return test::source_path("tests/golden/inputs/maps_all.json"); }
 
+render::RenderOptions float_target() {
+  render::RenderOptions options;
+  options.float_target = true;
+  return options;
+}
+
 // Every bundled preset (and maps_all) drawn once by WebGPU, one browser boot for all, and once by
 // lavapipe.
 struct PresetFrames {
   compare::RenderCheck webgpu;  // the WebGPU picture against the CPU reference
   render::RenderOutput lavapipe;
+  render::RenderOutput lavapipe_float;  // into RGBA32F: blended in float, encoded once on the CPU
+  ImageRGBA8 webgpu_float;               // hatching: WebGPU's rgba32float target, encoded the same way
   bool hatching = false;        // a pass samples the hatch pattern (trilinear, with mips)
   // A preset with edge lines: both edge pictures, and WebGPU's masks against the CPU edge
   // reference on WebGPU's own G-buffer (compare/edges_check.h), as the GLSL edge tests do.
@@ -121,6 +129,17 @@ const AllFrames& all_frames() {
         return a;
       }
     }
+    // The presets that blend (hatching) once more into the float target, blended in float.
+    std::vector<size_t> float_frames;  // preset index of each
+    for (size_t i = 0; i < presets.size(); ++i) {
+      if (!builds[i].plan.has(Feature::Hatching)) continue;
+      packages.emplace_back();
+      if (!wgsl_render::make_preset_frame_package(builds[i], test_scene(), float_target(), &packages.back(), &error)) {
+        a.error = presets[i] + ", float target: " + error.message;
+        return a;
+      }
+      float_frames.push_back(i);
+    }
     const BuildResult study_edges = build_for_wgsl_render(test::source_path("style_presets/study_edges.json"));
     packages.emplace_back();
     if (!misregistered_edge_package(study_edges, &packages.back(), &error)) {
@@ -151,7 +170,8 @@ const AllFrames& all_frames() {
       render::RenderInput input;
       std::string why;
       if (!render::make_render_input(builds[i], Target::Glsl, &input, &why) ||
-          !renderer->render(test_scene(), input, {}, &f.lavapipe, &error)) {
+          !renderer->render(test_scene(), input, {}, &f.lavapipe, &error) ||
+          !renderer->render(test_scene(), input, float_target(), &f.lavapipe_float, &error)) {
         a.error = presets[i] + ": " + why + error.message;
         return a;
       }
@@ -170,6 +190,8 @@ const AllFrames& all_frames() {
       f.lavapipe_edges = vulkan_edges.gpu.image;
       write_png(base + "-edges.png", f.webgpu_edges.gpu.image, nullptr);
     }
+    for (size_t k = 0; k < float_frames.size(); ++k)
+      a.presets[presets[float_frames[k]]].webgpu_float = run.frames[presets.size() + k].image;
     const wgsl_render::WebGpuFrame& misregistered = run.frames.back();
     a.misregistered_edges.gbuffer = misregistered.gbuffer;
     a.misregistered_edges.gpu = misregistered.edges;
@@ -184,16 +206,37 @@ const AllFrames& all_frames() {
 // The rule: within one 8-bit level away from band edges (compare/away_from_edges.h); at
 // the edges themselves the two GPUs may break a coverage or threshold tie the other way, so
 // there the pictures must pass the comparison's OR of criteria (an edge moved by at most a
-// pixel) with band edges where the other puts them. The hatch pattern's trilinear filtering
-// differs by up to 2 levels between SwiftShader and llvmpipe inside the strokes (measured: 32
-// of 9216 pixels for study_hatch; docs/rendering.md, "WebGPU"): held to 2 there, not hidden.
+// pixel) with band edges where the other puts them.
+//
+// The level is held against lavapipe's render into its float target, blended in float and
+// encoded once on the CPU, and lavapipe's own 8-bit sRGB render is held to the same. An sRGB
+// target rounds twice where the hatch pass blends: the toon color is stored in 8 bits, then
+// decoded, blended and encoded again, each GPU to its own precision. Measured: study_hatch's
+// WebGPU and lavapipe 8-bit renders are each within 1 level of the float render, on opposite
+// sides on a few dozen pixels inside the strokes (30 of 9216 differ by 2 from each other). With
+// every sampling tried on both sides (trilinear, one mip level, nearest, nearest with one level)
+// those 2 levels stayed, and with the strokes' soft edges masked (the hatch reference's gain)
+// too; with both GPUs blending into their float targets they agree within a level: the blend's
+// rounding is the cause, so the two 8-bit renders may differ by 2 there.
 void expect_agrees_with_lavapipe(const PresetFrames& f, const std::string& preset) {
-  compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
+  compare::AwayFromEdges away = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe_float.image);
+  compare::AwayFromEdges lavapipe_8bit = compare::compare_away_from_edges(f.lavapipe.image, f.lavapipe_float.image);
+  compare::AwayFromEdges both_8bit = compare::compare_away_from_edges(f.webgpu.gpu.image, f.lavapipe.image);
   compare::CompareReport r = compare::compare_images(f.webgpu.gpu.image, f.lavapipe.image, {});
-  std::printf("%s webgpu vs lavapipe glsl: max %d levels away from band edges (%.1f%% of the pixels near one), "
-              "everywhere: %s\n",
-              preset_name(preset).c_str(), away.max_abs, away.near_edge_fraction * 100, r.summary().c_str());
-  EXPECT_LE(away.max_abs, f.hatching ? 2 : 1) << preset << ": the WebGPU and lavapipe renders differ away from band edges";
+  std::printf("%s webgpu vs lavapipe glsl (float target): max %d levels away from band edges (%.1f%% of the pixels "
+              "near one); lavapipe's 8-bit render vs its float one %d, webgpu vs it %d; everywhere: %s\n",
+              preset_name(preset).c_str(), away.max_abs, away.near_edge_fraction * 100, lavapipe_8bit.max_abs,
+              both_8bit.max_abs, r.summary().c_str());
+  EXPECT_LE(away.max_abs, 1) << preset << ": the WebGPU and lavapipe renders differ away from band edges";
+  EXPECT_LE(lavapipe_8bit.max_abs, 1) << preset << ": lavapipe's 8-bit target rounds by more than a level";
+  EXPECT_LE(both_8bit.max_abs, f.hatching ? 2 : 1) << preset << ": the two 8-bit renders differ by more than "
+                                                            "their two roundings";
+  if (f.hatching) {
+    compare::AwayFromEdges floats = compare::compare_away_from_edges(f.webgpu_float, f.lavapipe_float.image);
+    std::printf("%s webgpu vs lavapipe, both float targets: max %d levels away from band edges\n",
+                preset_name(preset).c_str(), floats.max_abs);
+    EXPECT_LE(floats.max_abs, 1) << preset << ": blended in float, the two GPUs still differ by more than a level";
+  }
   EXPECT_TRUE(r.pass) << preset << ": the WebGPU and lavapipe renders differ at band edges: " << r.summary();
   EXPECT_LT(r.edge_mean_px, 0.25) << preset << ": " << r.summary();
 }

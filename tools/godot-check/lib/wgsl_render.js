@@ -34,8 +34,9 @@ async function main(argv) {
         else process.stderr.write(`${frame}: error: ${r.error}\n`);
         continue;
       }
-      // Each output beside the package: frame.rgba (the picture), or with the edge pass the
-      // G-buffer and both edge outputs (frame.color.f32, .normal.rgba, .depth.f32, .edges_first.f32, .edges.f32).
+      // Each output beside the package: frame.rgba (the picture), frame.color.f32 (the float
+      // target), or with the edge pass the G-buffer and both edge outputs (frame.color.f32,
+      // .normal.rgba, .depth.f32, .edges_first.f32, .edges.f32).
       const written = Object.entries(r.outputs).map(([name, base64]) => {
         const target = frame.replace(/\.json$/, '.' + name);
         fs.writeFileSync(target, Buffer.from(base64, 'base64'));
