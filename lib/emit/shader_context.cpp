@@ -142,11 +142,14 @@ std::string control_expression(ControlSource source) {
   return std::string(reads_vertex_color(source) ? "vertex_color." : "control.") + kChannels[channel];
 }
 
-// ctx for one map's pieces (map_texel, map_uv.glsl): its name and whether it scales its uv.
+// ctx for one map's pieces (map_texel, map_uv.glsl): its name, whether it scales its uv, and
+// whether its texels are colors the toon math reads as linear light (an sRGB map other than the
+// base map, which is multiplied by base_color and handed over as ALBEDO).
 TemplateContext map_context(const TemplateContext& ctx, ResourceId id) {
   TemplateContext one = ctx;
   one.values["map"] = map_prefix(id);
   one.set_flag("map_uv", ctx.flags.count("maps_" + std::string(map_prefix(id)) + "_uv") != 0);
+  one.set_flag("map_linear_color", make_resource(id).srgb && id != ResourceId::BaseMap);
   return one;
 }
 

@@ -283,9 +283,9 @@ Vec3 shade(const Context& c, const Raw& r, const Widths& w, PixelInfo* info) {
   if (s.multi_light == MultiLightPolicy::Accumulate && !r.d.empty()) {
     Vec3 hue_num;
     double hue_den = 0;
-    for (size_t i = 0; i < r.d.size(); ++i) {
-      hue_num = hue_num + r.radiance[i] * r.d[i];
-      hue_den += luminance(r.radiance[i]) * r.d[i];
+    for (size_t i = 0; i < r.d.size(); ++i) {  // weights d_i + 2^-10: never all zero
+      hue_num = hue_num + r.radiance[i] * (r.d[i] + kTieWidth);
+      hue_den += luminance(r.radiance[i]) * (r.d[i] + kTieWidth);
     }
     Vec3 hue = clamp01(hue_num * (1.0 / std::max(hue_den, 1e-4)));
     Vec3 diffuse = mul(hue, band_tone(c, r.d_sum, feather_width(fd, w.d_sum), surf.shade_tint) +

@@ -123,9 +123,11 @@ void toon_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{
 }
 {{/lights_accumulate}}
 {{#lights_accumulate}}
-// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x N.L, a: luminance
-// x N.L){{#specular}} and its highlight to `specular`{{/specular}}. Bands are applied once, to the total, by
-// toon_resolve_accumulated.
+// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x (N.L + 2^-10), the
+// hue's weights; a: luminance x N.L, the intensity){{#specular}} and its highlight to `specular`{{/specular}}. Bands are
+// applied once, to the total, by toon_resolve_accumulated. The hue's weights never reach 0, so
+// where no light reaches (N.L <= 0 for all) the shade side keeps the lights' hue, as per_light
+// gives it, instead of turning black at the terminator.
 void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, float shadow{{/shadow}}{{#maps_lighting}}, ToonSurface surface{{/maps_lighting}}, inout vec4 sum{{#specular}}, inout vec3 specular{{/specular}}) {
 	float d = clamp(dot(N, L){{#controls_shading_shift}} + surface.shading_shift{{/controls_shading_shift}}, 0.0, 1.0);
 {{#shadows_fold}}
@@ -134,7 +136,7 @@ void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, flo
 {{#shadows_after}}
 	radiance *= shadow;
 {{/shadows_after}}
-	sum += vec4(radiance * d, toon_luminance(radiance) * d);
+	sum += vec4(radiance * (d + 0.0009765625), toon_luminance(radiance) * d);
 {{#specular}}
 	vec3 light_specular = radiance * toon_specular(N, V, L, d){{#controls_specular_mask}} * surface.specular_mask{{/controls_specular_mask}};
 {{#lights_clamp}}
@@ -145,10 +147,10 @@ void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance{{#shadow}}, flo
 }
 
 // Accumulate-then-quantize, step 2: bands the summed intensity once and colors it by the
-// lights' average hue.
+// lights' average hue (luminance is linear, so the weights' own luminance normalizes them).
 vec3 toon_resolve_accumulated(vec3 N, vec3 V, vec4 sum{{#maps_lighting}}, ToonSurface surface{{/maps_lighting}}) {
 	float d = clamp(sum.a, 0.0, 1.0);
-	vec3 hue = clamp(sum.rgb / max(sum.a, 0.0001), 0.0, 1.0);
+	vec3 hue = clamp(sum.rgb / max(toon_luminance(sum.rgb), 0.0001), 0.0, 1.0);
 	vec3 tone = toon_band_tone(d{{#maps_shade}}, surface.shade_tint{{/maps_shade}});
 {{#rim}}
 	tone += toon_rim(N, V, d){{#controls_rim_mask}} * surface.rim_mask{{/controls_rim_mask}};

@@ -128,23 +128,25 @@ vec3 toon_rim(vec3 N, vec3 V, float n_dot_l) {
 	return lit * rim_strength * rim_color;
 }
 
-// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x N.L, a: luminance
-// x N.L) and its highlight to `specular`. Bands are applied once, to the total, by
-// toon_resolve_accumulated.
+// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x (N.L + 2^-10), the
+// hue's weights; a: luminance x N.L, the intensity) and its highlight to `specular`. Bands are
+// applied once, to the total, by toon_resolve_accumulated. The hue's weights never reach 0, so
+// where no light reaches (N.L <= 0 for all) the shade side keeps the lights' hue, as per_light
+// gives it, instead of turning black at the terminator.
 void toon_accumulate_light(vec3 N, vec3 V, vec3 L, vec3 radiance, float shadow, inout vec4 sum, inout vec3 specular) {
 	float d = clamp(dot(N, L), 0.0, 1.0);
 	d *= shadow;
-	sum += vec4(radiance * d, toon_luminance(radiance) * d);
+	sum += vec4(radiance * (d + 0.0009765625), toon_luminance(radiance) * d);
 	vec3 light_specular = radiance * toon_specular(N, V, L, d);
 	light_specular = clamp(light_specular, 0.0, 1.0);
 	specular += light_specular;
 }
 
 // Accumulate-then-quantize, step 2: bands the summed intensity once and colors it by the
-// lights' average hue.
+// lights' average hue (luminance is linear, so the weights' own luminance normalizes them).
 vec3 toon_resolve_accumulated(vec3 N, vec3 V, vec4 sum) {
 	float d = clamp(sum.a, 0.0, 1.0);
-	vec3 hue = clamp(sum.rgb / max(sum.a, 0.0001), 0.0, 1.0);
+	vec3 hue = clamp(sum.rgb / max(toon_luminance(sum.rgb), 0.0001), 0.0, 1.0);
 	vec3 tone = toon_band_tone(d);
 	tone += toon_rim(N, V, d);
 	vec3 diffuse = hue * tone;

@@ -137,23 +137,25 @@ float3 toon_rim(float3 N, float3 V, float n_dot_l) {
 	return lit * rim_strength * rim_color;
 }
 
-// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x N.L, a: luminance
-// x N.L) and its highlight to `specular`. Bands are applied once, to the total, by
-// toon_resolve_accumulated.
+// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x (N.L + 2^-10), the
+// hue's weights; a: luminance x N.L, the intensity) and its highlight to `specular`. Bands are
+// applied once, to the total, by toon_resolve_accumulated. The hue's weights never reach 0, so
+// where no light reaches (N.L <= 0 for all) the shade side keeps the lights' hue, as per_light
+// gives it, instead of turning black at the terminator.
 void toon_accumulate_light(float3 N, float3 V, float3 L, float3 radiance, float shadow, inout float4 sum, inout float3 specular) {
 	float d = clamp(dot(N, L), 0.0, 1.0);
 	d *= shadow;
-	sum += float4(radiance * d, toon_luminance(radiance) * d);
+	sum += float4(radiance * (d + 0.0009765625), toon_luminance(radiance) * d);
 	float3 light_specular = radiance * toon_specular(N, V, L, d);
 	light_specular = clamp(light_specular, 0.0, 1.0);
 	specular += light_specular;
 }
 
 // Accumulate-then-quantize, step 2: bands the summed intensity once and colors it by the
-// lights' average hue.
+// lights' average hue (luminance is linear, so the weights' own luminance normalizes them).
 float3 toon_resolve_accumulated(float3 N, float3 V, float4 sum) {
 	float d = clamp(sum.a, 0.0, 1.0);
-	float3 hue = clamp(sum.rgb / max(sum.a, 0.0001), 0.0, 1.0);
+	float3 hue = clamp(sum.rgb / max(toon_luminance(sum.rgb), 0.0001), 0.0, 1.0);
 	float3 tone = toon_band_tone(d);
 	tone += toon_rim(N, V, d);
 	float3 diffuse = hue * tone;

@@ -132,23 +132,25 @@ fn toon_rim(N: vec3f, V: vec3f, n_dot_l: f32) -> vec3f {
 	return lit * material.rim_strength * material.rim_color;
 }
 
-// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x N.L, a: luminance
-// x N.L) and its highlight to `specular`. Bands are applied once, to the total, by
-// toon_resolve_accumulated.
+// Accumulate-then-quantize, step 1: adds one light to `sum` (rgb: radiance x (N.L + 2^-10), the
+// hue's weights; a: luminance x N.L, the intensity) and its highlight to `specular`. Bands are
+// applied once, to the total, by toon_resolve_accumulated. The hue's weights never reach 0, so
+// where no light reaches (N.L <= 0 for all) the shade side keeps the lights' hue, as per_light
+// gives it, instead of turning black at the terminator.
 fn toon_accumulate_light(N: vec3f, V: vec3f, L: vec3f, radiance: vec3f, shadow: f32, sum: ptr<function, vec4f>, specular: ptr<function, vec3f>) {
 	var d: f32 = clamp(dot(N, L), 0.0, 1.0);
 	d *= shadow;
-	*sum += vec4f(radiance * d, toon_luminance(radiance) * d);
+	*sum += vec4f(radiance * (d + 0.0009765625), toon_luminance(radiance) * d);
 	var light_specular: vec3f = radiance * toon_specular(N, V, L, d);
 	light_specular = clamp(light_specular, vec3f(0.0), vec3f(1.0));
 	*specular += light_specular;
 }
 
 // Accumulate-then-quantize, step 2: bands the summed intensity once and colors it by the
-// lights' average hue.
+// lights' average hue (luminance is linear, so the weights' own luminance normalizes them).
 fn toon_resolve_accumulated(N: vec3f, V: vec3f, sum: vec4f) -> vec3f {
 	let d: f32 = clamp(sum.a, 0.0, 1.0);
-	let hue: vec3f = clamp(sum.rgb / max(sum.a, 0.0001), vec3f(0.0), vec3f(1.0));
+	let hue: vec3f = clamp(sum.rgb / max(toon_luminance(sum.rgb), 0.0001), vec3f(0.0), vec3f(1.0));
 	var tone: vec3f = toon_band_tone(d);
 	tone += toon_rim(N, V, d);
 	var diffuse: vec3f = hue * tone;
