@@ -66,12 +66,21 @@ Vec3 lin(const Color& c) {
 }
 
 // The channel a control reads, or 1 when it is off.
-double control_value(ControlSource s, const std::array<double, 4>& control, const Vec3& n_object) {
+double control_value(ControlSource s, const std::array<double, 4>& control, const std::array<double, 4>& color) {
   int channel = control_channel(s);
   if (channel < 0) return 1;
-  if (reads_map(s)) return control[size_t(channel)];
-  double color[4] = {n_object.x * 0.5 + 0.5, n_object.y * 0.5 + 0.5, n_object.z * 0.5 + 0.5, 1};
-  return color[channel];
+  return reads_map(s) ? control[size_t(channel)] : color[size_t(channel)];
+}
+
+// `image` at uv for a pixel of the given uv footprint. Level of detail: log2 of texels per pixel
+// along the larger side (Vulkan's rho, isotropic).
+std::array<double, 4> sample_at_footprint(const MapImage& image, double u, double v, double footprint) {
+  if (!image.present) return {1, 1, 1, 1};
+  auto uv = map_uv(*image.map, u, v);
+  double texels = footprint * std::max(std::fabs(image.map->scale_u) * image.levels[0].width,
+                                       std::fabs(image.map->scale_v) * image.levels[0].height);
+  double lod = image.map->mipmaps ? std::log2(std::max(texels, 1e-12)) : 0.0;
+  return sample_map(image, uv[0], uv[1], lod);
 }
 
 }  // namespace
@@ -111,20 +120,15 @@ Vec3 sphere_tangent(const Vec3& n) {
   return {-std::sin(phi), 0, -std::cos(phi)};
 }
 
-SurfaceSample sample_surface(const StyleModel& style, const MapImages& im, const Vec3& n_view, const Vec3& t_view,
-                             const Vec3& n_object, double u, double v, double footprint) {
+double base_alpha(const MapImages& images, double u, double v, double footprint) {
+  return sample_at_footprint(images.base, u, v, footprint)[3];
+}
+
+SurfaceSample sample_surface(const StyleModel& style, const MapImages& im, const SurfacePoint& point) {
   const MapsStyle& m = style.maps;
   SurfaceSample s;
-  s.normal = n_view;
-  // Level of detail: log2 of texels per pixel along the larger side (Vulkan's rho, isotropic).
-  auto at = [&](const MapImage& image) {
-    if (!image.present) return std::array<double, 4>{1, 1, 1, 1};
-    auto uv = map_uv(*image.map, u, v);
-    double texels = footprint * std::max(std::fabs(image.map->scale_u) * image.levels[0].width,
-                                         std::fabs(image.map->scale_v) * image.levels[0].height);
-    double lod = image.map->mipmaps ? std::log2(std::max(texels, 1e-12)) : 0.0;
-    return sample_map(image, uv[0], uv[1], lod);
-  };
+  s.normal = point.normal;
+  auto at = [&](const MapImage& image) { return sample_at_footprint(image, point.u, point.v, point.footprint); };
   auto base = at(im.base);
   s.albedo = lin(style.base_color);
   if (im.base.present) s.albedo = {s.albedo.x * base[0], s.albedo.y * base[1], s.albedo.z * base[2]};
@@ -140,16 +144,16 @@ SurfaceSample sample_surface(const StyleModel& style, const MapImages& im, const
   auto control = at(im.control);
   s.shading_shift = m.shading_shift == ControlSource::None
                         ? 0
-                        : (control_value(m.shading_shift, control, n_object) * 2 - 1) * m.shading_shift_strength;
-  s.specular_mask = control_value(m.specular_mask, control, n_object);
-  s.rim_mask = control_value(m.rim_mask, control, n_object);
+                        : (control_value(m.shading_shift, control, point.color) * 2 - 1) * m.shading_shift_strength;
+  s.specular_mask = control_value(m.specular_mask, control, point.color);
+  s.rim_mask = control_value(m.rim_mask, control, point.color);
   if (im.normal.present) {
-    // Tangent space (docs/shading-model.md, "Normal map"): T made orthogonal to N, B = N x T
-    // (tangent.w = +1 on the sphere), z rebuilt from x and y, blended by strength.
+    // Tangent space (docs/shading-model.md, "Normal map"): T made orthogonal to N,
+    // B = cross(N, T) * tangent.w, z rebuilt from x and y, blended by strength.
     auto t = at(im.normal);
-    Vec3 N = normalize(n_view);
-    Vec3 T = normalize(t_view - N * dot(N, t_view));
-    Vec3 B = cross(N, T);
+    Vec3 N = normalize(point.normal);
+    Vec3 T = normalize(point.tangent - N * dot(N, point.tangent));
+    Vec3 B = cross(N, T) * point.tangent_w;
     double x = t[0] * 2 - 1, y = t[1] * 2 - 1;
     double z = std::sqrt(std::max(1 - x * x - y * y, 0.0));
     Vec3 mapped = T * x + B * y + N * z;

@@ -1,8 +1,9 @@
 // The texture maps in the CPU reference (docs/shading-model.md, "Maps"), written from the
 // documentation, not from the shaders: the sphere's texture coordinates and tangent from its
-// object-space normal, texel filtering as Vulkan defines it (sRGB decoded per texel before
-// filtering, bilinear, repeat or clamp, trilinear between the box-filtered mip levels the
-// renderer uploads), and what each map and control does to the surface.
+// object-space normal (the mesh reference brings its own, interpolated), texel filtering as
+// Vulkan defines it (sRGB decoded per texel before filtering, bilinear, repeat or clamp,
+// trilinear between the box-filtered mip levels the renderer uploads), and what each map and
+// control does to the surface. Both the sphere and the mesh reference read the maps here.
 #pragma once
 
 #include <string>
@@ -52,12 +53,24 @@ struct SurfaceSample {
   render::Vec3 normal;              // view space, after the normal map (unit)
 };
 
-// The surface at a point with view-space unit normal `n_view`, tangent `t_view` (unit), object
-// normal `n_object` (vertex color = n_object * 0.5 + 0.5 on the procedural meshes), texture
-// coordinates uv and level of detail per map (`lod` is log2 of the uv footprint in uv units per
-// pixel, before the map's scale and size).
-SurfaceSample sample_surface(const StyleModel& style, const MapImages& images, const render::Vec3& n_view,
-                             const render::Vec3& t_view, const render::Vec3& n_object, double u, double v,
-                             double footprint);
+// What the maps are read with at one point: the toon shader's interpolated inputs. The sphere
+// makes them from its object-space normal (sphere_uv, sphere_tangent, vertex color
+// n_object * 0.5 + 0.5 as the procedural meshes paint it); the mesh reference interpolates the
+// mesh's own vertex layout (render/mesh.h).
+struct SurfacePoint {
+  render::Vec3 normal;                      // view space, unit: the interpolated normal
+  render::Vec3 tangent;                     // view space, along +u (need not be unit or orthogonal)
+  double tangent_w = 1;                     // the bitangent's sign: B = cross(N, T) * w
+  std::array<double, 4> color{1, 1, 1, 1};  // the vertex color, linear RGBA
+  double u = 0, v = 0;                      // TEXCOORD_0
+  double footprint = 0;  // uv units per pixel (the 2x2 quad's), before each map's scale and size
+};
+
+// The surface at one point.
+SurfaceSample sample_surface(const StyleModel& style, const MapImages& images, const SurfacePoint& point);
+
+// The base map's alpha alone (1 without a base map), what maps.alpha "cutout" compares with the
+// threshold: the mesh reference's toon and outline passes decide their discards with it.
+double base_alpha(const MapImages& images, double u, double v, double footprint);
 
 }  // namespace toonc::reference

@@ -153,16 +153,25 @@ Geometry geometry(const Context& c, double px, double py, bool extend) {
 
 Raw raw_at(const Context& c, const Vec3& p, const Vec3& n, double shadow, const SurfaceSample& surface);
 
+// The unstepped terms at view-space point p, with what the maps give `point` there when the preset
+// has maps (their normal shades; the shadow ray, `shadow`, left the geometric surface).
+Raw raw_with_maps(const Context& c, const Vec3& p, const SurfacePoint& point, double shadow) {
+  if (!c.maps) return raw_at(c, p, point.normal, shadow, {});
+  SurfaceSample surface = sample_surface(*c.style, c.images, point);
+  return raw_at(c, p, surface.normal, shadow, surface);
+}
+
+// The sphere's: uv, tangent and vertex color (the procedural meshes' n_object * 0.5 + 0.5) from
+// its object-space normal (reference/map_reference.h).
 Raw raw_terms(const Context& c, const Geometry& g, double footprint) {
   if (!g.hit) return Raw{};
-  SurfaceSample surface;
-  Vec3 n = g.n;
-  if (c.maps) {
-    surface = sample_surface(*c.style, c.images, g.n, g.t_view, g.n_object, g.u, g.v, footprint);
-    n = surface.normal;
-  }
-  // The shadow ray leaves the geometric surface.
-  Raw r = raw_at(c, g.p, n, key_shadow(c, g.p, g.n), surface);
+  SurfacePoint point;
+  point.normal = g.n;
+  point.tangent = g.t_view;
+  point.color = {g.n_object.x * 0.5 + 0.5, g.n_object.y * 0.5 + 0.5, g.n_object.z * 0.5 + 0.5, 1};
+  point.u = g.u, point.v = g.v;
+  point.footprint = footprint;
+  Raw r = raw_with_maps(c, g.p, point, key_shadow(c, g.p, g.n));
   r.object = g.object;
   return r;
 }
@@ -564,16 +573,37 @@ void setup_context(const StyleModel& style, const render::Scene& scene, Context*
 // are interpolated perspective-correctly (barycentrics weighted by 1/w), the normal renormalized,
 // and shaded with the same per-pixel model as the sphere.
 
-// A vertex after the vertex stage: framebuffer x, y, 1/w, and the view-space varyings.
+// The toon vertex stage's outputs (toon.vert), what the rasterizer interpolates over a triangle.
+struct Varyings {
+  Vec3 position, normal;                    // view space
+  Vec3 tangent;                             // view space: a surface direction moves with model_view
+  double tangent_w = 1;                     // the bitangent's sign
+  double u = 0, v = 0;                      // TEXCOORD_0
+  std::array<double, 4> color{1, 1, 1, 1};  // the vertex color
+};
+
+// The varyings at barycentric weights (w0, w1, w2) of a triangle's three vertices.
+Varyings blend(const Varyings& a, const Varyings& b, const Varyings& c, double w0, double w1, double w2) {
+  Varyings out;
+  out.position = a.position * w0 + b.position * w1 + c.position * w2;
+  out.normal = a.normal * w0 + b.normal * w1 + c.normal * w2;
+  out.tangent = a.tangent * w0 + b.tangent * w1 + c.tangent * w2;
+  out.tangent_w = a.tangent_w * w0 + b.tangent_w * w1 + c.tangent_w * w2;
+  out.u = a.u * w0 + b.u * w1 + c.u * w2;
+  out.v = a.v * w0 + b.v * w1 + c.v * w2;
+  for (size_t k = 0; k < 4; ++k) out.color[k] = a.color[k] * w0 + b.color[k] * w1 + c.color[k] * w2;
+  return out;
+}
+
+// A vertex after the vertex stage: framebuffer x, y, 1/w, and the varyings.
 struct ScreenVertex {
   double x = 0, y = 0, inv_w = 0;
-  Vec3 view_position, view_normal;
+  Varyings out;
 };
 
 // The nearest fragment at one pixel center so far.
 struct MeshFragment {
-  double inv_w = -1;  // 1/w of the nearest toon fragment; -1: none
-  Vec3 p, n;
+  double inv_w = -1;       // 1/w of the nearest toon fragment; -1: none
   size_t triangle = 0;     // index of its first vertex in the index list
   double hull_inv_w = -1;  // the nearest hull (outline) fragment
 };
@@ -582,33 +612,48 @@ double edge_function(const ScreenVertex& a, const ScreenVertex& b, double px, do
   return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
 }
 
-// Triangle (a, b, c)'s varyings at pixel center (px, py), perspective-correct, extrapolated past
-// its edges when the point lies outside: what a GPU helper invocation of the same triangle
-// computes for the other pixels of a 2x2 quad, and so what dFdx / dFdy difference against.
-void interpolate(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, double px, double py, Vec3* p,
-                 Vec3* n) {
-  double area = edge_function(a, b, c.x, c.y);
-  double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area, l2 = 1 - l0 - l1;
-  double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
-  double w0 = l0 * a.inv_w / inv_w, w1 = l1 * b.inv_w / inv_w, w2 = l2 * c.inv_w / inv_w;
-  *p = a.view_position * w0 + b.view_position * w1 + c.view_position * w2;
-  *n = a.view_normal * w0 + b.view_normal * w1 + c.view_normal * w2;
+// One triangle of a pass, its vertices after the vertex stage.
+struct ScreenTriangle {
+  const ScreenVertex &a, &b, &c;
+};
+
+// The triangle's varyings at pixel center (px, py), perspective-correct, extrapolated past its
+// edges when the point lies outside: what a GPU helper invocation of the same triangle computes
+// for the other pixels of a 2x2 quad, and so what dFdx / dFdy and the texture's level of detail
+// difference against.
+Varyings interpolate(const ScreenTriangle& t, double px, double py) {
+  double area = edge_function(t.a, t.b, t.c.x, t.c.y);
+  double l0 = edge_function(t.b, t.c, px, py) / area, l1 = edge_function(t.c, t.a, px, py) / area, l2 = 1 - l0 - l1;
+  double inv_w = l0 * t.a.inv_w + l1 * t.b.inv_w + l2 * t.c.inv_w;
+  return blend(t.a.out, t.b.out, t.c.out, l0 * t.a.inv_w / inv_w, l1 * t.b.inv_w / inv_w, l2 * t.c.inv_w / inv_w);
 }
 
-// "Feathers" on a mesh: |grad| of each stepped quantity from the differences to the other pixel
-// of the same quad column and row, both evaluated on this fragment's own triangle.
-Widths triangle_widths(const Context& c, const Raw& self, const Raw& along_x, const Raw& along_y) {
-  return widths_from(c.lights.size(), [&](double (*get)(const Raw&, size_t), size_t i) {
-    return std::hypot(get(along_x, i) - get(self, i), get(along_y, i) - get(self, i));
-  });
+// The uv footprint of pixel (x, y)'s 2x2 quad on triangle t: coarse derivatives (the quad's first
+// pixel against its row and column partners, as the sphere's uv_footprint takes them), all on the
+// one triangle; no wrap, a triangle's uv has no seam.
+double triangle_uv_footprint(const ScreenTriangle& t, int x, int y) {
+  const double qx = (x & ~1) + 0.5, qy = (y & ~1) + 0.5;
+  Varyings first = interpolate(t, qx, qy), right = interpolate(t, qx + 1, qy), below = interpolate(t, qx, qy + 1);
+  auto step = [&](const Varyings& o) { return std::max(std::fabs(o.u - first.u), std::fabs(o.v - first.v)); };
+  return std::max(step(right), step(below));
 }
 
-// Rasterizes triangle (a, b, c) at pixel centers. Front-facing, as the GPU decides it with
+// "Alpha cutout": whether the fragment of triangle t at pixel (x, y) is discarded. The toon and
+// the outline pass both read the base map at their own interpolated uv (outline.vert passes the
+// hull vertex's uv), so each pass decides on its own triangles; a discarded fragment writes no
+// depth, so what lies behind it can show.
+bool cut_away(const Context& c, const ScreenTriangle& t, int x, int y) {
+  if (!c.maps || c.style->maps.alpha != AlphaMode::Cutout) return false;
+  Varyings at = interpolate(t, x + 0.5, y + 0.5);
+  return base_alpha(c.images, at.u, at.v, triangle_uv_footprint(t, x, y)) < c.style->maps.alpha_threshold;
+}
+
+// Rasterizes triangle t at pixel centers. Front-facing, as the GPU decides it with
 // counter-clockwise front faces and a y-down framebuffer, is a negative signed area here.
-// `visit(x, y, inv_w, w0, w1, w2)` gets the perspective-correct barycentrics.
+// `visit(x, y, inv_w)` gets each covered pixel and the fragment's 1/w.
 template <typename Visit>
-void rasterize(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c, bool want_front, int width,
-               int height, Visit visit) {
+void rasterize(const ScreenTriangle& t, bool want_front, int width, int height, Visit visit) {
+  const ScreenVertex &a = t.a, &b = t.b, &c = t.c;
   double area = edge_function(a, b, c.x, c.y);
   if (area == 0 || (area < 0) != want_front) return;
   int x0 = std::max(0, int(std::floor(std::min({a.x, b.x, c.x}) - 0.5)));
@@ -621,8 +666,7 @@ void rasterize(const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex&
       double l0 = edge_function(b, c, px, py) / area, l1 = edge_function(c, a, px, py) / area;
       double l2 = 1 - l0 - l1;
       if (l0 < 0 || l1 < 0 || l2 < 0) continue;
-      double inv_w = l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w;
-      visit(x, y, inv_w, l0 * a.inv_w / inv_w, l1 * b.inv_w / inv_w, l2 * c.inv_w / inv_w);
+      visit(x, y, l0 * a.inv_w + l1 * b.inv_w + l2 * c.inv_w);
     }
 }
 
@@ -633,11 +677,11 @@ Vec3 vec3_of(const float* f) { return {f[0], f[1], f[2]}; }
 struct VertexStage {
   const render::Scene* scene;
   render::Mat4 model_view, projection, normal_matrix;
-  bool project(const Vec3& view_position, const Vec3& view_normal, double dx_px, double dy_px, ScreenVertex* out,
-               std::string* error) const {
-    auto clip = transform4(projection, {view_position.x, view_position.y, view_position.z, 1});
+  bool project(const Varyings& varyings, double dx_px, double dy_px, ScreenVertex* out, std::string* error) const {
+    const Vec3& p = varyings.position;
+    auto clip = transform4(projection, {p.x, p.y, p.z, 1});
     const render::Camera& cam = scene->camera;
-    if (-view_position.z < cam.near_z || -view_position.z > cam.far_z) {
+    if (-p.z < cam.near_z || -p.z > cam.far_z) {
       *error = "the mesh reaches outside the camera's near and far planes, where the GPU clips it; the CPU reference "
                "does not clip: move the eye or change `near` / `far`";
       return false;
@@ -646,19 +690,29 @@ struct VertexStage {
     out->x = (clip[0] / w + 1) * scene->width / 2 + dx_px;
     out->y = (clip[1] / w + 1) * scene->height / 2 + dy_px;
     out->inv_w = 1 / w;
-    out->view_position = view_position;
-    out->view_normal = view_normal;
+    out->out = varyings;
     return true;
   }
   bool toon(const render::Vertex& v, ScreenVertex* out, std::string* error) const {
-    return project(transform_point(model_view, vec3_of(v.position)),
-                   transform_direction(normal_matrix, vec3_of(v.normal)), 0, 0, out, error);
+    Varyings o;
+    o.position = transform_point(model_view, vec3_of(v.position));
+    o.normal = transform_direction(normal_matrix, vec3_of(v.normal));
+    o.tangent = transform_direction(model_view, vec3_of(v.tangent));
+    o.tangent_w = v.tangent[3];
+    o.u = v.uv[0], o.v = v.uv[1];
+    o.color = {v.color[0], v.color[1], v.color[2], v.color[3]};
+    return project(o, 0, 0, out, error);
   }
-  // `n` is the normal the hull moves along (the mesh's own or the smoothed one).
+  // `n` is the normal the hull moves along (the mesh's own or the smoothed one). The hull passes
+  // on only uv (for the cutout); its position is the moved one.
   bool hull(const render::Vertex& v, const Vec3& n, const OutlineStyle& o, ScreenVertex* out,
             std::string* error) const {
-    if (o.unit == OutlineUnit::Model)
-      return project(transform_point(model_view, vec3_of(v.position) + n * o.width), {}, 0, 0, out, error);
+    Varyings hull_out;
+    hull_out.u = v.uv[0], hull_out.v = v.uv[1];
+    if (o.unit == OutlineUnit::Model) {
+      hull_out.position = transform_point(model_view, vec3_of(v.position) + n * o.width);
+      return project(hull_out, 0, 0, out, error);
+    }
     Vec3 p = transform_point(model_view, vec3_of(v.position));
     auto clip = transform4(projection, {p.x, p.y, p.z, 1});
     Vec3 nv = transform_direction(normal_matrix, n);
@@ -669,9 +723,18 @@ struct VertexStage {
     double width = o.width;
     if (o.fade_distance > 0) width *= std::min(1.0, o.fade_distance / std::max(clip[3], 1e-6));
     double dx = len > 1e-6 ? nx / len * width : 0, dy = len > 1e-6 ? ny / len * width : 0;
-    return project(p, {}, dx, dy, out, error);
+    hull_out.position = p;
+    return project(hull_out, dx, dy, out, error);
   }
 };
+
+// "Feathers" on a mesh: |grad| of each stepped quantity from the differences to the other pixel
+// of the same quad column and row, both evaluated on this fragment's own triangle.
+Widths triangle_widths(const Context& c, const Raw& self, const Raw& along_x, const Raw& along_y) {
+  return widths_from(c.lights.size(), [&](double (*get)(const Raw&, size_t), size_t i) {
+    return std::hypot(get(along_x, i) - get(self, i), get(along_y, i) - get(self, i));
+  });
+}
 
 // Light 0's received shadow at view-space point p (normal n) of the mesh: 0 when a ray toward the
 // light meets one of its triangles turned toward the light (the faces the shadow pass stores, as
@@ -685,8 +748,8 @@ double mesh_shadow(const Context& c, const std::vector<ScreenVertex>& v, const s
   const double offset = 1e-6 * (1 + length(p));  // off the surface: the point's own face does not count
   const Vec3 origin = p + n * offset;
   for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    const Vec3 &a = v[indices[t]].view_position, &b = v[indices[t + 1]].view_position,
-               &d = v[indices[t + 2]].view_position;
+    const Vec3 &a = v[indices[t]].out.position, &b = v[indices[t + 1]].out.position,
+               &d = v[indices[t + 2]].out.position;
     Vec3 e1 = b - a, e2 = d - a;
     if (dot(cross(e1, e2), toward) <= 0) continue;  // turned away from the light: culled there
     Vec3 pv = cross(toward, e2);
@@ -705,6 +768,51 @@ double mesh_shadow(const Context& c, const std::vector<ScreenVertex>& v, const s
   return 1;
 }
 
+// The mesh after the vertex stage of both passes, triangle by triangle.
+struct MeshPasses {
+  const std::vector<uint32_t>* indices = nullptr;
+  std::vector<ScreenVertex> toon, hull;  // hull: empty without an outline pass
+  ScreenTriangle triangle(const std::vector<ScreenVertex>& pass, size_t first) const {
+    return {pass[(*indices)[first]], pass[(*indices)[first + 1]], pass[(*indices)[first + 2]]};
+  }
+};
+
+// The unstepped terms of toon triangle t's fragment at pixel (px, py), the maps read at the
+// level of detail of its quad's uv `footprint`.
+Raw triangle_raw(const Context& c, const MeshPasses& m, const ScreenTriangle& t, double footprint, int px, int py) {
+  Varyings at = interpolate(t, px + 0.5, py + 0.5);
+  SurfacePoint point;
+  point.normal = safe_normalize(at.normal);
+  point.tangent = at.tangent;
+  point.tangent_w = at.tangent_w;
+  point.color = at.color;
+  point.u = at.u, point.v = at.v;
+  point.footprint = footprint;
+  return raw_with_maps(c, at.position, point, mesh_shadow(c, m.toon, *m.indices, at.position, point.normal));
+}
+
+// The toon pass (back faces culled, depth test less-or-equal: nearer is a larger 1/w) and the
+// outline hull (front faces culled), each fragment kept unless the cutout discards it.
+void rasterize_passes(const Context& c, const MeshPasses& m, int W, int H, std::vector<MeshFragment>* frags) {
+  for (size_t t = 0; t + 2 < m.indices->size(); t += 3) {
+    ScreenTriangle tri = m.triangle(m.toon, t);
+    rasterize(tri, true, W, H, [&](int x, int y, double inv_w) {
+      MeshFragment& f = (*frags)[size_t(y) * W + x];
+      if (inv_w < f.inv_w || cut_away(c, tri, x, y)) return;
+      f.inv_w = inv_w;
+      f.triangle = t;
+    });
+  }
+  if (m.hull.empty()) return;
+  for (size_t t = 0; t + 2 < m.indices->size(); t += 3) {
+    ScreenTriangle tri = m.triangle(m.hull, t);
+    rasterize(tri, false, W, H, [&](int x, int y, double inv_w) {
+      MeshFragment& f = (*frags)[size_t(y) * W + x];
+      if (inv_w > f.hull_inv_w && !cut_away(c, tri, x, y)) f.hull_inv_w = inv_w;
+    });
+  }
+}
+
 bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                            ReferenceImage* out, std::string* error) {
   if (options.samples != 1) {
@@ -715,55 +823,33 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
     *error = "the mesh reference has no hatching layer yet; compare hatching on the sphere scene";
     return false;
   }
-  if (uses_maps(style)) {
-    *error = "the mesh reference does not sample texture maps yet; compare the maps on the sphere scene";
-    return false;
-  }
   Context c;
   setup_context(style, scene, &c);
+  c.maps = uses_maps(style);
+  if (c.maps && !load_map_images(style.maps, &c.images, error)) return false;
   const render::SceneObject& object = scene.objects[0];
   const render::Mesh mesh = render::object_mesh(object);
   VertexStage stage{&scene, scene.view() * scene.model(object), scene.projection(), {}};
   stage.normal_matrix = transpose(inverse(stage.model_view));
   const int W = scene.width, H = scene.height;
-  std::vector<MeshFragment> frags(size_t(W) * H);
 
-  std::vector<ScreenVertex> toon(mesh.vertices.size());
+  MeshPasses passes;
+  passes.indices = &mesh.indices;
+  passes.toon.resize(mesh.vertices.size());
   for (size_t i = 0; i < mesh.vertices.size(); ++i)
-    if (!stage.toon(mesh.vertices[i], &toon[i], error)) return false;
-  for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-    const ScreenVertex &a = toon[mesh.indices[t]], &b = toon[mesh.indices[t + 1]], &v2 = toon[mesh.indices[t + 2]];
-    rasterize(a, b, v2, true, W, H, [&](int x, int y, double inv_w, double w0, double w1, double w2) {
-      MeshFragment& f = frags[size_t(y) * W + x];
-      if (inv_w < f.inv_w) return;  // depth test less-or-equal: nearer is a larger 1/w
-      f.inv_w = inv_w;
-      f.triangle = t;
-      f.p = a.view_position * w0 + b.view_position * w1 + v2.view_position * w2;
-      f.n = a.view_normal * w0 + b.view_normal * w1 + v2.view_normal * w2;
-    });
-  }
+    if (!stage.toon(mesh.vertices[i], &passes.toon[i], error)) return false;
   const OutlineStyle& o = style.outline;
   if (o.enabled && o.width > 0 && object.outline) {
     const bool smoothed = o.normals == OutlineNormals::Smoothed || object.smooth_hull;
-    std::vector<ScreenVertex> hull(mesh.vertices.size());
+    passes.hull.resize(mesh.vertices.size());
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
       const render::Vertex& v = mesh.vertices[i];
-      if (!stage.hull(v, vec3_of(smoothed ? v.smooth_normal : v.normal), o, &hull[i], error)) return false;
+      if (!stage.hull(v, vec3_of(smoothed ? v.smooth_normal : v.normal), o, &passes.hull[i], error)) return false;
     }
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-      rasterize(hull[mesh.indices[t]], hull[mesh.indices[t + 1]], hull[mesh.indices[t + 2]], false, W, H,
-                [&](int x, int y, double inv_w, double, double, double) {
-                  MeshFragment& f = frags[size_t(y) * W + x];
-                  f.hull_inv_w = std::max(f.hull_inv_w, inv_w);
-                });
   }
+  std::vector<MeshFragment> frags(size_t(W) * H);
+  rasterize_passes(c, passes, W, H, &frags);
 
-  std::vector<Raw> grid(size_t(W) * H);
-  for (size_t i = 0; i < grid.size(); ++i)
-    if (frags[i].inv_w >= 0) {
-      Vec3 n = safe_normalize(frags[i].n);
-      grid[i] = raw_at(c, frags[i].p, n, mesh_shadow(c, toon, mesh.indices, frags[i].p, n), {});
-    }
   out->width = W;
   out->height = H;
   out->linear.assign(size_t(W) * H * 3, 0);
@@ -781,16 +867,14 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
         info.region = Region::Outline;
         color = c.outline_color;
       } else if (f.inv_w >= 0) {
-        const ScreenVertex &a = toon[mesh.indices[f.triangle]], &b = toon[mesh.indices[f.triangle + 1]],
-                           &v2 = toon[mesh.indices[f.triangle + 2]];
-        auto partner_raw = [&](int px, int py) {
-          Vec3 p, n;
-          interpolate(a, b, v2, px + 0.5, py + 0.5, &p, &n);
-          n = safe_normalize(n);
-          return raw_at(c, p, n, mesh_shadow(c, toon, mesh.indices, p, n), {});
-        };
-        Raw rx = partner_raw(x % 2 == 0 ? x + 1 : x - 1, y), ry = partner_raw(x, y % 2 == 0 ? y + 1 : y - 1);
-        color = shade(c, grid[idx], triangle_widths(c, grid[idx], rx, ry), &info);
+        // The pixel and the other pixel of its quad's row and column, all on its own triangle,
+        // with the quad's one level of detail.
+        ScreenTriangle tri = passes.triangle(passes.toon, f.triangle);
+        double footprint = c.maps ? triangle_uv_footprint(tri, x, y) : 0;
+        Raw self = triangle_raw(c, passes, tri, footprint, x, y);
+        Raw rx = triangle_raw(c, passes, tri, footprint, x ^ 1, y);
+        Raw ry = triangle_raw(c, passes, tri, footprint, x, y ^ 1);
+        color = shade(c, self, triangle_widths(c, self, rx, ry), &info);
         info.region = Region::Surface;
         info.band = band_index(style, info.d);
       }

@@ -2,9 +2,11 @@
 // docs/shading-model.md on its own (it shares no code with lib/emit or templates/): rays through
 // pixel centers hit the scene's objects as exact shapes (reference/scene_trace.h: spheres,
 // cubes, planes), or, for a scene of one object that is not a sphere (any mesh, a loaded model),
-// that object's own triangles are rasterized (the mesh reference); a shadow ray gives light 0's
-// received shadow, and every term of the model is evaluated per pixel. It exists to prove the
-// GPU renders right (lib/compare measures the difference).
+// that object's own triangles are rasterized (the mesh reference: its varyings interpolated
+// perspective-correctly, derivatives and the maps' level of detail from the other pixels of the
+// 2x2 quad on the fragment's own triangle, as a GPU's helper invocations give them); a shadow
+// ray gives light 0's received shadow, and every term of the model is evaluated per pixel. It
+// exists to prove the GPU renders right (lib/compare measures the difference).
 //
 // What it approximates, and so what a comparison must tolerate (docs/rendering.md):
 // - The sphere is exact; the GPU's is a tessellated mesh with interpolated normals.
@@ -21,6 +23,10 @@
 //   optional PCF): the shadow edge may move by about a map texel.
 // - Several objects: no outlines and one sample (the hull and MSAA are modelled on a lone
 //   sphere); derivatives are taken within one object.
+// - Maps: filtered in double where lavapipe filters with 8-bit weights and its own level of
+//   detail, so a feathered band edge that a map moves can land a few levels apart: on single
+//   pixels, on whole pixel rows of a flat face, or everywhere on a model without uv (every map
+//   read at uv (0, 0), a texel corner); the compared presets keep mipmaps off (docs/models.md).
 #pragma once
 
 #include <cstdint>
@@ -59,11 +65,12 @@ struct ReferenceImage {
 // A scene of one sphere (uvsphere, icosphere) is traced as the exact sphere, with outlines, MSAA
 // and texture maps. One object of any other mesh, or a loaded model (SceneObject::model), is the
 // mesh reference: its own triangles rasterized in double precision at pixel centers with
-// perspective-correct attributes, outlines and shadow rays against its triangles (one sample per
-// pixel, no hatching layer or texture maps yet). Several objects must be spheres, cubes or planes,
-// with outlines off, samples 1 and no texture maps. Every object (the lone sphere with its `model`
-// outline hull) must lie between the camera's near and far planes: the GPU clips there and the
-// reference does not. False with *error set otherwise.
+// perspective-correct attributes, outlines and shadow rays against its triangles, and the texture
+// maps read with the mesh's own uv, tangents and vertex colors, an alpha cutout discarding in the
+// toon and the outline pass (one sample per pixel, no hatching layer). Several objects must be
+// spheres, cubes or planes, with outlines off, samples 1 and no texture maps. Every object (the
+// lone sphere with its `model` outline hull) must lie between the camera's near and far planes:
+// the GPU clips there and the reference does not. False with *error set otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error);
 

@@ -145,36 +145,42 @@ struct ModelCase {
 
 class ModelRender : public ::testing::TestWithParam<ModelCase> {};
 
-// Both languages against the mesh reference, then against each other (within 1/255).
-TEST_P(ModelRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
+// Both languages against the mesh reference (written to `name`-glsl.png and -reference.png),
+// then against each other: within 1/255, the bar for the two languages on one model.
+void expect_glsl_and_hlsl_match_the_reference(const BuildResult& build, const render::Scene& scene,
+                                              const std::string& name, compare::RenderCheck checks[2]) {
   std::string why;
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
-  const ModelCase& c = GetParam();
-  BuildResult build = build_preset(test::source_path(std::string("style_presets/") + c.preset));
-  render::Scene scene = model_scene(c.file, 80);
-  compare::RenderCheck checks[2];
   int i = 0;
   for (Target t : {Target::Glsl, Target::Hlsl}) {
     render::RenderError error;
     ASSERT_TRUE(compare::check_against_reference(*renderer, build, t, scene, {}, {}, compare::kProbeTolerance,
                                                  &checks[i], &error))
         << error.message;
-    const std::string base = out_path(fs::path(c.file).stem().string() + "-" + target_name(t));
+    const std::string base = out_path(name + "-" + target_name(t));
     write_png(base + ".png", checks[i].gpu.image, nullptr);
     write_png(base + "-reference.png", checks[i].reference.srgb, nullptr);
-    EXPECT_TRUE(checks[i].report.pass) << c.file << " " << target_name(t) << ": " << checks[i].report.summary();
+    EXPECT_TRUE(checks[i].report.pass) << name << " " << target_name(t) << ": " << checks[i].report.summary();
     EXPECT_GT(checks[i].report.psnr, 30.0) << checks[i].report.summary();
-    std::printf("%s %s: %s; reference %.0f ms\n", c.file, target_name(t), checks[i].report.summary().c_str(),
+    std::printf("%s %s: %s; reference %.0f ms\n", name.c_str(), target_name(t), checks[i].report.summary().c_str(),
                 checks[i].reference.ms);
     ++i;
   }
   compare::CompareReport r = compare::compare_images(checks[1].gpu.image, checks[0].gpu.image, {});
-  EXPECT_LE(r.max_abs, 1) << "GLSL and HLSL renders of " << c.file << " differ: " << r.summary();
+  EXPECT_LE(r.max_abs, 1) << "GLSL and HLSL renders of " << name << " differ: " << r.summary();
+  std::printf("%s glsl vs hlsl: %s\n", name.c_str(), r.summary().c_str());
   // The model covers a real part of the picture (not an empty frame that trivially matches).
   size_t surface = 0;
   for (const auto& p : checks[0].reference.info) surface += p.region == reference::Region::Surface;
-  EXPECT_GT(surface, size_t(80 * 80) / 10);
+  EXPECT_GT(surface, size_t(scene.width) * scene.height / 10);
+}
+
+TEST_P(ModelRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
+  const ModelCase& c = GetParam();
+  BuildResult build = build_preset(test::source_path(std::string("style_presets/") + c.preset));
+  compare::RenderCheck checks[2];
+  expect_glsl_and_hlsl_match_the_reference(build, model_scene(c.file, 80), fs::path(c.file).stem().string(), checks);
 }
 
 INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
@@ -184,6 +190,138 @@ INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
                          [](const ::testing::TestParamInfo<ModelCase>& info) {
                            return fs::path(info.param.file).stem().string();
                          });
+
+// ---- texture maps on models ---------------------------------------------------------------------
+
+// painted_cel (style_presets/painted_cel.json: base, shade and control maps, a shading shift and
+// a specular mask; 64-texel maps without mipmaps, docs/shading-model.md "Maps" says why) written
+// into its own folder with its textures and the ridged normal map of tests/golden/inputs.
+// `base`, when given, replaces its base map: a model's own texture as the preset's base map
+// (`--model` leaves the base map to the preset, docs/models.md); `maps_patch` is merged into its
+// `maps` section (RFC 7386).
+std::string painted_cel_in(const std::string& folder, const ImageRGBA8* base,
+                           const nlohmann::json& maps_patch = nlohmann::json::object()) {
+  const fs::path dir = out_path(folder);
+  fs::create_directories(dir / "textures");
+  for (const char* name :
+       {"style_presets/textures/painted_cel_base.png", "style_presets/textures/painted_cel_shade.png",
+        "style_presets/textures/painted_cel_control.png", "tests/golden/inputs/textures/ridges_normal.png"})
+    fs::copy_file(test::source_path(name), dir / "textures" / fs::path(name).filename(),
+                  fs::copy_options::overwrite_existing);
+  std::ifstream in(test::source_path("style_presets/painted_cel.json"));
+  nlohmann::json preset = nlohmann::json::parse(in);
+  preset.erase("$schema");
+  if (base) {
+    EXPECT_TRUE(write_png((dir / "textures" / "own_base.png").string(), *base, nullptr));
+    preset["maps"]["base"]["texture"] = "textures/own_base.png";
+  }
+  preset["maps"].merge_patch(maps_patch);
+  const fs::path path = dir / "painted_cel.json";
+  std::ofstream(path) << preset.dump(2);
+  return path.string();
+}
+
+enum class MapsLook { PaintedCel, OwnTexture, NormalMap };
+
+struct ModelMapsCase {
+  const char* file;
+  MapsLook look;
+};
+
+std::string maps_case_name(const ModelMapsCase& c) {
+  const char* look[] = {"painted_cel", "own_texture", "normal_map"};
+  return fs::path(c.file).stem().string() + "_" + look[int(c.look)];
+}
+
+class ModelMapsRender : public ::testing::TestWithParam<ModelMapsCase> {};
+
+// The mesh reference samples the maps as the shaders do: uv, tangent (with its handedness) and
+// color interpolated perspective-correctly, the level of detail from the quad on the fragment's
+// own triangle. PaintedCel: painted_cel's maps on the model's uv layout; OwnTexture: the model's
+// own base texture (the duck's 512 px TGA, the box's PNG, minified); NormalMap: painted_cel with
+// a ridged normal map at strength 0.6 on the model's tangents (generated for both: neither file
+// has any; flipping their w in the reference fails this comparison: PSNR 27 and 22 dB).
+TEST_P(ModelMapsRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
+  const ModelMapsCase& c = GetParam();
+  const std::string name = maps_case_name(c);
+  model::Model m = load(c.file);
+  ASSERT_FALSE(m.base_texture.image.empty()) << m.base_texture.problem;
+  const nlohmann::json normal_map = {
+      {"normal", {{"texture", "textures/ridges_normal.png"}, {"strength", 0.6}, {"mipmaps", false}}}};
+  const ImageRGBA8* base = c.look == MapsLook::OwnTexture ? &m.base_texture.image : nullptr;
+  BuildResult build =
+      build_preset(painted_cel_in(name, base, c.look == MapsLook::NormalMap ? normal_map : nlohmann::json::object()));
+  compare::RenderCheck checks[2];
+  expect_glsl_and_hlsl_match_the_reference(build, model_scene(c.file, 80), "maps-" + name, checks);
+}
+
+constexpr const char* kDuck = "Collada/duck.dae";
+constexpr const char* kBox = "glTF2/BoxTextured-glTF/BoxTextured.gltf";
+
+INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelMapsRender,
+                         ::testing::Values(ModelMapsCase{kDuck, MapsLook::PaintedCel},
+                                           ModelMapsCase{kDuck, MapsLook::OwnTexture},
+                                           ModelMapsCase{kDuck, MapsLook::NormalMap},
+                                           ModelMapsCase{kBox, MapsLook::OwnTexture},
+                                           ModelMapsCase{kBox, MapsLook::NormalMap}),
+                         [](const ::testing::TestParamInfo<ModelMapsCase>& info) {
+                           return maps_case_name(info.param);
+                         });
+
+// The comparison can fail: the duck drawn with its own texture against references whose base map
+// is shifted by a tenth of the texture, or is another image.
+TEST(ModelMaps, AWrongBaseMapFailsTheComparison) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  model::Model duck = load("Collada/duck.dae");
+  const ImageRGBA8& own = duck.base_texture.image;
+  ASSERT_FALSE(own.empty()) << duck.base_texture.problem;
+  const render::Scene scene = model_scene("Collada/duck.dae", 80);
+  render::RenderInput input;
+  std::string error;
+  const BuildResult right = build_preset(painted_cel_in("wrong_map_right", &own));
+  ASSERT_TRUE(render::make_render_input(right, Target::Glsl, &input, &error)) << error;
+  compare::RenderCheck gpu;
+  render::RenderError render_error;
+  ASSERT_TRUE(renderer->render(scene, input, {}, &gpu.gpu, &render_error)) << render_error.message;
+  const std::pair<const char*, BuildResult> wrong[] = {
+      {"offset", build_preset(painted_cel_in("wrong_map_offset", &own, {{"base", {{"offset_u", 0.1}}}}))},
+      {"other image", build_preset(painted_cel_in("wrong_map_other", nullptr))}};
+  for (const auto& [what, build] : wrong) {
+    compare::RenderCheck check = gpu;
+    ASSERT_TRUE(compare::check_output_against_reference(build.style, scene, {}, {}, compare::kProbeTolerance, &check,
+                                                        &render_error))
+        << render_error.message;
+    EXPECT_FALSE(check.report.pass) << what << ": " << check.report.summary();
+    std::printf("duck against a reference with the base map's %s: %s\n", what, check.report.summary().c_str());
+  }
+}
+
+// maps.alpha "cutout" on the glTF box and the duck: a checker of holes in the base map's alpha
+// (rows 8..23 of 32). The toon and the outline pass each discard by their own uv, and what a hole
+// shows (the hull's inside, the background) matches in both languages; the cut really changes
+// the picture.
+TEST(ModelMaps, AlphaCutoutMatchesTheMeshReference) {
+  ImageRGBA8 holes(32, 32);
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      uint8_t* p = holes.at(x, y);
+      const bool hole = y >= 8 && y < 24 && (x / 4 + y / 4) % 2 == 0;
+      p[0] = 200, p[1] = 180, p[2] = 160, p[3] = hole ? 0 : 255;
+    }
+  const nlohmann::json cut = {{"alpha", {{"mode", "cutout"}}}};
+  for (const char* file : {"glTF2/BoxTextured-glTF/BoxTextured.gltf", "Collada/duck.dae"}) {
+    const std::string name = "cutout-" + fs::path(file).stem().string();
+    const render::Scene scene = model_scene(file, 80);
+    compare::RenderCheck checks[2], opaque[2];
+    expect_glsl_and_hlsl_match_the_reference(build_preset(painted_cel_in(name, &holes, cut)), scene, name, checks);
+    expect_glsl_and_hlsl_match_the_reference(build_preset(painted_cel_in(name + "-opaque", &holes)), scene,
+                                             name + "-opaque", opaque);
+    compare::CompareReport change = compare::compare_images(checks[0].gpu.image, opaque[0].gpu.image, {});
+    EXPECT_FALSE(change.pass) << file << ": the cutout changed nothing: " << change.summary();
+  }
+}
 
 // The commands: `render --model --compare` on the mesh reference, `sheet --model` one more cell.
 TEST(ModelCli, RenderCompareAndSheetOnTheDuck) {
@@ -210,6 +348,23 @@ TEST(ModelCli, RenderCompareAndSheetOnTheDuck) {
                               " --scene objects -o " + out_path("x.png"),
                           &out, &err),
             2);  // --model replaces the sphere scene's sphere only
+}
+
+// `render --model --compare` with a preset that reads texture maps, in both languages.
+TEST(ModelCli, RenderCompareWithMapsOnTheDuck) {
+  const std::string duck = test_model("Collada/duck.dae");
+  for (const char* target : {"glsl", "hlsl"}) {
+    std::string out, err;
+    const std::string preset = test::source_path("style_presets/painted_cel.json");
+    const std::string png = out_path(std::string("duck_maps_cli-") + target + ".png");
+    const std::string args = std::string(" --target ") + target + " --model " + duck +
+                             " --size 80 --eye 1.6 1.2 3.4 --compare -o " + png;
+    EXPECT_EQ(test::run_cli("--json render " + preset + args, &out, &err), 0)
+        << target << ": " << err << out;
+    auto j = nlohmann::json::parse(out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << out;
+    EXPECT_TRUE(j["compare"]["pass"].get<bool>()) << target << ": " << j["compare"].dump();
+  }
 }
 
 // ---- smoothed outline normals -----------------------------------------------------------------

@@ -1,8 +1,9 @@
 // Texture maps rendered on lavapipe from the emitted GLSL and HLSL, against the CPU reference
 // (lib/reference/map_reference.cpp, written from docs/shading-model.md "Maps"): every map and
-// control at once on the uv sphere, GLSL and HLSL within 1/255 of each other; an alpha cutout
-// that really cuts the toon and the outline pass; and the renderer's refusal of vertex-color
-// controls on a mesh without colors. 96 px images, as the preset renders.
+// control at once on the uv sphere and on a torus (the mesh reference), GLSL and HLSL within 1/255
+// of each other; an alpha cutout that really cuts the toon and the outline pass; and the
+// renderer's refusal of vertex-color controls on a mesh without colors. 96 px images, as the
+// preset renders.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -64,29 +65,39 @@ BuildResult build(const json& preset, const std::string& path) {
 
 std::string beside_test_textures() { return test::source_path("tests/golden/inputs/every_map.json"); }
 
+// GLSL and HLSL of every_map on `scene` against the reference (written as `name`-*.png), and
+// against each other within 1/255; the GLSL check is left in *glsl.
+void expect_every_map_matches(render::Renderer& renderer, const render::Scene& scene, const std::string& name,
+                              compare::RenderCheck* glsl) {
+  BuildResult b = build(every_map(), beside_test_textures());
+  compare::RenderCheck hlsl;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_against_reference(renderer, b, Target::Glsl, scene, {}, {}, compare::kProbeTolerance,
+                                               glsl, &error))
+      << error.message;
+  ASSERT_TRUE(compare::check_against_reference(renderer, b, Target::Hlsl, scene, {}, {}, compare::kProbeTolerance,
+                                               &hlsl, &error))
+      << error.message;
+  std::string base = testing::test_output_dir() + "/" + name;
+  write_png(base + "-glsl.png", glsl->gpu.image, nullptr);
+  write_png(base + "-reference.png", glsl->reference.srgb, nullptr);
+  write_png(base + "-diff.png", compare::diff_image(glsl->gpu.image, glsl->reference.srgb, {}), nullptr);
+  EXPECT_TRUE(glsl->report.pass) << glsl->report.summary();
+  EXPECT_GT(glsl->report.psnr, 30.0) << glsl->report.summary();
+  EXPECT_TRUE(hlsl.report.pass) << hlsl.report.summary();
+  compare::CompareReport parity = compare::compare_images(hlsl.gpu.image, glsl->gpu.image, {});
+  EXPECT_LE(parity.max_abs, 1) << parity.summary();
+  std::printf("%s: glsl vs reference %s; hlsl vs reference %s; glsl vs hlsl max %d\n", name.c_str(),
+              glsl->report.summary().c_str(), hlsl.report.summary().c_str(), parity.max_abs);
+}
+
 TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   std::string why;
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
-  BuildResult b = build(every_map(), beside_test_textures());
-  compare::RenderCheck glsl, hlsl;
+  compare::RenderCheck glsl;
+  expect_every_map_matches(*renderer, sphere(), "every_map", &glsl);
   render::RenderError error;
-  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Glsl, sphere(), {}, {}, compare::kProbeTolerance,
-                                               &glsl, &error))
-      << error.message;
-  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Hlsl, sphere(), {}, {}, compare::kProbeTolerance,
-                                               &hlsl, &error))
-      << error.message;
-  std::string base = testing::test_output_dir() + "/every_map";
-  write_png(base + "-glsl.png", glsl.gpu.image, nullptr);
-  write_png(base + "-reference.png", glsl.reference.srgb, nullptr);
-  write_png(base + "-diff.png", compare::diff_image(glsl.gpu.image, glsl.reference.srgb, {}), nullptr);
-  EXPECT_TRUE(glsl.report.pass) << glsl.report.summary();
-  EXPECT_GT(glsl.report.psnr, 30.0) << glsl.report.summary();
-  EXPECT_TRUE(hlsl.report.pass) << hlsl.report.summary();
-  compare::CompareReport parity = compare::compare_images(hlsl.gpu.image, glsl.gpu.image, {});
-  EXPECT_LE(parity.max_abs, 1) << parity.summary();
-  std::printf("every_map: glsl vs reference %s; glsl vs hlsl max %d\n", glsl.report.summary().c_str(), parity.max_abs);
 
   // The maps change the picture: the same preset without them is far from it.
   json flat = every_map();
@@ -95,6 +106,19 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   ASSERT_TRUE(compare::check_against_reference(*renderer, build(flat, beside_test_textures()), Target::Glsl, sphere(),
                                                {}, {}, compare::kProbeTolerance, &plain, &error));
   EXPECT_GT(compare::compare_images(plain.gpu.image, glsl.gpu.image, {}).max_abs, 40);
+}
+
+// The same maps on a torus, whose reference is the mesh reference (its triangles rasterized):
+// uv, tangent and the vertex color the rim mask reads come from the mesh's vertex layout.
+TEST(MapsRender, EveryMapOnTheTorusMatchesTheMeshReference) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  render::Scene torus = sphere();
+  torus.objects[0].mesh = render::MeshKind::Torus;
+  torus.objects[0].tess = 64;
+  compare::RenderCheck glsl;
+  expect_every_map_matches(*renderer, torus, "every_map_torus", &glsl);
 }
 
 TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
