@@ -81,110 +81,139 @@ double sample_trilinear_repeat(const std::vector<ImageRGBA8>& chain, double u, d
   return t > 0 ? a * (1 - t) + sample_bilinear_repeat(chain[size_t(hi)], u, v, c) * t : a;
 }
 
-bool render_hatch_reference(const StyleModel& style, const render::Scene& scene, const ImageRGBA8& pattern,
-                            double eps, HatchReference* out, std::string* error) {
+bool HatchLayer::init(const StyleModel& style, const render::Scene& scene, const ImageRGBA8& pattern, double eps,
+                      std::string* error) {
   const HatchStyle& h = style.hatching;
   if (!h.enabled || h.space != HatchSpace::Screen) {
     *error = "the hatch reference models enabled, screen-space hatching only";
     return false;
   }
+  textured_ = h.source.kind != HatchSourceKind::Procedural;
+  if (textured_ && pattern.empty()) {
+    *error = "the style's hatch source is a texture but none was given";
+    return false;
+  }
+  style_ = &style;
+  eps_ = eps;
+  pattern_width_ = pattern.width;
+  chain_ = textured_ ? box_mip_chain(pattern) : std::vector<ImageRGBA8>{};
+  lut_ = style.diffuse.mode == BandMode::Curve ? bake_curve(style.diffuse.curve, style.diffuse.lut_size)
+                                                : std::vector<double>{};
+  render::Mat4 view = scene.view();
+  // Light 0, the key light, in view space; its received shadow when the layer reads them (the
+  // caller's style has shadows none where the scene receives none).
+  has_key_ = !scene.lights.empty();
+  if (has_key_) {
+    const render::Light& key = scene.lights[0];
+    key_directional_ = key.directional;
+    key_vec_ = key.directional ? render::normalize(render::transform_direction(view, key.direction))
+                               : render::transform_point(view, key.position);
+  }
+  tile_px_ = std::max(h.scale * scene.height, 0.0001);
+  angle_ = h.rotation_degrees * kPi / 180;
+  // "Mip level": log2 of texels per pixel, one level sharper.
+  lod_ = textured_ ? std::max(std::log2(pattern.width / tile_px_) - 1.0, 0.0) : 0.0;
+  return true;
+}
+
+bool HatchLayer::reads_shadows() const { return style_->shadows != ShadowMode::None && has_key_; }
+
+Vec3 HatchLayer::toward_key(const Vec3& p) const {
+  if (!has_key_) return {};
+  return key_directional_ ? key_vec_ : render::normalize(key_vec_ - p);
+}
+
+double HatchLayer::key_distance(const Vec3& p) const {
+  return key_directional_ ? 1e300 : render::length(key_vec_ - p);
+}
+
+HatchPixel HatchLayer::at(double fx, double fy, const Vec3& p, const Vec3& n, double shadow) const {
+  const HatchStyle& h = style_->hatching;
+  HatchPixel px;
+  double n_dot_l = has_key_ ? dot(n, toward_key(p)) : -1.0;
+  double light = 0;
+  if (h.tone == HatchTone::Banded) {
+    light = banded_light(style_->diffuse, lut_, clamp01(n_dot_l), eps_, &px.ambiguous);
+  } else {
+    light = clamp01((n_dot_l + 1) / std::max(h.tone_start + 1, 0.0001));
+  }
+  // "Shadow depth": 1 - light x light 0's received shadow.
+  px.depth = clamp01(1 - light * (reads_shadows() ? shadow : 1));
+  if (px.depth <= 0) return px;
+  // "Screen tile coordinates", rotated counter-clockwise.
+  double u0 = fx / tile_px_, v0 = fy / tile_px_;
+  double u = std::cos(angle_) * u0 - std::sin(angle_) * v0, v = std::sin(angle_) * u0 + std::cos(angle_) * v0;
+  double coverage = 0;
+  if (h.source.kind == HatchSourceKind::RgbTexture) {
+    double ink[3];
+    for (int c = 0; c < 3; ++c) ink[c] = 1 - sample_trilinear_repeat(chain_, u, v, lod_, c);
+    double level = px.depth * 3;
+    coverage = ink[0] + (ink[1] - ink[0]) * clamp01(level - 1);
+    coverage = coverage + (ink[2] - coverage) * clamp01(level - 2);
+    px.alpha_per_value = 1;  // coverage is the filtered texel itself
+  } else {
+    double value =
+        textured_ ? sample_trilinear_repeat(chain_, u, v, lod_, 0) : procedural_value(h.source.pattern, u, v);
+    double density = px.depth * h.max_density;
+    double w = h.edge_softness;  // procedural: at least one pixel's change of the value (fwidth)
+    if (!textured_) {
+      double per_px = 2.0 / tile_px_ * 1.5;  // the steepest the value field changes per pixel, about
+      w = std::max(w, per_px);
+      px.ambiguous = px.ambiguous || std::abs(density - value) < w + eps_;
+    }
+    if (w > 0) {
+      coverage = clamp01((density - value) / std::max(w, 0.00001));
+      // On the soft edge an error e in the filtered value moves alpha by e / w.
+      // (Within epsilon of the edge's ends too: the GPU's value may fall just inside it.)
+      if (density - value > -eps_ && density - value < w + eps_) px.alpha_per_value = 1 / w;
+    } else {
+      coverage = density > value ? 1 : 0;
+      if (std::abs(density - value) < eps_) px.ambiguous = true;
+    }
+  }
+  // "Mip detail": a threshold texture fades to its mean coverage where its strokes blur.
+  if (h.source.kind == HatchSourceKind::ThresholdTexture) {
+    double detail = clamp01(std::log2(pattern_width_ / 32.0) - lod_);
+    coverage = px.depth * h.max_density + (coverage - px.depth * h.max_density) * detail;
+    px.alpha_per_value *= detail;
+  }
+  // "Ink alpha": lighter shade less pronounced.
+  double opacity = h.light_shade_opacity + (h.opacity - h.light_shade_opacity) * px.depth;
+  px.alpha = clamp01(coverage) * opacity;
+  px.alpha_per_value *= opacity;
+  return px;
+}
+
+bool render_hatch_reference(const StyleModel& style, const render::Scene& scene, const ImageRGBA8& pattern,
+                            double eps, HatchReference* out, std::string* error) {
+  HatchLayer layer;
+  if (!layer.init(style, scene, pattern, eps, error)) return false;
   TracedScene traced;
   if (!traced.build(scene, error)) return false;
   Vec3 center;
   double radius = 1;
   const bool lone = traced.lone_sphere(&center, &radius);
-  bool textured = h.source.kind != HatchSourceKind::Procedural;
-  if (textured && pattern.empty()) {
-    *error = "the style's hatch source is a texture but none was given";
-    return false;
-  }
-  std::vector<ImageRGBA8> chain = textured ? box_mip_chain(pattern) : std::vector<ImageRGBA8>{};
-  std::vector<double> lut = style.diffuse.mode == BandMode::Curve
-                                ? bake_curve(style.diffuse.curve, style.diffuse.lut_size)
-                                : std::vector<double>{};
-  render::Mat4 view = scene.view();
-  // Light 0, the key light, in view space; its received shadow when the layer reads them (the
-  // caller's style has shadows none where the scene receives none).
-  const render::Light* key = scene.lights.empty() ? nullptr : &scene.lights[0];
-  Vec3 key_vec = !key ? Vec3{}
-                 : key->directional ? render::normalize(render::transform_direction(view, key->direction))
-                                    : render::transform_point(view, key->position);
-  const bool shadows = style.shadows != ShadowMode::None && key;
   double tan_half = std::tan(scene.camera.fov_y_degrees * kPi / 360), aspect = double(scene.width) / scene.height;
-  double tile_px = std::max(h.scale * scene.height, 0.0001);
-  double angle = h.rotation_degrees * kPi / 180;
-  // "Mip level": log2 of texels per pixel, one level sharper.
-  double lod = textured ? std::max(std::log2(pattern.width / tile_px) - 1.0, 0.0) : 0.0;
-
   out->width = scene.width, out->height = scene.height;
   out->pixels.assign(size_t(scene.width) * scene.height, {});
   for (int y = 0; y < scene.height; ++y)
     for (int x = 0; x < scene.width; ++x) {
-      HatchPixel& px = out->pixels[size_t(y) * scene.width + x];
       double fx = x + 0.5, fy = y + 0.5;  // the pixel centre, as gl_FragCoord
       Vec3 dir = render::normalize(Vec3{(2 * fx / scene.width - 1) * tan_half * aspect,
                                         -(2 * fy / scene.height - 1) * tan_half, -1});
       auto surface = traced.trace({0, 0, 0}, dir);
-      px.surface = surface.has_value();
-      if (!px.surface && !lone) continue;
+      if (!surface && !lone) continue;
       // Off the lone sphere: the ray's closest approach, as the GPU extrapolates attributes for
       // an MSAA edge pixel whose centre lies outside the mesh (reference.h says the same).
-      Vec3 hit = px.surface ? surface->p : dir * dot(dir, center);
-      Vec3 n = px.surface ? surface->n : render::normalize(hit - center);
-      Vec3 L = !key ? Vec3{} : key->directional ? key_vec : render::normalize(key_vec - hit);
-      double n_dot_l = key ? dot(n, L) : -1.0;
-      // "Shadow depth": 1 - light x light 0's received shadow (a shadow ray, reference/scene_trace.h).
-      double shadow = 1;
-      if (shadows) shadow = traced.received_shadow(hit, n, L, key->directional ? 1e300 : render::length(key_vec - hit));
-      double light = 0;
-      if (h.tone == HatchTone::Banded) {
-        light = banded_light(style.diffuse, lut, clamp01(n_dot_l), eps, &px.ambiguous);
-      } else {
-        light = clamp01((n_dot_l + 1) / std::max(h.tone_start + 1, 0.0001));
-      }
-      px.depth = clamp01(1 - light * shadow);
-      if (px.depth <= 0) continue;
-      // "Screen tile coordinates", rotated counter-clockwise.
-      double u0 = fx / tile_px, v0 = fy / tile_px;
-      double u = std::cos(angle) * u0 - std::sin(angle) * v0, v = std::sin(angle) * u0 + std::cos(angle) * v0;
-      double coverage = 0;
-      if (h.source.kind == HatchSourceKind::RgbTexture) {
-        double ink[3];
-        for (int c = 0; c < 3; ++c) ink[c] = 1 - sample_trilinear_repeat(chain, u, v, lod, c);
-        double level = px.depth * 3;
-        coverage = ink[0] + (ink[1] - ink[0]) * clamp01(level - 1);
-        coverage = coverage + (ink[2] - coverage) * clamp01(level - 2);
-        px.alpha_per_value = 1;  // coverage is the filtered texel itself
-      } else {
-        double value = textured ? sample_trilinear_repeat(chain, u, v, lod, 0)
-                                : procedural_value(h.source.pattern, u, v);
-        double density = px.depth * h.max_density;
-        double w = h.edge_softness;  // procedural: at least one pixel's change of the value (fwidth)
-        if (!textured) {
-          double per_px = 2.0 / tile_px * 1.5;  // the steepest the value field changes per pixel, about
-          w = std::max(w, per_px);
-          px.ambiguous = px.ambiguous || std::abs(density - value) < w + eps;
-        }
-        if (w > 0) {
-          coverage = clamp01((density - value) / std::max(w, 0.00001));
-          // On the soft edge an error e in the filtered value moves alpha by e / w.
-          // (Within epsilon of the edge's ends too: the GPU's value may fall just inside it.)
-          if (density - value > -eps && density - value < w + eps) px.alpha_per_value = 1 / w;
-        } else {
-          coverage = density > value ? 1 : 0;
-          if (std::abs(density - value) < eps) px.ambiguous = true;
-        }
-      }
-      // "Mip detail": a threshold texture fades to its mean coverage where its strokes blur.
-      if (h.source.kind == HatchSourceKind::ThresholdTexture) {
-        double detail = clamp01(std::log2(pattern.width / 32.0) - lod);
-        coverage = px.depth * h.max_density + (coverage - px.depth * h.max_density) * detail;
-        px.alpha_per_value *= detail;
-      }
-      // "Ink alpha": lighter shade less pronounced.
-      double opacity = h.light_shade_opacity + (h.opacity - h.light_shade_opacity) * px.depth;
-      px.alpha = clamp01(coverage) * opacity;
-      px.alpha_per_value *= opacity;
+      Vec3 hit = surface ? surface->p : dir * dot(dir, center);
+      Vec3 n = surface ? surface->n : render::normalize(hit - center);
+      // Light 0's received shadow: a shadow ray (reference/scene_trace.h).
+      double shadow = layer.reads_shadows()
+                          ? traced.received_shadow(hit, n, layer.toward_key(hit), layer.key_distance(hit))
+                          : 1;
+      HatchPixel& px = out->pixels[size_t(y) * scene.width + x];
+      px = layer.at(fx, fy, hit, n, shadow);
+      px.surface = surface.has_value();
     }
   return true;
 }

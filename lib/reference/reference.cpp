@@ -566,6 +566,26 @@ void setup_context(const StyleModel& style, const render::Scene& scene, Context*
   if (style.diffuse.mode == BandMode::Curve) c->lut = bake_curve(style.diffuse.curve, style.diffuse.lut_size);
 }
 
+// "Hatching": the ink color and the pattern the layer reads, and how the ink joins the toon color.
+struct Ink {
+  bool on = false;
+  bool folded = false;
+  Vec3 color;
+  ImageRGBA8 pattern;  // empty for procedural sources
+
+  bool load(const StyleModel& style, std::string* error) {
+    const HatchStyle& h = style.hatching;
+    on = h.enabled;
+    if (!on) return true;
+    folded = h.passes == HatchPasses::Folded;
+    color = lin(Color{h.shadow_color[0], h.shadow_color[1], h.shadow_color[2]});
+    return h.source.kind == HatchSourceKind::Procedural || hatch_texture_image(h, &pattern, error);
+  }
+  // Layered, blending reads the target's stored toon color: an 8-bit UNORM target has clamped it
+  // to 1. Folded, the toon shader mixes the ink into its own, unclamped color before the store.
+  Vec3 over(const Vec3& toon, double alpha) const { return lerp(folded ? toon : clamp01(toon), color, alpha); }
+};
+
 // ---- Triangle meshes (docs/rendering.md, "The mesh reference") --------------------------------
 // The object's own triangles rasterized in double precision, one sample at each pixel center:
 // the toon pass (back faces culled) and the outline hull (front faces culled, drawn where it is
@@ -819,14 +839,16 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
     *error = "the mesh reference models one sample per pixel; compare a mesh or model with --aa 1";
     return false;
   }
-  if (style.hatching.enabled) {
-    *error = "the mesh reference has no hatching layer yet; compare hatching on the sphere scene";
-    return false;
-  }
   Context c;
   setup_context(style, scene, &c);
   c.maps = uses_maps(style);
   if (c.maps && !load_map_images(style.maps, &c.images, error)) return false;
+  // "Hatching": the layered pass draws the toon pass's triangles again with a less-or-equal depth
+  // test, so the ink lands on the fragment the toon pass kept, at its own position and
+  // interpolated normal (not the normal map's); folded, the toon shader computes the same.
+  Ink ink;
+  HatchLayer hatch;
+  if (!ink.load(style, error) || (ink.on && !hatch.init(style, scene, ink.pattern, 0.0, error))) return false;
   const render::SceneObject& object = scene.objects[0];
   const render::Mesh mesh = render::object_mesh(object);
   VertexStage stage{&scene, scene.view() * scene.model(object), scene.projection(), {}};
@@ -875,6 +897,11 @@ bool render_mesh_reference(const StyleModel& style, const render::Scene& scene, 
         Raw rx = triangle_raw(c, passes, tri, footprint, x ^ 1, y);
         Raw ry = triangle_raw(c, passes, tri, footprint, x, y ^ 1);
         color = shade(c, self, triangle_widths(c, self, rx, ry), &info);
+        if (ink.on) {
+          Varyings at = interpolate(tri, x + 0.5, y + 0.5);
+          double alpha = hatch.at(x + 0.5, y + 0.5, at.position, safe_normalize(at.normal), self.shadow).alpha;
+          color = ink.over(color, alpha);
+        }
         info.region = Region::Surface;
         info.band = band_index(style, info.d);
       }
@@ -977,24 +1004,12 @@ bool render_reference(const StyleModel& style, const render::Scene& scene, const
   if (c.maps && !load_map_images(style.maps, &c.images, error)) return false;
 
   // The hatch layer, blended over the toon color where the sphere covers a sample.
+  Ink ink;
   HatchReference hatch;
-  Vec3 ink;
-  if (style.hatching.enabled) {
-    ImageRGBA8 pattern;
-    if ((style.hatching.source.kind != HatchSourceKind::Procedural &&
-         !hatch_texture_image(style.hatching, &pattern, error)) ||
-        !render_hatch_reference(style, scene, pattern, 0.0, &hatch, error))
-      return false;
-    const double* ic = style.hatching.shadow_color.data();
-    ink = lin(Color{ic[0], ic[1], ic[2]});
-  }
-  // Layered, blending reads the target's stored toon color: an 8-bit UNORM target has clamped it
-  // to 1. Folded, the toon shader mixes the ink into its own, unclamped color before the store.
-  bool folded = style.hatching.passes == HatchPasses::Folded;
-  auto hatched = [&](const Vec3& toon, size_t idx) {
-    if (hatch.pixels.empty()) return toon;
-    return lerp(folded ? toon : clamp01(toon), ink, hatch.pixels[idx].alpha);
-  };
+  if (!ink.load(style, error) ||
+      (ink.on && !render_hatch_reference(style, scene, ink.pattern, 0.0, &hatch, error)))
+    return false;
+  auto hatched = [&](const Vec3& toon, size_t idx) { return ink.on ? ink.over(toon, hatch.pixels[idx].alpha) : toon; };
 
   const int W = scene.width, H = scene.height;
   std::vector<Geometry> geo(size_t(W) * H);

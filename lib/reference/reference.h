@@ -67,10 +67,11 @@ struct ReferenceImage {
 // mesh reference: its own triangles rasterized in double precision at pixel centers with
 // perspective-correct attributes, outlines and shadow rays against its triangles, and the texture
 // maps read with the mesh's own uv, tangents and vertex colors, an alpha cutout discarding in the
-// toon and the outline pass (one sample per pixel, no hatching layer). Several objects must be
-// spheres, cubes or planes, with outlines off, samples 1 and no texture maps. Every object (the
-// lone sphere with its `model` outline hull) must lie between the camera's near and far planes:
-// the GPU clips there and the reference does not. False with *error set otherwise.
+// toon and the outline pass, and the screen-space hatching layer (one sample per pixel). Several
+// objects must be spheres, cubes or planes, with outlines off, samples 1 and no texture maps.
+// Every object (the lone sphere with its `model` outline hull) must lie between the camera's near
+// and far planes: the GPU clips there and the reference does not. False with *error set
+// otherwise.
 bool render_reference(const StyleModel& style, const render::Scene& scene, const ReferenceOptions& options,
                       ReferenceImage* out, std::string* error);
 

@@ -145,6 +145,11 @@ struct ModelCase {
 
 class ModelRender : public ::testing::TestWithParam<ModelCase> {};
 
+// "duck_anime_cel": the test's name and its renders' file names.
+std::string model_case_name(const ModelCase& c) {
+  return fs::path(c.file).stem().string() + "_" + fs::path(c.preset).stem().string();
+}
+
 // Both languages against the mesh reference (written to `name`-glsl.png and -reference.png),
 // then against each other: within 1/255, the bar for the two languages on one model.
 void expect_glsl_and_hlsl_match_the_reference(const BuildResult& build, const render::Scene& scene,
@@ -178,18 +183,46 @@ void expect_glsl_and_hlsl_match_the_reference(const BuildResult& build, const re
 
 TEST_P(ModelRender, GlslAndHlslMatchTheMeshReferenceAndEachOther) {
   const ModelCase& c = GetParam();
-  BuildResult build = build_preset(test::source_path(std::string("style_presets/") + c.preset));
+  BuildResult build = build_preset(test::source_path(c.preset));
   compare::RenderCheck checks[2];
-  expect_glsl_and_hlsl_match_the_reference(build, model_scene(c.file, 80), fs::path(c.file).stem().string(), checks);
+  expect_glsl_and_hlsl_match_the_reference(build, model_scene(c.file, 80), model_case_name(c), checks);
 }
 
+// Toon presets, and the hatch layer (layered and folded, with received shadows) on the mesh
+// reference: the ink at each fragment the toon pass kept, from its interpolated normal.
 INSTANTIATE_TEST_SUITE_P(AssimpTestModels, ModelRender,
-                         ::testing::Values(ModelCase{"Collada/duck.dae", "anime_cel.json"},
-                                           ModelCase{"BLEND/Suzanne_248.blend", "study_step.json"},
-                                           ModelCase{"glTF2/BoxTextured-glTF/BoxTextured.gltf", "pastel_soft.json"}),
-                         [](const ::testing::TestParamInfo<ModelCase>& info) {
-                           return fs::path(info.param.file).stem().string();
-                         });
+                         ::testing::Values(ModelCase{"Collada/duck.dae", "style_presets/anime_cel.json"},
+                                           ModelCase{"BLEND/Suzanne_248.blend", "style_presets/study_step.json"},
+                                           ModelCase{"glTF2/BoxTextured-glTF/BoxTextured.gltf",
+                                                     "style_presets/pastel_soft.json"},
+                                           ModelCase{"Collada/duck.dae", "style_presets/comic_ink.json"},
+                                           ModelCase{"BLEND/Suzanne_248.blend", "style_presets/study_hatch.json"},
+                                           ModelCase{"BLEND/Suzanne_248.blend",
+                                                     "tests/golden/inputs/hatch_folded.json"}),
+                         [](const ::testing::TestParamInfo<ModelCase>& info) { return model_case_name(info.param); });
+
+// The comparison sees the ink: Suzanne drawn with hatch_layered against the reference of the
+// same preset without its hatching layer fails.
+TEST(ModelHatch, AReferenceWithoutTheInkFailsTheComparison) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  const BuildResult build = build_preset(test::source_path("tests/golden/inputs/hatch_layered.json"));
+  const render::Scene scene = model_scene("BLEND/Suzanne_248.blend", 80);
+  render::RenderInput input;
+  std::string error;
+  ASSERT_TRUE(render::make_render_input(build, Target::Glsl, &input, &error)) << error;
+  compare::RenderCheck check;
+  render::RenderError render_error;
+  ASSERT_TRUE(renderer->render(scene, input, {}, &check.gpu, &render_error)) << render_error.message;
+  StyleModel no_ink = build.style;
+  no_ink.hatching.enabled = false;
+  ASSERT_TRUE(compare::check_output_against_reference(no_ink, scene, {}, {}, compare::kProbeTolerance, &check,
+                                                      &render_error))
+      << render_error.message;
+  EXPECT_FALSE(check.report.pass) << check.report.summary();
+  std::printf("Suzanne hatch_layered against a reference without ink: %s\n", check.report.summary().c_str());
+}
 
 // ---- texture maps on models ---------------------------------------------------------------------
 
