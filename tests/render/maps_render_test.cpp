@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "compare/render_check.h"
@@ -26,6 +27,18 @@ render::Scene sphere() {
   render::Scene s = render::make_sphere_scene(96);
   s.objects[0].tess = 128;
   s.objects[0].rotate_y_degrees = 30;  // the maps turn with the object; the reference follows
+  return s;
+}
+
+// A torus: the mesh reference, which reads the maps with the mesh's own uv, tangents and vertex
+// colors. Seen from off its symmetry plane: from the default eye the outline hull of the hole's
+// far rim lies along one pixel row at the toon surface's depth, a depth tie that lavapipe and the
+// reference break differently over a whole row (19 pixels at 96 px, with or without maps).
+render::Scene torus() {
+  render::Scene s = sphere();
+  s.objects[0].mesh = render::MeshKind::Torus;
+  s.objects[0].tess = 64;
+  s.camera.eye = {0.6, 1.4, 3.2};
   return s;
 }
 
@@ -65,11 +78,10 @@ BuildResult build(const json& preset, const std::string& path) {
 
 std::string beside_test_textures() { return test::source_path("tests/golden/inputs/every_map.json"); }
 
-// GLSL and HLSL of every_map on `scene` against the reference (written as `name`-*.png), and
-// against each other within 1/255; the GLSL check is left in *glsl.
-void expect_every_map_matches(render::Renderer& renderer, const render::Scene& scene, const std::string& name,
-                              compare::RenderCheck* glsl) {
-  BuildResult b = build(every_map(), beside_test_textures());
+// GLSL and HLSL of `b` on `scene` against the reference (written as `name`-*.png), and against
+// each other within 1/255; the GLSL check is left in *glsl.
+void expect_maps_match(render::Renderer& renderer, const BuildResult& b, const render::Scene& scene,
+                       const std::string& name, compare::RenderCheck* glsl) {
   compare::RenderCheck hlsl;
   render::RenderError error;
   ASSERT_TRUE(compare::check_against_reference(renderer, b, Target::Glsl, scene, {}, {}, compare::kProbeTolerance,
@@ -96,7 +108,7 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
   compare::RenderCheck glsl;
-  expect_every_map_matches(*renderer, sphere(), "every_map", &glsl);
+  expect_maps_match(*renderer, build(every_map(), beside_test_textures()), sphere(), "every_map", &glsl);
   render::RenderError error;
 
   // The maps change the picture: the same preset without them is far from it.
@@ -108,17 +120,31 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   EXPECT_GT(compare::compare_images(plain.gpu.image, glsl.gpu.image, {}).max_abs, 40);
 }
 
-// The same maps on a torus, whose reference is the mesh reference (its triangles rasterized):
-// uv, tangent and the vertex color the rim mask reads come from the mesh's vertex layout.
+// The same maps on the torus: uv, tangent and the vertex color the rim mask reads come from the
+// mesh's vertex layout.
 TEST(MapsRender, EveryMapOnTheTorusMatchesTheMeshReference) {
   std::string why;
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
-  render::Scene torus = sphere();
-  torus.objects[0].mesh = render::MeshKind::Torus;
-  torus.objects[0].tess = 64;
   compare::RenderCheck glsl;
-  expect_every_map_matches(*renderer, torus, "every_map_torus", &glsl);
+  expect_maps_match(*renderer, build(every_map(), beside_test_textures()), torus(), "every_map_torus", &glsl);
+}
+
+// The maps_all golden on the torus: nearest filtering with a uv transform, a vertex-color rim
+// mask, an alpha cutout, with its mipmaps off: with them (measured from this eye, unrotated),
+// the glow band's emission map at the levels lavapipe picks differs from the reference's
+// trilinear blend by up to 10 levels on 0.61 % of the pixels, and with the emission map's alone
+// off it passes (docs/shading-model.md "Maps": compared presets keep mipmaps off).
+TEST(MapsRender, MapsAllOnTheTorusMatchesTheMeshReference) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  std::ifstream in(test::source_path("tests/golden/inputs/maps_all.json"));
+  json preset = json::parse(in);
+  for (auto& [name, map] : preset["maps"].items())
+    if (map.contains("texture")) map["mipmaps"] = false;
+  compare::RenderCheck glsl;
+  expect_maps_match(*renderer, build(preset, beside_test_textures()), torus(), "maps_all_torus", &glsl);
 }
 
 TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
