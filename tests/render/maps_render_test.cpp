@@ -31,9 +31,10 @@ render::Scene sphere() {
 }
 
 // A torus: the mesh reference, which reads the maps with the mesh's own uv, tangents and vertex
-// colors. Seen from off its symmetry plane: from the default eye the outline hull of the hole's
-// far rim lies along one pixel row at the toon surface's depth, a depth tie that lavapipe and the
-// reference break differently over a whole row (19 pixels at 96 px, with or without maps).
+// colors. Seen from off its symmetry plane: from the default eye the shadow the torus casts into
+// its own hole ends along one pixel row, where the reference's shadow ray and lavapipe's biased
+// shadow map disagree over the whole row (19 pixels at 96 px, with or without maps; none
+// without received shadows).
 render::Scene torus() {
   render::Scene s = sphere();
   s.objects[0].mesh = render::MeshKind::Torus;
