@@ -591,7 +591,8 @@ struct Ink {
 // the toon pass (back faces culled) and the outline hull (front faces culled, drawn where it is
 // not behind the toon surface), with the pipeline state of docs/shader-interface.md. Attributes
 // are interpolated perspective-correctly (barycentrics weighted by 1/w), the normal renormalized,
-// and shaded with the same per-pixel model as the sphere.
+// and shaded with the same per-pixel model as the sphere: the maps read with the interpolated uv,
+// tangent and vertex color, the hatch layer evaluated at each fragment the toon pass kept.
 
 // The toon vertex stage's outputs (toon.vert), what the rasterizer interpolates over a triangle.
 struct Varyings {
