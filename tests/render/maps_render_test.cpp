@@ -81,14 +81,17 @@ std::string beside_test_textures() { return test::source_path("tests/golden/inpu
 
 // GLSL and HLSL of `b` on `scene` against the reference (written as `name`-*.png), and against
 // each other within 1/255; the GLSL check is left in *glsl.
-void expect_maps_match(render::Renderer& renderer, const BuildResult& b, const render::Scene& scene,
-                       const std::string& name, compare::RenderCheck* glsl) {
+void expect_maps_match(const BuildResult& b, const render::Scene& scene, const std::string& name,
+                       compare::RenderCheck* glsl) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
   compare::RenderCheck hlsl;
   render::RenderError error;
-  ASSERT_TRUE(compare::check_against_reference(renderer, b, Target::Glsl, scene, {}, {}, compare::kProbeTolerance,
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Glsl, scene, {}, {}, compare::kProbeTolerance,
                                                glsl, &error))
       << error.message;
-  ASSERT_TRUE(compare::check_against_reference(renderer, b, Target::Hlsl, scene, {}, {}, compare::kProbeTolerance,
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Hlsl, scene, {}, {}, compare::kProbeTolerance,
                                                &hlsl, &error))
       << error.message;
   std::string base = testing::test_output_dir() + "/" + name;
@@ -109,7 +112,7 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
   compare::RenderCheck glsl;
-  expect_maps_match(*renderer, build(every_map(), beside_test_textures()), sphere(), "every_map", &glsl);
+  expect_maps_match(build(every_map(), beside_test_textures()), sphere(), "every_map", &glsl);
   render::RenderError error;
 
   // The maps change the picture: the same preset without them is far from it.
@@ -124,11 +127,8 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
 // The same maps on the torus: uv, tangent and the vertex color the rim mask reads come from the
 // mesh's vertex layout.
 TEST(MapsRender, EveryMapOnTheTorusMatchesTheMeshReference) {
-  std::string why;
-  render::Renderer* renderer = testing::shared_renderer(&why);
-  ASSERT_NE(renderer, nullptr) << why;
   compare::RenderCheck glsl;
-  expect_maps_match(*renderer, build(every_map(), beside_test_textures()), torus(), "every_map_torus", &glsl);
+  expect_maps_match(build(every_map(), beside_test_textures()), torus(), "every_map_torus", &glsl);
 }
 
 // The maps_all golden on the torus: nearest filtering with a uv transform, a vertex-color rim
@@ -137,15 +137,12 @@ TEST(MapsRender, EveryMapOnTheTorusMatchesTheMeshReference) {
 // trilinear blend by up to 10 levels on 0.61 % of the pixels, and with the emission map's alone
 // off it passes (docs/shading-model.md "Maps": compared presets keep mipmaps off).
 TEST(MapsRender, MapsAllOnTheTorusMatchesTheMeshReference) {
-  std::string why;
-  render::Renderer* renderer = testing::shared_renderer(&why);
-  ASSERT_NE(renderer, nullptr) << why;
   std::ifstream in(test::source_path("tests/golden/inputs/maps_all.json"));
   json preset = json::parse(in);
   for (auto& [name, map] : preset["maps"].items())
     if (map.contains("texture")) map["mipmaps"] = false;
   compare::RenderCheck glsl;
-  expect_maps_match(*renderer, build(preset, beside_test_textures()), torus(), "maps_all_torus", &glsl);
+  expect_maps_match(build(preset, beside_test_textures()), torus(), "maps_all_torus", &glsl);
 }
 
 TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
