@@ -1,11 +1,13 @@
 // Texture maps rendered on lavapipe from the emitted GLSL and HLSL, against the CPU reference
 // (lib/reference/map_reference.cpp, written from docs/shading-model.md "Maps"): every map and
-// control at once on the uv sphere, GLSL and HLSL within 1/255 of each other; an alpha cutout
-// that really cuts the toon and the outline pass; and the renderer's refusal of vertex-color
-// controls on a mesh without colors. 96 px images, as the preset renders.
+// control at once on the uv sphere and on a torus (the mesh reference), GLSL and HLSL within 1/255
+// of each other; an alpha cutout that really cuts the toon and the outline pass; and the
+// renderer's refusal of vertex-color controls on a mesh without colors. 96 px images, as the
+// preset renders.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "compare/render_check.h"
@@ -25,6 +27,19 @@ render::Scene sphere() {
   render::Scene s = render::make_sphere_scene(96);
   s.objects[0].tess = 128;
   s.objects[0].rotate_y_degrees = 30;  // the maps turn with the object; the reference follows
+  return s;
+}
+
+// A torus: the mesh reference, which reads the maps with the mesh's own uv, tangents and vertex
+// colors. Seen from off its symmetry plane: from the default eye the shadow the torus casts into
+// its own hole ends along one pixel row, where the reference's shadow ray and lavapipe's biased
+// shadow map disagree over the whole row (19 pixels at 96 px, with or without maps; none
+// without received shadows).
+render::Scene torus() {
+  render::Scene s = sphere();
+  s.objects[0].mesh = render::MeshKind::Torus;
+  s.objects[0].tess = 64;
+  s.camera.eye = {0.6, 1.4, 3.2};
   return s;
 }
 
@@ -64,29 +79,41 @@ BuildResult build(const json& preset, const std::string& path) {
 
 std::string beside_test_textures() { return test::source_path("tests/golden/inputs/every_map.json"); }
 
+// GLSL and HLSL of `b` on `scene` against the reference (written as `name`-*.png), and against
+// each other within 1/255; the GLSL check is left in *glsl.
+void expect_maps_match(const BuildResult& b, const render::Scene& scene, const std::string& name,
+                       compare::RenderCheck* glsl) {
+  std::string why;
+  render::Renderer* renderer = testing::shared_renderer(&why);
+  ASSERT_NE(renderer, nullptr) << why;
+  compare::RenderCheck hlsl;
+  render::RenderError error;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Glsl, scene, {}, {}, compare::kProbeTolerance,
+                                               glsl, &error))
+      << error.message;
+  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Hlsl, scene, {}, {}, compare::kProbeTolerance,
+                                               &hlsl, &error))
+      << error.message;
+  std::string base = testing::test_output_dir() + "/" + name;
+  write_png(base + "-glsl.png", glsl->gpu.image, nullptr);
+  write_png(base + "-reference.png", glsl->reference.srgb, nullptr);
+  write_png(base + "-diff.png", compare::diff_image(glsl->gpu.image, glsl->reference.srgb, {}), nullptr);
+  EXPECT_TRUE(glsl->report.pass) << glsl->report.summary();
+  EXPECT_GT(glsl->report.psnr, 30.0) << glsl->report.summary();
+  EXPECT_TRUE(hlsl.report.pass) << hlsl.report.summary();
+  compare::CompareReport parity = compare::compare_images(hlsl.gpu.image, glsl->gpu.image, {});
+  EXPECT_LE(parity.max_abs, 1) << parity.summary();
+  std::printf("%s: glsl vs reference %s; hlsl vs reference %s; glsl vs hlsl max %d\n", name.c_str(),
+              glsl->report.summary().c_str(), hlsl.report.summary().c_str(), parity.max_abs);
+}
+
 TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   std::string why;
   render::Renderer* renderer = testing::shared_renderer(&why);
   ASSERT_NE(renderer, nullptr) << why;
-  BuildResult b = build(every_map(), beside_test_textures());
-  compare::RenderCheck glsl, hlsl;
+  compare::RenderCheck glsl;
+  expect_maps_match(build(every_map(), beside_test_textures()), sphere(), "every_map", &glsl);
   render::RenderError error;
-  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Glsl, sphere(), {}, {}, compare::kProbeTolerance,
-                                               &glsl, &error))
-      << error.message;
-  ASSERT_TRUE(compare::check_against_reference(*renderer, b, Target::Hlsl, sphere(), {}, {}, compare::kProbeTolerance,
-                                               &hlsl, &error))
-      << error.message;
-  std::string base = testing::test_output_dir() + "/every_map";
-  write_png(base + "-glsl.png", glsl.gpu.image, nullptr);
-  write_png(base + "-reference.png", glsl.reference.srgb, nullptr);
-  write_png(base + "-diff.png", compare::diff_image(glsl.gpu.image, glsl.reference.srgb, {}), nullptr);
-  EXPECT_TRUE(glsl.report.pass) << glsl.report.summary();
-  EXPECT_GT(glsl.report.psnr, 30.0) << glsl.report.summary();
-  EXPECT_TRUE(hlsl.report.pass) << hlsl.report.summary();
-  compare::CompareReport parity = compare::compare_images(hlsl.gpu.image, glsl.gpu.image, {});
-  EXPECT_LE(parity.max_abs, 1) << parity.summary();
-  std::printf("every_map: glsl vs reference %s; glsl vs hlsl max %d\n", glsl.report.summary().c_str(), parity.max_abs);
 
   // The maps change the picture: the same preset without them is far from it.
   json flat = every_map();
@@ -95,6 +122,27 @@ TEST(MapsRender, EveryMapMatchesTheReferenceAndGlslMatchesHlsl) {
   ASSERT_TRUE(compare::check_against_reference(*renderer, build(flat, beside_test_textures()), Target::Glsl, sphere(),
                                                {}, {}, compare::kProbeTolerance, &plain, &error));
   EXPECT_GT(compare::compare_images(plain.gpu.image, glsl.gpu.image, {}).max_abs, 40);
+}
+
+// The same maps on the torus: uv, tangent and the vertex color the rim mask reads come from the
+// mesh's vertex layout.
+TEST(MapsRender, EveryMapOnTheTorusMatchesTheMeshReference) {
+  compare::RenderCheck glsl;
+  expect_maps_match(build(every_map(), beside_test_textures()), torus(), "every_map_torus", &glsl);
+}
+
+// The maps_all golden on the torus: nearest filtering with a uv transform, a vertex-color rim
+// mask, an alpha cutout, with its mipmaps off: with them (measured from this eye, unrotated),
+// the glow band's emission map at the levels lavapipe picks differs from the reference's
+// trilinear blend by up to 10 levels on 0.61 % of the pixels, and with the emission map's alone
+// off it passes (docs/shading-model.md "Maps": compared presets keep mipmaps off).
+TEST(MapsRender, MapsAllOnTheTorusMatchesTheMeshReference) {
+  std::ifstream in(test::source_path("tests/golden/inputs/maps_all.json"));
+  json preset = json::parse(in);
+  for (auto& [name, map] : preset["maps"].items())
+    if (map.contains("texture")) map["mipmaps"] = false;
+  compare::RenderCheck glsl;
+  expect_maps_match(build(preset, beside_test_textures()), torus(), "maps_all_torus", &glsl);
 }
 
 TEST(MapsRender, AlphaCutoutCutsTheToonAndTheOutline) {
