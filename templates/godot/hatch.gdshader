@@ -7,6 +7,17 @@ shader_type spatial;
 render_mode blend_mix, depth_draw_never, cull_back, ambient_light_disabled, specular_disabled;
 
 {{uniforms}}
+{{^baked}}
+
+{{color_space}}
+
+// The toon pass under the ink. The Compatibility renderer (OUTPUT_IS_SRGB) keeps the frame
+// sRGB-encoded and blends a transparent pass over the encoded values, which darkens a partly
+// transparent ink against the linear-light blend of the other targets (measured: docs/godot.md,
+// "Godot parity"); there this pass reads what is under it and blends in linear light itself.
+// Forward+ and Mobile blend in linear light and leave it unread (the engine still copies it).
+uniform sampler2D toon_under : hint_screen_texture, filter_nearest;
+{{/baked}}
 
 {{#texture_declarations}}
 {{texture_declarations}}
@@ -52,7 +63,12 @@ void vertex() {
 void fragment() {
 	// The ink shows as emitted color (no lighting on it); light() decides where it is drawn.
 	ALBEDO = vec3(0.0, 0.0, 0.0);
+{{^baked}}
+	EMISSION = OUTPUT_IS_SRGB ? vec3(0.0, 0.0, 0.0) : hatch_color;  // Compatibility: light() blends
+{{/baked}}
+{{#baked}}
 	EMISSION = hatch_color;
+{{/baked}}
 	ALPHA = 0.0;
 {{#maps_alpha_cutout}}
 	// maps.alpha "cutout": no ink where the toon pass cut the surface away.
@@ -77,6 +93,20 @@ void light() {
 {{#hatching_triplanar}}
 		float coverage = hatch_coverage(object_position, object_normal, depth);
 {{/hatching_triplanar}}
+{{^baked}}
+		float ink = hatch_alpha(coverage, depth);
+		if (OUTPUT_IS_SRGB) {
+			// ink over the toon color in linear light, written opaque where there is ink
+			// (SPECULAR_LIGHT reaches the output as it is); elsewhere nothing is written.
+			vec3 under = toon_linear_color(texture(toon_under, SCREEN_UV).rgb);
+			SPECULAR_LIGHT = mix(under, toon_linear_color(hatch_color), ink);
+			ALPHA = step(0.000001, ink);
+		} else {
+			ALPHA = ink;
+		}
+{{/baked}}
+{{#baked}}
 		ALPHA = hatch_alpha(coverage, depth);
+{{/baked}}
 	}
 }

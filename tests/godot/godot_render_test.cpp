@@ -259,10 +259,10 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   EXPECT_NE(run.godot.renderer.find("Compatibility"), std::string::npos) << run.godot.renderer;
   ASSERT_EQ(run.presets.size(), builds.size());
   // Measured (docs/godot.md, "Tolerance and results"): these match the GLSL render under toonc's
-  // rule and the probes; the hatched ones render without an error but their strokes differ, and
-  // are reported, not passed.
+  // rule and the probes; comic_ink renders without an error but its pixel-unit outline's inner
+  // edge differs by up to 2 px, and is reported, not passed.
   const std::set<std::string> matching = {"anime_cel", "flat_minimal", "painted_cel", "pastel_soft",
-                                          "study",     "study_edges",  "study_step"};
+                                          "study",     "study_edges",  "study_hatch", "study_step"};
   size_t matched = 0;
   for (size_t i = 0; i < bundled; ++i) {
     const auto& p = run.presets[i];

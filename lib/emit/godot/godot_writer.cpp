@@ -310,6 +310,8 @@ class GodotBackend final : public Backend {
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
     ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
     shading::Library helpers = add_shading_library(ctx, kTraits, plan);
+    // toon_linear_color / toon_emission_color, for the toon and hatch passes (not when baked).
+    ctx.values["color_space"] = render_target_piece(kTraits, "color_space", ctx);
 
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {

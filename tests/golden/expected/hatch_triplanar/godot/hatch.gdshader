@@ -22,6 +22,43 @@ uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
 uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
 group_uniforms;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve), and EMISSION is encoded
+// back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+// The Compatibility renderer decodes EMISSION with the cubic fit
+// e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878), not the exact curve (measured: it
+// gives Godot's output at every value tried, docs/godot.md). So the value handed over is the
+// cubic's inverse, by Newton's method from the exact encoding (already within 2%: three steps
+// reach float precision), and the engine's decode gives `linear` back.
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+		for (int i = 0; i < 3; i++) {
+			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
+			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
+			e = max(e - (decoded - linear) / slope, vec3(0.0));
+		}
+		return e;
+	}
+	return linear;
+}
+
+// The toon pass under the ink. The Compatibility renderer (OUTPUT_IS_SRGB) keeps the frame
+// sRGB-encoded and blends a transparent pass over the encoded values, which darkens a partly
+// transparent ink against the linear-light blend of the other targets (measured: docs/godot.md,
+// "Godot parity"); there this pass reads what is under it and blends in linear light itself.
+// Forward+ and Mobile blend in linear light and leave it unread (the engine still copies it).
+uniform sampler2D toon_under : hint_screen_texture, filter_nearest;
+
 // Object-space position and normal, for the triplanar projection.
 varying vec3 object_position;
 varying vec3 object_normal;
@@ -132,7 +169,7 @@ void vertex() {
 void fragment() {
 	// The ink shows as emitted color (no lighting on it); light() decides where it is drawn.
 	ALBEDO = vec3(0.0, 0.0, 0.0);
-	EMISSION = hatch_color;
+	EMISSION = OUTPUT_IS_SRGB ? vec3(0.0, 0.0, 0.0) : hatch_color;  // Compatibility: light() blends
 	ALPHA = 0.0;
 }
 
@@ -141,6 +178,15 @@ void light() {
 	if (LIGHT_IS_DIRECTIONAL) {
 		float depth = hatch_shadow_depth(dot(NORMAL, LIGHT), 1.0);
 		float coverage = hatch_coverage(object_position, object_normal, depth);
-		ALPHA = hatch_alpha(coverage, depth);
+		float ink = hatch_alpha(coverage, depth);
+		if (OUTPUT_IS_SRGB) {
+			// ink over the toon color in linear light, written opaque where there is ink
+			// (SPECULAR_LIGHT reaches the output as it is); elsewhere nothing is written.
+			vec3 under = toon_linear_color(texture(toon_under, SCREEN_UV).rgb);
+			SPECULAR_LIGHT = mix(under, toon_linear_color(hatch_color), ink);
+			ALPHA = step(0.000001, ink);
+		} else {
+			ALPHA = ink;
+		}
 	}
 }

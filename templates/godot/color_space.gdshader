@@ -1,0 +1,29 @@
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve), and EMISSION is encoded
+// back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+// The Compatibility renderer decodes EMISSION with the cubic fit
+// e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878), not the exact curve (measured: it
+// gives Godot's output at every value tried, docs/godot.md). So the value handed over is the
+// cubic's inverse, by Newton's method from the exact encoding (already within 2%: three steps
+// reach float precision), and the engine's decode gives `linear` back.
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+		for (int i = 0; i < 3; i++) {
+			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
+			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
+			e = max(e - (decoded - linear) / slope, vec3(0.0));
+		}
+		return e;
+	}
+	return linear;
+}
