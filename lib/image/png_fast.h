@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,13 @@
 
 namespace toonc {
 
+// Row y of an image, top first, in PNG byte order; the pointer need only stay valid until the
+// next call (the encoder copies each row before asking for the next).
+using PngRowSource = std::function<const uint8_t*(int y)>;
+
 bool encode_png_fast(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error);
+// The same, from rows made on demand (4 * width bytes each): a generated texture is encoded
+// without ever holding its whole RGBA image.
+bool encode_png_fast(int width, int height, const PngRowSource& row, std::vector<uint8_t>* bytes, std::string* error);
 
 }  // namespace toonc

@@ -42,11 +42,11 @@ void on_error(png_structp png, png_const_charp message) {
 }
 void on_warning(png_structp, png_const_charp) {}
 
-// Writes rows of `channels` x `bit_depth` samples; rows are already in PNG byte order.
+// Writes the rows row(0) .. row(height - 1), top first, already in PNG byte order; each pointer
+// need only stay valid until the next call (libpng copies a row before asking for the next).
 // `fast`: zlib level 1 and the SUB filter on every row, no filter search (see encode_png_fast).
-bool encode_rows(int width, int height, int color_type, int bit_depth,
-                 const std::vector<std::vector<uint8_t>>& rows, std::vector<uint8_t>* bytes,
-                 std::string* error, bool fast = false) {
+bool encode_rows(int width, int height, int color_type, int bit_depth, const PngRowSource& row,
+                 std::vector<uint8_t>* bytes, std::string* error, bool fast = false) {
   if (width <= 0 || height <= 0) {
     if (error) *error = "cannot write an empty image";
     return false;
@@ -60,8 +60,6 @@ bool encode_rows(int width, int height, int color_type, int bit_depth,
     return false;
   }
   bytes->clear();
-  std::vector<png_bytep> row_pointers(height);
-  for (int y = 0; y < height; ++y) row_pointers[y] = const_cast<png_bytep>(rows[y].data());
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
     if (error) *error = "png encode failed: " + message;
@@ -75,7 +73,7 @@ bool encode_rows(int width, int height, int color_type, int bit_depth,
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   }
   png_write_info(png, info);
-  png_write_image(png, row_pointers.data());
+  for (int y = 0; y < height; ++y) png_write_row(png, row(y));  // what png_write_image does
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return true;
@@ -155,20 +153,23 @@ bool read_file(const std::string& path, std::vector<uint8_t>* bytes, std::string
   return true;
 }
 
+// An image's own rows, not copies: libpng only reads them.
+PngRowSource image_rows(const ImageRGBA8& image) {
+  return [&image](int y) { return image.at(0, y); };
+}
+
 }  // namespace
 
 bool encode_png(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error) {
-  std::vector<std::vector<uint8_t>> rows(image.height);
-  for (int y = 0; y < image.height; ++y)
-    rows[y].assign(image.at(0, y), image.at(0, y) + static_cast<size_t>(image.width) * 4);
-  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, rows, bytes, error);
+  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, image_rows(image), bytes, error);
 }
 
 bool encode_png_fast(const ImageRGBA8& image, std::vector<uint8_t>* bytes, std::string* error) {
-  std::vector<std::vector<uint8_t>> rows(image.height);
-  for (int y = 0; y < image.height; ++y)
-    rows[y].assign(image.at(0, y), image.at(0, y) + static_cast<size_t>(image.width) * 4);
-  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_RGB_ALPHA, 8, rows, bytes, error, true);
+  return encode_png_fast(image.width, image.height, image_rows(image), bytes, error);
+}
+
+bool encode_png_fast(int width, int height, const PngRowSource& row, std::vector<uint8_t>* bytes, std::string* error) {
+  return encode_rows(width, height, PNG_COLOR_TYPE_RGB_ALPHA, 8, row, bytes, error, true);
 }
 
 bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::string* error) {
@@ -181,7 +182,8 @@ bool encode_png(const ImageGray16& image, std::vector<uint8_t>* bytes, std::stri
       rows[y][2 * x + 1] = static_cast<uint8_t>(v & 0xff);
     }
   }
-  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_GRAY, 16, rows, bytes, error);
+  return encode_rows(image.width, image.height, PNG_COLOR_TYPE_GRAY, 16, [&rows](int y) { return rows[y].data(); },
+                     bytes, error);
 }
 
 bool png_dimensions(const std::vector<uint8_t>& bytes, int* width, int* height, std::string* error) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -143,7 +144,7 @@ class SampledSet {
 int samples_per_texel(int size) { return std::clamp(512 / std::max(size, 1), 1, 4); }
 
 // The field box-filtered per texel, so level 0 is not aliased, as the 32-bit fixed-point keys
-// `equalized` ranks (steps of 2^-32, far finer than any difference the field's tie structure
+// the calibration ranks (steps of 2^-32, far finer than any difference the field's tie structure
 // depends on): 4 bytes a texel, not 8, because at 1024² first touching the memory costs more than
 // drawing the field. Rows run on worker threads; each writes only its own texels, so the result
 // does not depend on the thread count.
@@ -166,66 +167,175 @@ LargeBuffer<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, in
   return keys;
 }
 
-// Tone calibration: each value replaced by its rank (ties share their mean rank), so that ink at
-// density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
-// Ranked with a two-pass radix sort of the keys, linear time (a comparison sort was most of a
-// 1024² texture's cost). A rank is (2k + m) / 2n for integers k, m: exact in a float while
-// 2n < 2^24 (up to 2048² texels), so floats give the same bytes as doubles at half the memory.
-LargeBuffer<float> equalized(const LargeBuffer<uint32_t>& key) {
-  const size_t n = key.size();
-  LargeBuffer<uint32_t> order(n), scratch(n);
-  for (size_t i = 0; i < n; ++i) order[i] = uint32_t(i);
-  // Stable counting sorts by digits, lowest first: 16-bit digits (two passes) for large tiles,
-  // 8-bit (four passes) below 2^18 texels, where a 16-bit pass's 256 KiB count table would cost
-  // more than the keys. Any digit width sorts the same way, so the ranks are the same.
-  const int digit = n >= (size_t(1) << 18) ? 16 : 8;
-  const uint32_t mask = (uint32_t(1) << digit) - 1;
-  std::vector<uint32_t> count(size_t(mask) + 2);
-  for (int shift = 0; shift < 32; shift += digit) {
-    std::fill(count.begin(), count.end(), 0);
-    for (size_t i = 0; i < n; ++i) ++count[((key[order[i]] >> shift) & mask) + 1];
-    for (size_t b = 1; b < count.size(); ++b) count[b] += count[b - 1];
-    for (size_t i = 0; i < n; ++i) scratch[count[(key[order[i]] >> shift) & mask]++] = order[i];
-    order.swap(scratch);
-  }
-  LargeBuffer<float> out(n);  // every texel gets its rank below
-  for (size_t start = 0; start < n;) {
-    size_t end = start;
-    while (end < n && key[order[end]] == key[order[start]]) ++end;
-    float rank = static_cast<float>((start + end) / 2.0 / double(n));  // mean of (k + 0.5) / n over the tie
-    for (size_t k = start; k < end; ++k) out[order[k]] = rank;
-    start = end;
-  }
-  return out;
+// Tone calibration: each value is replaced by its rank (ties share their mean rank), so that ink
+// at density t covers exactly a fraction t of the tile. Order is kept, so the sets stay nested.
+// A rank is (2k + m) / 2n for integers k, m: exact in a float while 2n < 2^24 (up to 2048²
+// texels); the texture has always been made from this float, so it stays the rank's type.
+float tie_rank(size_t first, size_t end, size_t n) { return static_cast<float>((first + end) / 2.0 / double(n)); }
+
+// What a texture kind makes of a rank: a one-byte code (threshold: the gray value; RGB: bit c
+// set where channel c inks) and the RGBA texel of each code. Every bit of a code, and a gray
+// value as a whole, only ever moves one way as the rank grows: ToneTable relies on it.
+struct TexelKind {
+  uint8_t (*code_of_rank)(float rank);
+  std::array<uint32_t, 256> texel;  // RGBA bytes in memory order
+};
+
+uint8_t gray_code(float rank) { return to_byte(rank); }
+
+uint8_t rgb_ink_code(float rank) {
+  uint8_t inked = 0;
+  for (int c = 0; c < 3; ++c) inked |= uint8_t(rank < kRgbChannelDensity[c] ? 1 << c : 0);
+  return inked;
 }
 
-LargeBuffer<float> calibrated_field(HatchPattern pattern, int size) {
-  return equalized(filtered_field_keys(stroke_sets(pattern), size));
+uint32_t rgba(uint8_t r, uint8_t g, uint8_t b) {
+  const uint8_t bytes[4] = {r, g, b, 255};
+  uint32_t texel;
+  std::memcpy(&texel, bytes, 4);
+  return texel;
+}
+
+const TexelKind& threshold_kind() {
+  static const TexelKind kind = [] {
+    TexelKind k{gray_code, {}};
+    for (int v = 0; v < 256; ++v) k.texel[v] = rgba(uint8_t(v), uint8_t(v), uint8_t(v));
+    return k;
+  }();
+  return kind;
+}
+
+const TexelKind& rgb_kind() {
+  static const TexelKind kind = [] {
+    TexelKind k{rgb_ink_code, {}};
+    auto channel = [](int code, int c) { return uint8_t(code >> c & 1 ? 0 : 255); };  // dark = stroke
+    for (int v = 0; v < 256; ++v) k.texel[v] = rgba(channel(v, 0), channel(v, 1), channel(v, 2));
+    return k;
+  }();
+  return kind;
+}
+
+// The code of every key's rank, without sorting the keys. Bucketed by their top bits, the keys
+// of bucket b take the sorted positions first[b] .. first[b + 1] - 1, so a key there has a rank
+// between those of the bucket's first and last position; where those two ranks give the same
+// code, so does every key of the bucket (codes are monotone). Only the few buckets that straddle
+// a change of code (at most one per code value) have their keys sorted, to rank them exactly.
+// The codes are those of the full ranking: a sort of the whole tile, as before, gave the same
+// bytes, at several times the cost (the keys read in sorted order, 12 MB more memory).
+class ToneTable {
+ public:
+  ToneTable(const LargeBuffer<uint32_t>& keys, uint8_t (*code_of_rank)(float)) {
+    const size_t n = keys.size();
+    const int bits = bucket_bits(n);
+    shift_ = 32 - bits;
+    std::vector<uint32_t> first = bucket_starts(keys, bits);
+    entry_.assign(first.size() - 1, 0);
+    for (size_t b = 0; b + 1 < first.size(); ++b) {
+      if (first[b] == first[b + 1]) continue;  // no key falls here
+      uint8_t lowest = code_of_rank(tie_rank(first[b], first[b] + 1, n));
+      uint8_t highest = code_of_rank(tie_rank(first[b + 1] - 1, first[b + 1], n));
+      if (lowest == highest) {
+        entry_[b] = lowest;
+      } else {
+        entry_[b] = uint16_t(kStraddling + straddling_.size());
+        straddling_.push_back({first[b], {}, {}});
+      }
+    }
+    if (!straddling_.empty()) rank_straddling_buckets(keys, code_of_rank);
+  }
+
+  uint8_t code_of(uint32_t key) const {
+    uint16_t e = entry_[key >> shift_];
+    if (e < kStraddling) return uint8_t(e);
+    const Straddling& s = straddling_[e - kStraddling];
+    return s.codes[std::lower_bound(s.keys.begin(), s.keys.end(), key) - s.keys.begin()];
+  }
+
+ private:
+  static constexpr uint16_t kStraddling = 256;  // entries from here on index straddling_
+  struct Straddling {
+    uint32_t first;              // the sorted position of the bucket's lowest key
+    std::vector<uint32_t> keys;  // the bucket's keys: gathered, then sorted and made distinct
+    std::vector<uint8_t> codes;  // [i]: the code of keys[i]
+  };
+
+  // About 16 keys a bucket (fewer, down to 256 buckets, for tiny tiles): enough buckets that few
+  // keys need sorting, a count table small beside the keys (2^16 buckets at 1024²).
+  static int bucket_bits(size_t n) {
+    int log2n = 0;
+    while ((size_t(2) << log2n) <= n) ++log2n;
+    return std::clamp(log2n - 4, 8, 16);
+  }
+
+  // first[b]: how many keys lie in the buckets below b (first.back() = n).
+  static std::vector<uint32_t> bucket_starts(const LargeBuffer<uint32_t>& keys, int bits) {
+    std::vector<uint32_t> first((size_t(1) << bits) + 1, 0);
+    const int shift = 32 - bits;
+    for (size_t i = 0; i < keys.size(); ++i) ++first[(keys[i] >> shift) + 1];
+    for (size_t b = 1; b < first.size(); ++b) first[b] += first[b - 1];
+    return first;
+  }
+
+  void rank_straddling_buckets(const LargeBuffer<uint32_t>& keys, uint8_t (*code_of_rank)(float)) {
+    for (size_t i = 0; i < keys.size(); ++i)
+      if (uint16_t e = entry_[keys[i] >> shift_]; e >= kStraddling) straddling_[e - kStraddling].keys.push_back(keys[i]);
+    for (Straddling& s : straddling_) {
+      std::sort(s.keys.begin(), s.keys.end());
+      size_t distinct = 0;
+      for (size_t start = 0; start < s.keys.size();) {
+        size_t end = start;
+        while (end < s.keys.size() && s.keys[end] == s.keys[start]) ++end;
+        s.codes.push_back(code_of_rank(tie_rank(s.first + start, s.first + end, keys.size())));
+        s.keys[distinct++] = s.keys[start];
+        start = end;
+      }
+      s.keys.resize(distinct);
+    }
+  }
+
+  int shift_ = 32;
+  std::vector<uint16_t> entry_;  // per bucket: the code of all its keys, or kStraddling + index
+  std::vector<Straddling> straddling_;
+};
+
+// A generated texture, calibrated: its texels made a row at a time, for the PNG encoder or an
+// image, never as a whole second copy of the tile.
+class CalibratedTexture {
+ public:
+  CalibratedTexture(HatchPattern pattern, int size, const TexelKind& kind)
+      : size_(size), kind_(kind), keys_(filtered_field_keys(stroke_sets(pattern), size)),
+        tones_(keys_, kind.code_of_rank) {}
+
+  int size() const { return size_; }
+  // Row y's texels, 4 * size bytes at `rgba`.
+  void write_row(int y, uint8_t* rgba) const {
+    const uint32_t* key = &keys_[size_t(y) * size_];
+    for (int x = 0; x < size_; ++x) std::memcpy(rgba + 4 * x, &kind_.texel[tones_.code_of(key[x])], 4);
+  }
+
+ private:
+  int size_;
+  const TexelKind& kind_;
+  LargeBuffer<uint32_t> keys_;
+  ToneTable tones_;
+};
+
+ImageRGBA8 calibrated_image(HatchPattern pattern, int size, const TexelKind& kind) {
+  CalibratedTexture texture(pattern, size, kind);
+  ImageRGBA8 image(size, size);
+  for (int y = 0; y < size; ++y) texture.write_row(y, image.at(0, y));
+  return image;
+}
+
+const TexelKind& texel_kind(HatchSourceKind kind) {
+  return kind == HatchSourceKind::RgbTexture ? rgb_kind() : threshold_kind();
 }
 
 }  // namespace
 
-ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) {
-  LargeBuffer<float> field = calibrated_field(pattern, size);
-  ImageRGBA8 image(size, size);
-  for (size_t i = 0; i < field.size(); ++i) {
-    uint8_t v = to_byte(field[i]);
-    uint8_t* p = &image.pixels[i * 4];
-    p[0] = p[1] = p[2] = v, p[3] = 255;
-  }
-  return image;
-}
+ImageRGBA8 generate_threshold_texture(HatchPattern pattern, int size) { return calibrated_image(pattern, size, threshold_kind()); }
 
-ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) {
-  LargeBuffer<float> field = calibrated_field(pattern, size);
-  ImageRGBA8 image(size, size);
-  for (size_t i = 0; i < field.size(); ++i) {
-    uint8_t* p = &image.pixels[i * 4];
-    for (int c = 0; c < 3; ++c) p[c] = field[i] < kRgbChannelDensity[c] ? 0 : 255;  // dark = stroke
-    p[3] = 255;
-  }
-  return image;
-}
+ImageRGBA8 generate_rgb_texture(HatchPattern pattern, int size) { return calibrated_image(pattern, size, rgb_kind()); }
 
 std::vector<ImageRGBA8> box_mip_chain(const ImageRGBA8& image) {
   std::vector<ImageRGBA8> chain{image};
@@ -249,11 +359,24 @@ namespace {
 
 // One generated texture per (kind, pattern, size) and process: a batch of presets that share
 // a pattern draws it once. Entries are never removed, so the references handed out stay valid.
+// Only the PNG is kept: the build writes it, and the renderer and the reference, which need the
+// pixels, decode it (exactly the file's texels, and no image a build would never read).
 struct GeneratedTexture {
-  ImageRGBA8 image;
   std::vector<uint8_t> png;
   std::string png_error;  // empty when `png` holds the encoding
 };
+
+// The texture's PNG, its rows made as the encoder asks for them.
+void encode_generated(const HatchSource& source, GeneratedTexture* out) {
+  CalibratedTexture texture(source.pattern, source.texture_size, texel_kind(source.kind));
+  std::vector<uint8_t> row(size_t(texture.size()) * 4);
+  auto next_row = [&](int y) {
+    texture.write_row(y, row.data());
+    return row.data();
+  };
+  if (!encode_png_fast(texture.size(), texture.size(), next_row, &out->png, &out->png_error) && out->png_error.empty())
+    out->png_error = "cannot encode the hatch texture";
+}
 
 const GeneratedTexture& generated_texture(const HatchSource& source) {
   static std::mutex mutex;
@@ -265,10 +388,7 @@ const GeneratedTexture& generated_texture(const HatchSource& source) {
   }
   // Drawn outside the lock (two threads may both draw the same one; the first stored wins).
   auto made = std::make_unique<GeneratedTexture>();
-  made->image = source.kind == HatchSourceKind::RgbTexture ? generate_rgb_texture(source.pattern, source.texture_size)
-                                                           : generate_threshold_texture(source.pattern, source.texture_size);
-  if (!encode_png_fast(made->image, &made->png, &made->png_error) && made->png_error.empty())
-    made->png_error = "cannot encode the hatch texture";
+  encode_generated(source, made.get());
   std::lock_guard<std::mutex> lock(mutex);
   return *cache.emplace(key, std::move(made)).first->second;
 }
@@ -277,8 +397,12 @@ const GeneratedTexture& generated_texture(const HatchSource& source) {
 
 bool hatch_texture_image(const HatchStyle& h, ImageRGBA8* image, std::string* error) {
   if (!h.source.generated) return decode_png(h.source.png, image, error);
-  *image = generated_texture(h.source).image;
-  return true;
+  const GeneratedTexture& t = generated_texture(h.source);
+  if (!t.png_error.empty()) {
+    *error = t.png_error;
+    return false;
+  }
+  return decode_png(t.png, image, error);
 }
 
 bool hatch_texture_png(const HatchStyle& h, std::vector<uint8_t>* png, std::string* error) {
