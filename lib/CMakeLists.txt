@@ -86,6 +86,12 @@ target_link_libraries(toonc_preset PUBLIC nlohmann_json::nlohmann_json)
 toonc_layer(scene DIRS scene USES diag io preset)
 toonc_layer(plan DIRS plan USES scene style)
 toonc_layer(texture DIRS texture USES concurrency image io style)
+# The hatch texture's per-sample loops (texture/hatch_texture.cpp) are written to vectorize, and
+# GCC's -O2 cost model leaves them scalar (1024²: field ~11 -> ~6 ms of CPU). Vector IEEE
+# arithmetic gives the same bits as scalar (no -ffast-math, no contraction on the base ISA).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(texture/hatch_texture.cpp PROPERTIES COMPILE_OPTIONS -fvect-cost-model=dynamic)
+endif()
 toonc_layer(shader_interface DIRS shader_interface)  # plain data: what a compiled stage declares
 # The shading library's language (templates/common): parser, checker, per-language writers.
 toonc_layer(shading_lang DIRS shading_lang)

@@ -87,6 +87,10 @@ class SampledSet {
     double lowest = (s.family == StrokeFamily::AntiDiagonal ? -c_ : 0.0) - s.offset;
     double highest = (s.family == StrokeFamily::Diagonal ? 2 * c_ : c_) - s.offset;
     first_stroke_ = static_cast<int>(std::lround(lowest)) - 1;
+    if (s.family != StrokeFamily::Horizontal) {
+      column_across_.resize(samples);
+      for (int x = 0; x < samples; ++x) column_across_[x] = c_ * coord(x);
+    }
     int last = static_cast<int>(std::lround(highest)) + 1;
     int strokes = last - first_stroke_ + 1;
     wobble_.resize(size_t(strokes) * samples);
@@ -103,26 +107,48 @@ class SampledSet {
 
   // Lowers row[x] to this set's value wherever it is lower, for the sample row at tile y.
   void lower_row(double y, double* row) const {
-    const double ft = set_.first_tone;
-    if (set_.family == StrokeFamily::Dots) {
-      double dy = wrap_centered(y * c_ - set_.offset), dy2 = dy * dy;
-      for (int x = 0; x < samples_; ++x) {
-        double radius = std::sqrt(dot_dx2_[x] + dy2) / 0.62;  // 1 where neighbouring dots meet
-        row[x] = std::min(row[x], ft + kGrowthSpan * radius);
-      }
-      return;
+    switch (set_.family) {
+      case StrokeFamily::Dots: return lower_row_dots(y, row);
+      case StrokeFamily::Horizontal: return lower_row_horizontal(y, row);
+      case StrokeFamily::Diagonal: return lower_row_slanted(y, row);
+      case StrokeFamily::AntiDiagonal: return lower_row_slanted(-y, row);
     }
-    const double slope = set_.family == StrokeFamily::Horizontal ? 0.0 : c_;  // d across / dx
-    const double base = (set_.family == StrokeFamily::AntiDiagonal ? -y : y) * c_ - set_.offset;
+  }
+
+ private:
+  void lower_row_dots(double y, double* __restrict row) const {
+    const double ft = set_.first_tone;
+    double dy = wrap_centered(y * c_ - set_.offset), dy2 = dy * dy;
     for (int x = 0; x < samples_; ++x) {
-      double across = base + slope * coord(x);
+      double radius = std::sqrt(dot_dx2_[x] + dy2) / 0.62;  // 1 where neighbouring dots meet
+      row[x] = std::min(row[x], ft + kGrowthSpan * radius);
+    }
+  }
+
+  // One stroke across the whole row (across = y * c less the offset, whatever the column), so
+  // its wobble and growth are read once, not per sample.
+  void lower_row_horizontal(double y, double* __restrict row) const {
+    const double ft = set_.first_tone, across = y * c_ - set_.offset;
+    const int k = nearest(across) - first_stroke_;
+    const double* __restrict wobble = &wobble_[size_t(k) * samples_];
+    const double growth = growth_[k];
+    for (int x = 0; x < samples_; ++x) {
+      double a = across + wobble[x];
+      row[x] = std::min(row[x], ft + growth * std::abs(a - nearest(a)));
+    }
+  }
+
+  // across = (x ± y) * c less the offset: `signed_y` is y for diagonals, -y for anti-diagonals.
+  void lower_row_slanted(double signed_y, double* __restrict row) const {
+    const double ft = set_.first_tone, base = signed_y * c_ - set_.offset;
+    for (int x = 0; x < samples_; ++x) {
+      double across = base + column_across_[x];
       int k = nearest(across) - first_stroke_;
       double a = across + wobble_[size_t(k) * samples_ + x];
       row[x] = std::min(row[x], ft + growth_[k] * std::abs(a - nearest(a)));
     }
   }
 
- private:
   double coord(int x) const { return (x + 0.5) / samples_; }
   // Round to nearest for the small values `across` takes (|a| < 64): a truncating conversion of
   // a positive number, which compiles to one instruction where std::lround is a library call.
@@ -135,6 +161,7 @@ class SampledSet {
   std::vector<double> wobble_;   // [stroke - first_stroke_][column]
   std::vector<double> growth_;   // [stroke - first_stroke_]
   std::vector<double> dot_dx2_;  // [column]
+  std::vector<double> column_across_;  // [column]: c * coord(x), what a slanted stroke's across gains
 };
 
 // Samples per texel side for the box filter. The field is continuous and piecewise smooth
@@ -159,7 +186,8 @@ LargeBuffer<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, in
       std::fill(row.begin(), row.end(), 1.0);
       double y = (double(j) * s + sj + 0.5) / samples;
       for (const auto& set : prepared) set.lower_row(y, row.data());
-      for (int x = 0; x < samples; ++x) sum[x / s] += std::clamp(row[x], 0.0, 1.0);
+      for (int i = 0; i < size; ++i)  // each texel's samples added in the same order as ever
+        for (int sx = 0; sx < s; ++sx) sum[i] += std::clamp(row[i * s + sx], 0.0, 1.0);
     }
     for (int i = 0; i < size; ++i)
       keys[j * size + i] = static_cast<uint32_t>(std::clamp(sum[i] / (s * s), 0.0, 1.0) * 4294967295.0);
