@@ -336,10 +336,11 @@ class CalibratedTexture {
         tones_(keys_, kind.code_of_rank) {}
 
   int size() const { return size_; }
-  // Row y's texels, 4 * size bytes at `rgba`.
-  void write_row(int y, uint8_t* rgba) const {
+  // Row y's texels, `size` of them (RGBA bytes in memory order). Stored as whole words, which
+  // cannot alias the tables read here, so the loop keeps them in registers.
+  void write_row(int y, uint32_t* texels) const {
     const uint32_t* key = &keys_[size_t(y) * size_];
-    for (int x = 0; x < size_; ++x) std::memcpy(rgba + 4 * x, &kind_.texel[tones_.code_of(key[x])], 4);
+    for (int x = 0; x < size_; ++x) texels[x] = kind_.texel[tones_.code_of(key[x])];
   }
 
  private:
@@ -352,7 +353,11 @@ class CalibratedTexture {
 ImageRGBA8 calibrated_image(HatchPattern pattern, int size, const TexelKind& kind) {
   CalibratedTexture texture(pattern, size, kind);
   ImageRGBA8 image(size, size);
-  for (int y = 0; y < size; ++y) texture.write_row(y, image.at(0, y));
+  std::vector<uint32_t> row(size);
+  for (int y = 0; y < size; ++y) {
+    texture.write_row(y, row.data());
+    std::memcpy(image.at(0, y), row.data(), row.size() * 4);
+  }
   return image;
 }
 
@@ -398,10 +403,10 @@ struct GeneratedTexture {
 // The texture's PNG, its rows made as the encoder asks for them.
 void encode_generated(const HatchSource& source, GeneratedTexture* out) {
   CalibratedTexture texture(source.pattern, source.texture_size, texel_kind(source.kind));
-  std::vector<uint8_t> row(size_t(texture.size()) * 4);
+  std::vector<uint32_t> row(texture.size());
   auto next_row = [&](int y) {
     texture.write_row(y, row.data());
-    return row.data();
+    return reinterpret_cast<const uint8_t*>(row.data());
   };
   if (!encode_png_fast(texture.size(), texture.size(), next_row, &out->png, &out->png_error) && out->png_error.empty())
     out->png_error = "cannot encode the hatch texture";
