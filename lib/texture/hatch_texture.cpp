@@ -177,16 +177,15 @@ int samples_per_texel(int size) { return std::clamp(512 / std::max(size, 1), 1, 
 // does not depend on the thread count.
 LargeBuffer<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, int size) {
   const int s = samples_per_texel(size), samples = size * s;
-  // The sets' tables (their sines are a tenth of the work at 256²) are made on the worker threads too.
-  std::vector<std::unique_ptr<SampledSet>> prepared(sets.size());
-  parallel_for(sets.size(), [&](size_t i) { prepared[i] = std::make_unique<SampledSet>(sets[i], int(i), samples); });
+  std::vector<SampledSet> prepared;
+  for (size_t i = 0; i < sets.size(); ++i) prepared.emplace_back(sets[i], int(i), samples);
   LargeBuffer<uint32_t> keys(size_t(size) * size);  // every texel written below
   parallel_for(size_t(size), [&](size_t j) {
     std::vector<double> row(samples), sum(size, 0.0);
     for (int sj = 0; sj < s; ++sj) {
       std::fill(row.begin(), row.end(), 1.0);
       double y = (double(j) * s + sj + 0.5) / samples;
-      for (const auto& set : prepared) set->lower_row(y, row.data());
+      for (const auto& set : prepared) set.lower_row(y, row.data());
       for (int i = 0; i < size; ++i)  // each texel's samples added in the same order as ever
         for (int sx = 0; sx < s; ++sx) sum[i] += std::clamp(row[i * s + sx], 0.0, 1.0);
     }
