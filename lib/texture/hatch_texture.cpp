@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -67,6 +68,9 @@ double stroke_wobble(int set_index, int stroke, double along) {
 
 uint8_t to_byte(double v) { return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0)); }
 
+// The tile coordinate of sample `i` of `samples` across the tile (its centre).
+double sample_coord(int i, int samples) { return (i + 0.5) / samples; }
+
 // One stroke set, prepared for a tile sampled at `samples` points per side: everything that
 // depends only on the column or only on the stroke is computed once here, so the per-sample
 // work is a few additions and one table read (no sin, no hash).
@@ -82,17 +86,21 @@ class SampledSet {
       }
       return;
     }
-    // across = y * c (Horizontal), (x + y) * c (Diagonal) or (x - y) * c (AntiDiagonal), less
-    // the offset: the strokes it can round to, with one to spare on each side.
-    double lowest = (s.family == StrokeFamily::AntiDiagonal ? -c_ : 0.0) - s.offset;
-    double highest = (s.family == StrokeFamily::Diagonal ? 2 * c_ : c_) - s.offset;
-    first_stroke_ = static_cast<int>(std::lround(lowest)) - 1;
     if (s.family != StrokeFamily::Horizontal) {
       column_across_.resize(samples);
       for (int x = 0; x < samples; ++x) column_across_[x] = c_ * coord(x);
     }
-    int last = static_cast<int>(std::lround(highest)) + 1;
-    int strokes = last - first_stroke_ + 1;
+    // Tables for exactly the strokes some sample rounds to (a third of the sines went to strokes
+    // no sample reaches). `across` only grows or only shrinks along a row and down a column, and
+    // rounding keeps that order, so the extremes are at the tile's corners.
+    int lowest = INT_MAX, highest = INT_MIN;
+    for (int row : {0, samples - 1})
+      for (int column : {0, samples - 1}) {
+        int k = nearest(across(row_base(coord(row)), column));
+        lowest = std::min(lowest, k), highest = std::max(highest, k);
+      }
+    first_stroke_ = lowest;
+    int strokes = highest - lowest + 1;
     wobble_.resize(size_t(strokes) * samples);
     growth_.resize(strokes);
     for (int k = 0; k < strokes; ++k) {
@@ -110,8 +118,8 @@ class SampledSet {
     switch (set_.family) {
       case StrokeFamily::Dots: return lower_row_dots(y, row);
       case StrokeFamily::Horizontal: return lower_row_horizontal(y, row);
-      case StrokeFamily::Diagonal: return lower_row_slanted(y, row);
-      case StrokeFamily::AntiDiagonal: return lower_row_slanted(-y, row);
+      case StrokeFamily::Diagonal:
+      case StrokeFamily::AntiDiagonal: return lower_row_slanted(y, row);
     }
   }
 
@@ -125,10 +133,10 @@ class SampledSet {
     }
   }
 
-  // One stroke across the whole row (across = y * c less the offset, whatever the column), so
-  // its wobble and growth are read once, not per sample.
+  // One stroke across the whole row (across is the row's base, whatever the column), so its
+  // wobble and growth are read once, not per sample.
   void lower_row_horizontal(double y, double* __restrict row) const {
-    const double ft = set_.first_tone, across = y * c_ - set_.offset;
+    const double ft = set_.first_tone, across = row_base(y);
     const int k = nearest(across) - first_stroke_;
     const double* __restrict wobble = &wobble_[size_t(k) * samples_];
     const double growth = growth_[k];
@@ -138,18 +146,21 @@ class SampledSet {
     }
   }
 
-  // across = (x ± y) * c less the offset: `signed_y` is y for diagonals, -y for anti-diagonals.
-  void lower_row_slanted(double signed_y, double* __restrict row) const {
-    const double ft = set_.first_tone, base = signed_y * c_ - set_.offset;
+  void lower_row_slanted(double y, double* __restrict row) const {
+    const double ft = set_.first_tone, base = row_base(y);
     for (int x = 0; x < samples_; ++x) {
-      double across = base + column_across_[x];
+      double across = base + column_across_[x];  // across(base, x), inlined by hand for the vectorizer
       int k = nearest(across) - first_stroke_;
       double a = across + wobble_[size_t(k) * samples_ + x];
       row[x] = std::min(row[x], ft + growth_[k] * std::abs(a - nearest(a)));
     }
   }
 
-  double coord(int x) const { return (x + 0.5) / samples_; }
+  double coord(int x) const { return sample_coord(x, samples_); }
+  // The position across the strokes, in stroke spacings: y * c (Horizontal), (x + y) * c
+  // (Diagonal) or (x - y) * c (AntiDiagonal), less the offset; rounded, the nearest stroke.
+  double row_base(double y) const { return (set_.family == StrokeFamily::AntiDiagonal ? -y : y) * c_ - set_.offset; }
+  double across(double base, int x) const { return column_across_.empty() ? base : base + column_across_[x]; }
   // Round to nearest for the small values `across` takes (|a| < 64): a truncating conversion of
   // a positive number, which compiles to one instruction where std::lround is a library call.
   static int nearest(double a) { return static_cast<int>(a + 64.5) - 64; }
@@ -184,7 +195,7 @@ LargeBuffer<uint32_t> filtered_field_keys(const std::vector<StrokeSet>& sets, in
     std::vector<double> row(samples), sum(size, 0.0);
     for (int sj = 0; sj < s; ++sj) {
       std::fill(row.begin(), row.end(), 1.0);
-      double y = (double(j) * s + sj + 0.5) / samples;
+      double y = sample_coord(int(j) * s + sj, samples);
       for (const auto& set : prepared) set.lower_row(y, row.data());
       for (int i = 0; i < size; ++i)  // each texel's samples added in the same order as ever
         for (int sx = 0; sx < s; ++sx) sum[i] += std::clamp(row[i * s + sx], 0.0, 1.0);
