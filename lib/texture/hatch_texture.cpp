@@ -278,6 +278,7 @@ class ToneTable {
       } else {
         entry_[b] = uint16_t(kStraddling + straddling_.size());
         straddling_.push_back({first[b], {}, {}});
+        straddling_.back().keys.reserve(first[b + 1] - first[b]);  // gathered below, no regrowth
       }
     }
     if (!straddling_.empty()) rank_straddling_buckets(keys, code_of_rank);
