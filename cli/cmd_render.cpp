@@ -182,7 +182,10 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   if (!a.scene.model.empty() && !use_model(a.scene.model, &scene.objects[0], &code, global.json)) return code;
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
-  if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene))) return code;
+  // A model is drawn with its own base texture as the base map, unless --preset-base-map.
+  const render::SceneObject* textured_model =
+      a.scene.model.empty() || a.scene.preset_base_map ? nullptr : &scene.objects[0];
+  if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene), false, textured_model)) return code;
   render::RenderOptions options;
   options.samples = a.aa;
   options.shadow = a.shadow;

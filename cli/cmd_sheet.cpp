@@ -35,6 +35,7 @@ struct SheetArgs {
   bool godot = false;       // render the Godot column in Godot 4.6 on the sheet's sphere scene
   std::string engine_dir;
   std::vector<std::string> models;  // --model: one more cell per model, after the cube
+  bool preset_base_map = false;     // model cells keep the preset's base map, not the model's texture
 };
 
 // The Godot column: every preset's material on the sheet's own sphere scene, rendered by Godot
@@ -228,8 +229,22 @@ int run_sheet(const SheetArgs& a) {
       }
     }
     if (!draw(1, input)) return code;
-    for (const render::Scene& model : models)
-      if (!draw_scene(model, input)) return code;
+    // Each model in its own colors: its base texture as the base map (compile_for_render).
+    for (const render::Scene& model : models) {
+      const render::SceneObject& object = model.objects[0];
+      if (a.preset_base_map || !object.model_base_texture) {
+        if (!draw_scene(model, input)) return code;
+        continue;
+      }
+      BuildResult textured;
+      render::RenderInput textured_input;
+      if (!compile_for_render(preset, &textured, &code, {}, false, &object)) return code;
+      if (!render::make_render_input(textured, parse_render_target(a.target), &textured_input, &error)) {
+        std::cerr << "toonc: error: " << error << "\n";
+        return kValidationFailed;
+      }
+      if (!draw_scene(model, textured_input)) return code;
+    }
     if (build.plan.pass(PassKind::Edges) && webgpu) {
       cells.push_back(webgpu_cells.at({preset, kEdgesCell}));
     } else if (build.plan.pass(PassKind::Edges)) {
@@ -283,6 +298,8 @@ CommandRegistrar sheet_command(60, [](CLI::App& app, const GlobalOptions&) -> Co
   cmd->add_option("--model", a->models,
                   "Also show every preset on this model file (repeatable; fitted into the unit sphere, docs/models.md)")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--preset-base-map", a->preset_base_map,
+                "Model cells keep each preset's own base map (or none) instead of the model's base texture");
   return [a] { return run_sheet(*a); };
 });
 

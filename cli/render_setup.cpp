@@ -36,6 +36,9 @@ void add_scene_options(CLI::App* cmd, SceneArgs& a) {
   cmd->add_option("--model", a.model,
                   "Model file (glTF, OBJ, Collada, FBX, .blend, ...: what assimp reads) drawn instead of the sphere "
                   "scene's sphere, fitted into the unit sphere (docs/models.md)");
+  cmd->add_flag("--preset-base-map", a.preset_base_map,
+                "With --model: keep the preset's own base map (or none) instead of drawing the model's base texture "
+                "as the base map");
 }
 
 bool use_model(const std::string& path, render::SceneObject* object, int* exit_code, bool quiet) {
@@ -47,9 +50,11 @@ bool use_model(const std::string& path, render::SceneObject* object, int* exit_c
     return false;
   }
   if (!quiet) std::cerr << "model: " << model::describe(*m) << "\n";
-  // The mesh shares the Model's lifetime (its base texture stays reachable for the maps).
+  // The mesh and the base texture share the Model's lifetime.
   object->model = std::shared_ptr<const render::Mesh>(m, &m->mesh);
   object->model_path = path;
+  object->model_base_texture =
+      m->base_texture.image.empty() ? nullptr : std::shared_ptr<const ImageRGBA8>(m, &m->base_texture.image);
   return true;
 }
 
@@ -189,14 +194,16 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
   return renderer;
 }
 
-bool compile_validated(const std::string& preset, const BuildOptions& options, BuildResult* result, int* exit_code) {
-  *result = compile_preset_file(preset, options);
-  if (!result->diagnostics.all().empty()) std::cerr << result->diagnostics.format();
-  if (!result->preset_ok) {
+namespace {
+
+// Prints a compile's diagnostics; false with *exit_code set unless it read and validated cleanly.
+bool report_compile(const std::string& preset, const BuildResult& result, int* exit_code) {
+  if (!result.diagnostics.all().empty()) std::cerr << result.diagnostics.format();
+  if (!result.preset_ok) {
     *exit_code = kBadPreset;
     return false;
   }
-  if (!result->shaders_ok) {
+  if (!result.shaders_ok) {
     std::cerr << "toonc: error: " << preset << ": emitted shaders did not validate\n";
     *exit_code = kValidationFailed;
     return false;
@@ -204,14 +211,44 @@ bool compile_validated(const std::string& preset, const BuildOptions& options, B
   return true;
 }
 
+// `image` as the style's base map, in place of any the preset names: a whole map of the defaults
+// (linear, mipmaps, repeat, no uv transform), since the preset's settings were for its own texture.
+bool use_as_base_map(const ImageRGBA8& image, const std::string& name, StyleModel* style, std::string* error) {
+  TextureMap map;
+  if (!encode_png(image, &map.png, error)) return false;
+  map.present = true;
+  map.texture_path = map.resolved_path = name;
+  map.width = image.width;
+  map.height = image.height;
+  style->maps.base = std::move(map);
+  return true;
+}
+
+}  // namespace
+
+bool compile_validated(const std::string& preset, const BuildOptions& options, BuildResult* result, int* exit_code) {
+  *result = compile_preset_file(preset, options);
+  return report_compile(preset, *result, exit_code);
+}
+
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
-                        bool measure_cost) {
+                        bool measure_cost, const render::SceneObject* model_object) {
   BuildOptions options;
   // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
   options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
   options.plan = plan;
   options.measure_cost = measure_cost;
-  return compile_validated(preset, options, result, exit_code);
+  if (!model_object || !model_object->model_base_texture) return compile_validated(preset, options, result, exit_code);
+  BuildResult read = read_preset_only(preset, options);
+  if (!read.preset_ok) return report_compile(preset, read, exit_code);
+  std::string error;
+  if (!use_as_base_map(*model_object->model_base_texture, model_object->model_path, &read.style, &error)) {
+    std::cerr << "toonc: error: " << model_object->model_path << ": its base texture: " << error << "\n";
+    *exit_code = kInternalError;
+    return false;
+  }
+  *result = compile_style(read.style, preset, options);
+  return report_compile(preset, *result, exit_code);
 }
 
 int render_error_exit_code(const render::RenderError& error) {

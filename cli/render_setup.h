@@ -28,6 +28,7 @@ struct SceneArgs {
   std::vector<std::string> point_lights;  // "x,y,z,r,g,b,range"
   std::vector<std::string> spot_lights;   // "x,y,z,dx,dy,dz,r,g,b,range,angle[,angle_attenuation]"
   std::string model;                // --model FILE: the sphere scene's object becomes this model
+  bool preset_base_map = false;     // --preset-base-map: keep the preset's base map, not the model's texture
 };
 
 void add_scene_options(CLI::App* cmd, SceneArgs& args);
@@ -55,9 +56,13 @@ std::unique_ptr<render::Renderer> open_renderer(const std::string& device, int* 
 bool compile_validated(const std::string& preset, const BuildOptions& options, BuildResult* result, int* exit_code);
 
 // Compiles a preset for GLSL, HLSL and WGSL. Prints diagnostics; false with *exit_code set on failure.
-// With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost).
+// With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost). With a
+// `model_object` whose model has a base texture, that texture is the preset's base map (in place
+// of its own, with the default sampler state): a model is drawn in its own colors, as an engine
+// puts a model's texture in the material's base slot (docs/models.md).
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
-                        const PlanOptions& plan = {}, bool measure_cost = false);
+                        const PlanOptions& plan = {}, bool measure_cost = false,
+                        const render::SceneObject* model_object = nullptr);
 
 // kEnvironmentMissing (no device), kUsageError (the device cannot do what was asked),
 // kValidationFailed (shaders do not match the interface), kInternalError (Vulkan failed).

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <memory>
+
 #include <string>
 #include <vector>
 
+#include "image/image.h"
 #include "render/mesh.h"
 #include "render/vecmath.h"
 
@@ -49,6 +51,9 @@ struct SceneObject {
   // A mesh loaded from a model file (lib/model, `--model`): drawn instead of `mesh` / `tess`.
   std::shared_ptr<const Mesh> model;
   std::string model_path;    // for messages
+  // The model's own base texture, decoded (empty when its material names none or it does not
+  // read): `render` and `sheet` draw it as the preset's base map (cli/render_setup.h).
+  std::shared_ptr<const ImageRGBA8> model_base_texture;
 };
 
 // The triangles an object draws: its model's, or the procedural mesh of `mesh` and `tess`.

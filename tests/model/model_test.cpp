@@ -400,6 +400,49 @@ TEST(ModelCli, RenderCompareWithMapsOnTheDuck) {
   }
 }
 
+// Mean red minus mean blue over the pixels that are not the background: the duck's yellow
+// texture shows as a large positive value, flat_minimal's grey as about 0.
+double red_over_blue(const ImageRGBA8& img) {
+  const uint8_t* bg = img.at(0, 0);
+  double sum = 0;
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const uint8_t* p = img.at(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) < 6) continue;
+      sum += double(p[0]) - double(p[2]);
+      ++n;
+    }
+  return n ? sum / n : 0;
+}
+
+// `render --model` draws the model's own base texture as the base map (the reference samples the
+// same), and --preset-base-map keeps the preset's colors instead; the sheet's model cell too.
+TEST(ModelCli, TheModelIsDrawnInItsOwnTexture) {
+  const std::string duck = test_model("Collada/duck.dae");
+  const std::string preset = test::source_path("style_presets/flat_minimal.json");
+  const std::string args = " --model " + duck + " --size 64 --eye 1.6 1.2 3.4 --compare -o ";
+  std::string out, err, error;
+  ASSERT_EQ(test::run_cli("render " + preset + args + out_path("duck_own.png"), &out, &err), 0) << err << out;
+  ASSERT_EQ(test::run_cli("render " + preset + args + out_path("duck_preset.png") + " --preset-base-map", &out, &err), 0)
+      << err << out;
+  ImageRGBA8 own, plain;
+  ASSERT_TRUE(read_png(out_path("duck_own.png"), &own, &error)) << error;
+  ASSERT_TRUE(read_png(out_path("duck_preset.png"), &plain, &error)) << error;
+  EXPECT_GT(red_over_blue(own), 60) << "the duck's yellow texture is not drawn";
+  EXPECT_LT(std::abs(red_over_blue(plain)), 20) << "--preset-base-map still drew the model's texture";
+  ASSERT_EQ(test::run_cli("sheet " + preset + " --size 48 --aa 1 --model " + duck + " -o " + out_path("sheet_own.png"),
+                          &out, &err),
+            0)
+      << err;
+  ImageRGBA8 sheet;
+  ASSERT_TRUE(read_png(out_path("sheet_own.png"), &sheet, &error)) << error;
+  ImageRGBA8 duck_cell(48, 48);  // the third cell: sphere, cube, then the model
+  const int cell_x = sheet.width - 48 - 2, cell_y = sheet.height - 48 - 2;
+  for (int y = 0; y < 48; ++y) std::copy(sheet.at(cell_x, cell_y + y), sheet.at(cell_x, cell_y + y) + 48 * 4, duck_cell.at(0, y));
+  EXPECT_GT(red_over_blue(duck_cell), 60) << "the sheet's duck cell does not show the duck's texture";
+}
+
 // ---- smoothed outline normals -----------------------------------------------------------------
 
 std::string outline_preset(const char* normals) {
