@@ -10,6 +10,7 @@ vec3 toon_linear_color(vec3 c) {
 	return c;
 }
 
+{{#color_space_emission}}
 // The Compatibility renderer decodes EMISSION with the cubic fit
 // e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878), not the exact curve (measured: it
 // gives Godot's output at every value tried, docs/godot.md). So the value handed over is the
@@ -27,3 +28,4 @@ vec3 toon_emission_color(vec3 linear) {
 	}
 	return linear;
 }
+{{/color_space_emission}}

@@ -328,6 +328,11 @@ TEST(WgslFramePackage, DescribesTheEdgePass) {
   msaa4.samples = 4;
   EXPECT_FALSE(wgsl_render::make_preset_frame_package(build, test_scene(), msaa4, &package, &error, true));
   EXPECT_EQ(error.kind, render::RenderErrorKind::Unsupported);
+  // Nor has the float target (WebGPU has no multisampled rgba32float).
+  render::RenderOptions float4 = msaa4;
+  float4.float_target = true;
+  EXPECT_FALSE(wgsl_render::make_preset_frame_package(build, test_scene(), float4, &package, &error));
+  EXPECT_EQ(error.kind, render::RenderErrorKind::Unsupported);
 }
 
 // The package is the renderer's frame: the passes in the renderer's order with its pipeline

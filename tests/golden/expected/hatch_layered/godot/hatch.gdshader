@@ -41,24 +41,6 @@ vec3 toon_linear_color(vec3 c) {
 	return c;
 }
 
-// The Compatibility renderer decodes EMISSION with the cubic fit
-// e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878), not the exact curve (measured: it
-// gives Godot's output at every value tried, docs/godot.md). So the value handed over is the
-// cubic's inverse, by Newton's method from the exact encoding (already within 2%: three steps
-// reach float precision), and the engine's decode gives `linear` back.
-vec3 toon_emission_color(vec3 linear) {
-	if (OUTPUT_IS_SRGB) {
-		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
-		for (int i = 0; i < 3; i++) {
-			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
-			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
-			e = max(e - (decoded - linear) / slope, vec3(0.0));
-		}
-		return e;
-	}
-	return linear;
-}
-
 // The toon pass under the ink. The Compatibility renderer (OUTPUT_IS_SRGB) keeps the frame
 // sRGB-encoded and blends a transparent pass over the encoded values, which darkens a partly
 // transparent ink against the linear-light blend of the other targets (measured: docs/godot.md,
