@@ -13,6 +13,7 @@
 #include "godot_render_setup.h"
 #include "image/image.h"
 #include "render/preset_input.h"
+#include "render/supersample.h"
 #include "render_setup.h"
 #include "wgsl_render/webgpu_render.h"
 
@@ -180,6 +181,11 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     return bad_file ? kBadPreset : kUsageError;
   }
   if (!a.scene.model.empty() && !use_model(a.scene.model, &scene.objects[0], &code, global.json)) return code;
+  if (a.target == "godot" && a.aa == 16) {
+    std::cerr << "toonc: error: Godot's MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for the "
+                 "Vulkan and WebGPU edge pass\n";
+    return kUsageError;
+  }
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
   // A model is drawn with its own base texture as the base map, unless --preset-base-map.
@@ -193,9 +199,23 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   compare::RenderCheck check;
   bool ok;
   const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
-  if (edge_pass && a.aa != 1) {
-    std::cerr << "toonc: error: the edge pass renders single-sampled (its G-buffer has one sample); drop --aa\n";
+  // An edge preset anti-aliases by supersampling (render/supersample.h): the whole frame drawn
+  // `supersampling` times larger with the preset's pixel lengths scaled, then resolved.
+  const int supersampling = edge_pass ? render::supersampling_factor(a.aa) : 1;
+  if (supersampling == 0) {
+    std::cerr << "toonc: error: the edge pass anti-aliases by supersampling a square grid of samples: --aa 4 (2x2) "
+                 "or --aa 16 (4x4), not " << a.aa << "\n";
     return kUsageError;
+  }
+  if (!edge_pass && a.aa == 16) {
+    std::cerr << "toonc: error: MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for edge presets\n";
+    return kUsageError;
+  }
+  if (supersampling > 1) {
+    if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene), false, textured_model, supersampling))
+      return code;
+    scene = render::supersampled_scene(scene, supersampling);
+    options.samples = 1;
   }
   std::string toon_not_compared;  // an edge preset on a scene the toon reference cannot draw: why
   const Target target = parse_render_target(a.target);
@@ -250,17 +270,22 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     std::cerr << "toonc: error: " << rerr.message << "\n";
     return render_error_exit_code(rerr);
   }
+  // The reference of the picture written: with an edge pass, the reference lines over the toon
+  // reference (the sphere scene) or over the G-buffer's color (any other scene).
+  const std::vector<double> toon_reference = toon_not_compared.empty() ? check.reference.linear : std::vector<double>{};
+  ImageRGBA8 reference_picture = !a.compare ? ImageRGBA8{}
+                                 : has_edges ? edges.reference_image(build.style.edges, toon_reference)
+                                             : check.reference.srgb;
+  compare::ResolvedEdges resolved;  // with supersampling: the pictures at their own size
+  if (has_edges && supersampling > 1) {
+    resolved = compare::resolve_supersampled(edges, build.style.edges, toon_reference, supersampling);
+    check.gpu.image = resolved.image;
+    reference_picture = resolved.reference;
+  }
   if (!write_png(a.out, check.gpu.image, &error)) {
     std::cerr << "toonc: error: " << error << "\n";
     return kInternalError;
   }
-  // The reference of the picture written: with an edge pass, the reference lines over the toon
-  // reference (the sphere scene) or over the G-buffer's color (any other scene).
-  const ImageRGBA8 reference_picture =
-      !a.compare ? ImageRGBA8{}
-      : has_edges ? edges.reference_image(build.style.edges, toon_not_compared.empty() ? check.reference.linear
-                                                                                       : std::vector<double>{})
-                  : check.reference.srgb;
   if (a.compare && !a.diff.empty() &&
       !write_png(a.diff, compare::diff_image(check.gpu.image, reference_picture, {}), &error)) {
     std::cerr << "toonc: error: " << error << "\n";
@@ -271,25 +296,37 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     return kInternalError;
   }
   const bool toon_pass = toon_not_compared.empty() ? check.pass() : true;
-  if (a.compare && (!toon_pass || (has_edges && !edges.pass()))) code = kCompareFailed;
+  const bool edges_pass = !has_edges || (edges.pass() && (supersampling == 1 || resolved.coverage.pass()));
+  if (a.compare && (!toon_pass || !edges_pass)) code = kCompareFailed;
   if (global.json) {
     nlohmann::json j = {{"preset", a.preset},      {"target", a.target},          {"device", device},
-                        {"output", a.out},         {"width", scene.width},        {"height", scene.height},
+                        {"output", a.out},         {"width", check.gpu.image.width}, {"height", check.gpu.image.height},
                         {"samples", a.aa},         {"gpu_ms", check.gpu.gpu_ms},  {"total_ms", check.gpu.total_ms},
                         {"exit_code", code}};
     if (!a.scene.model.empty())
       j["model"] = {{"file", a.scene.model}, {"triangles", scene.objects[0].model->indices.size() / 3}};
     if (a.compare) j["compare"] = toon_not_compared.empty() ? report_json(check)
                                                             : nlohmann::json{{"toon", "not compared: " + toon_not_compared}};
+    if (supersampling > 1) j["supersampling"] = {{"grid", supersampling}, {"drawn_width", scene.width}, {"drawn_height", scene.height}};
     if (a.compare && has_edges)
-      j["compare"]["edges"] = {{"pass", edges.pass()},
+      j["compare"]["edges"] = {{"pass", edges_pass},
                                {"line_pixels", edges.final.line_pixels},
                                {"unexplained", edges.detection.unexplained + edges.final.unexplained},
                                {"near_threshold", edges.detection.near_threshold + edges.final.near_threshold}};
+    if (a.compare && has_edges && supersampling > 1)
+      j["compare"]["edges"]["coverage"] = {{"pass", resolved.coverage.pass()},
+                                           {"covered_pixels", resolved.coverage.covered},
+                                           {"partial_pixels", resolved.coverage.partial},
+                                           {"unexplained", resolved.coverage.unexplained},
+                                           {"max_error", resolved.coverage.max_error}};
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "wrote " << a.out << " (" << scene.width << "x" << scene.height << ", " << a.target << ", "
-              << device << ", " << check.gpu.gpu_ms << " ms)\n";
+    std::cout << "wrote " << a.out << " (" << check.gpu.image.width << "x" << check.gpu.image.height << ", "
+              << a.target << ", " << device << ", " << check.gpu.gpu_ms << " ms";
+    if (supersampling > 1)
+      std::cout << ", edge lines anti-aliased: drawn " << scene.width << "x" << scene.height << ", " << supersampling
+                << "x" << supersampling << " samples per pixel";
+    std::cout << ")\n";
     if (a.compare && !toon_not_compared.empty())
       std::cout << "toon picture not compared: " << toon_not_compared << "\n";
     if (a.compare && toon_not_compared.empty()) {
@@ -305,6 +342,11 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
                 << edges.detection.unexplained + edges.final.unexplained << " unexplained and "
                 << edges.detection.near_threshold + edges.final.near_threshold << " near-threshold differences: "
                 << (edges.pass() ? "matches" : "does NOT match") << " the CPU edge reference\n";
+    if (a.compare && has_edges && supersampling > 1)
+      std::cout << "edge coverage: " << resolved.coverage.covered << " pixels with ink, " << resolved.coverage.partial
+                << " partly covered, max error " << resolved.coverage.max_error << ", "
+                << resolved.coverage.unexplained << " unexplained: "
+                << (resolved.coverage.pass() ? "matches" : "does NOT match") << " the resolved CPU edge reference\n";
   }
   return code;
 }
@@ -319,7 +361,9 @@ CommandRegistrar render_command(40, [](CLI::App& app, const GlobalOptions& globa
       ->capture_default_str();
   cmd->add_option("--engine-dir", a->engine_dir, "--target godot / wgsl: the installed harness (see godot-check)");
   cmd->add_option("--work-dir", a->work_dir, "--target godot / wgsl: keep the resource pack (frame package) and the harness output here");
-  cmd->add_option("--aa", a->aa, "MSAA samples (1, 2, 4, 8)")->check(CLI::IsMember({1, 2, 4, 8}))->capture_default_str();
+  cmd->add_option("--aa", a->aa, "Samples per pixel: MSAA (1, 2, 4, 8); an edge preset supersamples (4 = 2x2, 16 = 4x4)")
+      ->check(CLI::IsMember({1, 2, 4, 8, 16}))
+      ->capture_default_str();
   cmd->add_option("--shadow-pcf", a->shadow.pcf_radius,
                   "Cast shadows: percentage-closer filtering radius in shadow-map texels ((2r+1)^2 taps; 0 = hard)")
       ->check(CLI::Range(0, 3))

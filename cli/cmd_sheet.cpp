@@ -17,6 +17,7 @@
 #include "image/compose.h"
 #include "image/image.h"
 #include "compare/edges_check.h"
+#include "render/supersample.h"
 #include "render/preset_input.h"
 #include "render_setup.h"
 #include "wgsl_render/webgpu_render.h"
@@ -71,6 +72,14 @@ int render_godot_column(const SheetArgs& a, const render::Scene& sphere, std::ma
 std::vector<render::Scene> sheet_scenes(int size);
 constexpr int kEdgesCell = 3;  // after sheet_scenes' sphere, cube and plane
 
+// The edge cell anti-aliases its lines by supersampling (render/supersample.h) with the largest
+// square grid --aa holds: 2x2 for the default 4 samples, as the other cells' MSAA.
+int edge_cell_grid(const SheetArgs& a) { return render::supersampling_factor_within(a.aa); }
+
+render::Scene edges_cell_scene(const SheetArgs& a) {
+  return render::supersampled_scene(render::make_edges_scene(a.size), edge_cell_grid(a));
+}
+
 // --target wgsl: every preset's cells (sphere, cube, the plane when it hatches, and the edges
 // scene through the edge pass when it has one) drawn by WebGPU in one browser boot, keyed by
 // (preset, kEdgesCell or the scene index).
@@ -99,8 +108,12 @@ int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, 
       if (i == 2 && !build.plan.has(Feature::Hatching)) continue;
       if (!add(i, scenes[i], options, false)) return code;
     }
-    // The edge pass renders single-sampled whatever --aa says, as on Vulkan (its G-buffer has one sample).
-    if (build.plan.pass(PassKind::Edges) && !add(kEdgesCell, render::make_edges_scene(a.size), {}, true)) return code;
+    // The edge cell supersampled, as on Vulkan (edge_cell_grid): its own build with the pixel
+    // lengths scaled, drawn at the grid's size and resolved below.
+    if (build.plan.pass(PassKind::Edges)) {
+      if (!compile_for_render(preset, &build, &code, {}, false, nullptr, edge_cell_grid(a))) return code;
+      if (!add(kEdgesCell, edges_cell_scene(a), {}, true)) return code;
+    }
   }
   godot_engine::EngineLocation engine;
   if (!locate_godot(a.engine_dir, &engine, &code)) return code;
@@ -112,7 +125,12 @@ int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, 
     std::cerr << "toonc: error: " << rerr.message << "\n";
     return render_error_exit_code(rerr);
   }
-  for (size_t i = 0; i < keys.size(); ++i) (*cells)[keys[i]] = std::move(run.frames[i].image);
+  for (size_t i = 0; i < keys.size(); ++i) {
+    const render::Scene edges = edges_cell_scene(a);
+    (*cells)[keys[i]] = keys[i].second != kEdgesCell ? std::move(run.frames[i].image)
+                        : render::resolved_srgb_image(run.frames[i].edges.final_rgba, edges.width, edges.height,
+                                                      edge_cell_grid(a));
+  }
   return kOk;
 }
 
@@ -248,15 +266,18 @@ int run_sheet(const SheetArgs& a) {
     if (build.plan.pass(PassKind::Edges) && webgpu) {
       cells.push_back(webgpu_cells.at({preset, kEdgesCell}));
     } else if (build.plan.pass(PassKind::Edges)) {
-      // A preset with edge lines gets one more cell: the edges scene through the edge pass.
+      // A preset with edge lines gets one more cell: the edges scene through the edge pass,
+      // supersampled (its own build with the pixel lengths scaled).
+      BuildResult supersampled;
+      if (!compile_for_render(preset, &supersampled, &code, {}, false, nullptr, edge_cell_grid(a))) return code;
       compare::EdgesCheck edges;
       render::RenderError rerr;
-      if (!compare::check_edges(*renderer, build, parse_render_target(a.target), render::make_edges_scene(a.size),
-                                &edges, &rerr)) {
+      const render::Scene scene = edges_cell_scene(a);
+      if (!compare::check_edges(*renderer, supersampled, parse_render_target(a.target), scene, &edges, &rerr)) {
         std::cerr << "toonc: error: " << preset << ": " << rerr.message << "\n";
         return render_error_exit_code(rerr);
       }
-      cells.push_back(edges.gpu.image);
+      cells.push_back(render::resolved_srgb_image(edges.gpu.final_rgba, scene.width, scene.height, edge_cell_grid(a)));
     }
     if (build.plan.has(Feature::Hatching) && !draw(2, input)) return code;
     const uint8_t bg[4] = {32, 32, 36, 255}, ink[4] = {235, 235, 235, 255};

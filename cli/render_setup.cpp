@@ -7,6 +7,7 @@
 
 #include "exit_codes.h"
 #include "model/model.h"
+#include "style/supersampling.h"
 
 namespace toonc::cli {
 
@@ -232,21 +233,23 @@ bool compile_validated(const std::string& preset, const BuildOptions& options, B
 }
 
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
-                        bool measure_cost, const render::SceneObject* model_object) {
+                        bool measure_cost, const render::SceneObject* model_object, int pixel_scale) {
   BuildOptions options;
   // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
   options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
   options.plan = plan;
   options.measure_cost = measure_cost;
-  if (!model_object || !model_object->model_base_texture) return compile_validated(preset, options, result, exit_code);
+  const bool textured_model = model_object && model_object->model_base_texture;
+  if (!textured_model && pixel_scale == 1) return compile_validated(preset, options, result, exit_code);
   BuildResult read = read_preset_only(preset, options);
   if (!read.preset_ok) return report_compile(preset, read, exit_code);
   std::string error;
-  if (!use_as_base_map(*model_object->model_base_texture, model_object->model_path, &read.style, &error)) {
+  if (textured_model && !use_as_base_map(*model_object->model_base_texture, model_object->model_path, &read.style, &error)) {
     std::cerr << "toonc: error: " << model_object->model_path << ": its base texture: " << error << "\n";
     *exit_code = kInternalError;
     return false;
   }
+  scale_for_supersampling(&read.style, pixel_scale);
   *result = compile_style(read.style, preset, options);
   return report_compile(preset, *result, exit_code);
 }

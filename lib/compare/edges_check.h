@@ -40,7 +40,34 @@ struct EdgesCheck {
   // scene has one) or else over the G-buffer's own color (`reference.composite`). What
   // `toonc render --compare --reference-out/--diff` write and diff for an edge preset.
   ImageRGBA8 reference_image(const EdgeStyle& style, const std::vector<double>& toon_reference) const;
+  // The same picture in linear RGB, three values per pixel.
+  std::vector<double> reference_linear(const EdgeStyle& style, const std::vector<double>& toon_reference) const;
 };
+
+// How far the resolved line coverage of a supersampled edge pass may be from the reference's:
+// a pixel's coverage is the mean mask of its factor x factor samples, so it may differ by
+// 1e-4 plus 1 / factor^2 for each of its samples that the sample rule (MaskAgreement) lets
+// differ (ambiguous: within 0.1 % of a threshold); anything more is unexplained.
+struct CoverageAgreement {
+  int pixels = 0;
+  int covered = 0;          // reference pixels with any coverage
+  int partial = 0;          // reference pixels with coverage strictly between 0 and 1 (the anti-aliased ones)
+  int unexplained = 0;      // pixels whose coverage differs by more than their samples allow
+  double max_error = 0;     // the largest |GPU - reference| coverage
+  bool pass() const { return unexplained == 0; }
+};
+
+// A supersampled edge pass resolved to the picture's pixels (`toonc render --aa 4` and `sheet`
+// on an edge preset, render/supersample.h): the check's images are `factor` times the size.
+struct ResolvedEdges {
+  int factor = 1;
+  ImageRGBA8 image;         // the GPU picture: its linear colors box-filtered, then sRGB-encoded
+  ImageRGBA8 reference;     // the reference picture, resolved the same way
+  CoverageAgreement coverage;
+};
+
+ResolvedEdges resolve_supersampled(const EdgesCheck& check, const EdgeStyle& style,
+                                   const std::vector<double>& toon_reference, int factor);
 
 // Renders the G-buffer and the edge passes of `target`, then the reference. False with *error
 // when something cannot run (no edge pass, a shader that did not compile, a Vulkan failure).

@@ -97,7 +97,9 @@ ordered_json uniform_entries(const Plan& plan) {
       }
       j["comment"] = u.comment;
       j["feature"] = u.feature;
-      j["preset_field"] = u.preset_field;
+      // A uniform no preset field makes (edge_supersampling) is the host's to set.
+      if (u.preset_field.empty()) j["set_by"] = "host";
+      else j["preset_field"] = u.preset_field;
       out.push_back(j);
     }
   }

@@ -1,5 +1,6 @@
 #include "plan/plan_edges.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "plan/field_uniforms.h"
@@ -28,6 +29,20 @@ Feature gray_feature(EdgeGray g) {
   return Feature::EdgesColorBt709;
 }
 
+// Not from the preset: the frame's supersampling (EdgeStyle::supersampling), which the host sets
+// and the shaders need so that their taps and lines keep their size in the picture's pixels.
+UniformSpec supersampling_uniform(int samples) {
+  UniformSpec u;
+  u.name = "edge_supersampling";
+  u.value = {double(samples)};
+  u.min = 1;
+  u.max = std::max(4, samples);
+  u.comment = "samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times "
+              "larger and filtered down (anti-aliased lines); set by the host, not the preset";
+  u.feature = "edges";
+  return u;
+}
+
 }  // namespace
 
 void plan_edges(const StyleModel& style, Plan& plan) {
@@ -42,6 +57,7 @@ void plan_edges(const StyleModel& style, Plan& plan) {
   std::vector<UniformSpec> u;
   u.push_back(field_uniform("/edges/line/color", e.line_color));
   u.push_back(field_uniform("/edges/line/opacity", e.opacity));
+  u.push_back(supersampling_uniform(e.supersampling));
   if (e.color.enabled) {
     plan.features.insert(Feature::EdgesColor);
     plan.features.insert(gray_feature(e.color.grayscale));

@@ -21,6 +21,7 @@ struct Context {
   const render::GBuffer& g;
   double p22, p32, p00, p11, p20, p21;
   double eps;
+  int spacing;  // the detector's taps are this many samples apart (EdgeStyle::supersampling)
 };
 
 int clamp_coord(int v, int n) { return std::clamp(v, 0, n - 1); }
@@ -51,11 +52,12 @@ double distance_at(const Context& c, int x, int y) {
   return c.p32 / (d + c.p22);
 }
 
+// The 3x3 taps around (x, y), `spacing` samples apart (one picture pixel of a supersampled frame).
 template <typename F>
-Window window(int x, int y, F value) {
+Window window(const Context& c, int x, int y, F value) {
   Window w;
   for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) w[dy + 1][dx + 1] = value(x + dx, y + dy);
+    for (int dx = -1; dx <= 1; ++dx) w[dy + 1][dx + 1] = value(x + dx * c.spacing, y + dy * c.spacing);
   return w;
 }
 
@@ -87,7 +89,7 @@ double line(double m, const EdgeSource& s, double eps, bool* ambiguous) {
 
 double color_line(const Context& c, int x, int y, bool* amb) {
   const EdgeColorSource& s = c.style.color;
-  Window w = window(x, y, [&](int qx, int qy) {
+  Window w = window(c, x, y, [&](int qx, int qy) {
     size_t i = index(c, qx, qy) * 4;
     return gray(s.grayscale, c.g.color[i], c.g.color[i + 1], c.g.color[i + 2]);
   });
@@ -98,14 +100,14 @@ double normal_line(const Context& c, int x, int y, bool* amb) {
   const EdgeNormalSource& s = c.style.normal;
   double m = 0;
   if (s.mode == EdgeNormalMode::Gray) {
-    Window w = window(x, y, [&](int qx, int qy) {
+    Window w = window(c, x, y, [&](int qx, int qy) {
       Vec3d n = normal_at(c, qx, qy);
       return (n.x + n.y + n.z) / 3;
     });
     m = magnitude(response(c.style.kernel, w), s.tolerance, c.eps, amb);
   } else {
     for (int axis = 0; axis < 3; ++axis) {
-      Window w = window(x, y, [&](int qx, int qy) {
+      Window w = window(c, x, y, [&](int qx, int qy) {
         Vec3d n = normal_at(c, qx, qy);
         return axis == 0 ? n.x : axis == 1 ? n.y : n.z;
       });
@@ -117,7 +119,7 @@ double normal_line(const Context& c, int x, int y, bool* amb) {
 
 double depth_line(const Context& c, int x, int y, bool* amb) {
   const EdgeDepthSource& s = c.style.depth;
-  Window w = window(x, y, [&](int qx, int qy) { return distance_at(c, qx, qy); });
+  Window w = window(c, x, y, [&](int qx, int qy) { return distance_at(c, qx, qy); });
   std::array<double, 2> r = response(c.style.kernel, w);
   if (s.scale_with_depth)
     for (double& a : r) a /= distance_at(c, x, y);
@@ -142,7 +144,8 @@ double combine(EdgeCombine rule, double mask, double source) {
 EdgeReference reference_edges(const EdgeStyle& style, const render::GBuffer& g, const render::Mat4& p,
                               const EdgeReferenceOptions& options) {
   // GLSL's P[col][row] is Mat4::at(row, col).
-  Context c{style, g, p.at(2, 2), p.at(2, 3), p.at(0, 0), p.at(1, 1), p.at(0, 2), p.at(1, 2), options.epsilon};
+  Context c{style, g, p.at(2, 2), p.at(2, 3), p.at(0, 0), p.at(1, 1), p.at(0, 2), p.at(1, 2), options.epsilon,
+            std::max(style.supersampling, 1)};
   EdgeReference out;
   out.width = g.width;
   out.height = g.height;
@@ -163,7 +166,7 @@ EdgeReference reference_edges(const EdgeStyle& style, const render::GBuffer& g, 
   out.dilated = out.mask;
   out.ambiguous_dilated = out.ambiguous;
   if (style.thickness_px > 1) {
-    auto offsets = edge_dilation_offsets(style.thickness_px);
+    auto offsets = edge_dilation_offsets(style.thickness_px * c.spacing);  // in samples
     for (int y = 0; y < g.height; ++y) {
       for (int x = 0; x < g.width; ++x) {
         double m = 0;

@@ -58,6 +58,13 @@ struct EdgeStyle {
   int thickness_px = static_cast<int>(field_default("/edges/line/thickness_px"));
   // Depth response times N.V: floors seen edge-on do not fill with lines.
   bool grazing_mask = field_default("/edges/grazing_mask") != 0;
+  // Not a preset field: how many samples per picture pixel, along each axis, the frame the edge
+  // pass reads has (1 = none; 2 for a frame drawn 2x2 larger and box-filtered down). The
+  // detector's taps are this many samples apart and the dilation disc this many times wider, so
+  // the lines are the same in the picture's pixels, only anti-aliased. Set by the host
+  // (scale_for_supersampling, style/supersampling.h); the shaders take it as the uniform
+  // `edge_supersampling`.
+  int supersampling = 1;
 
   bool any_source() const { return color.enabled || normal.enabled || depth.enabled; }
 };

@@ -354,7 +354,8 @@ bool make_frame_package(const render::Scene& scene, const render::RenderInput& i
     return false;
   }
   if (edges && options.samples != 1) {
-    *error = {RenderErrorKind::Unsupported, "the edge pass renders single-sampled (its G-buffer has one sample)"};
+    *error = {RenderErrorKind::Unsupported, "the edge pass renders single-sampled (its G-buffer has one sample); it is "
+                                              "anti-aliased by supersampling (render/supersample.h)"};
     return false;
   }
   if (options.float_target && options.samples != 1) {

@@ -10,6 +10,13 @@ ivec2 edge_clamp(ivec2 q, ivec2 size) {
 	return clamp(q, ivec2(0, 0), size - ivec2(1, 1));
 }
 
+// The neighbour i pixels right and j pixels down of p, in the picture's pixels: a supersampled
+// frame has `edge_supersampling` samples per pixel along each axis, so the taps are that many
+// samples apart and the detector measures the same differences as on a frame of one sample.
+ivec2 edge_tap(ivec2 p, int i, int j) {
+	return p + ivec2(i, j) * int(edge_supersampling + 0.5);
+}
+
 {{#edges_detector}}
 // A per-axis response below `tolerance` counts as no edge (the study's edge tolerance), then the
 // magnitude of what is left.
@@ -74,14 +81,14 @@ float edge_color_value(ivec2 q, ivec2 size) {
 
 vec2 edge_color_response(ivec2 p, ivec2 size) {
 {{^edges_roberts}}
-	return edge_sobel(edge_color_value(p + ivec2(-1, -1), size), edge_color_value(p + ivec2(0, -1), size),
-		edge_color_value(p + ivec2(1, -1), size), edge_color_value(p + ivec2(-1, 0), size),
-		edge_color_value(p + ivec2(1, 0), size), edge_color_value(p + ivec2(-1, 1), size),
-		edge_color_value(p + ivec2(0, 1), size), edge_color_value(p + ivec2(1, 1), size));
+	return edge_sobel(edge_color_value(edge_tap(p, -1, -1), size), edge_color_value(edge_tap(p, 0, -1), size),
+		edge_color_value(edge_tap(p, 1, -1), size), edge_color_value(edge_tap(p, -1, 0), size),
+		edge_color_value(edge_tap(p, 1, 0), size), edge_color_value(edge_tap(p, -1, 1), size),
+		edge_color_value(edge_tap(p, 0, 1), size), edge_color_value(edge_tap(p, 1, 1), size));
 {{/edges_roberts}}
 {{#edges_roberts}}
-	return edge_roberts(edge_color_value(p, size), edge_color_value(p + ivec2(1, 0), size),
-		edge_color_value(p + ivec2(0, 1), size), edge_color_value(p + ivec2(1, 1), size));
+	return edge_roberts(edge_color_value(p, size), edge_color_value(edge_tap(p, 1, 0), size),
+		edge_color_value(edge_tap(p, 0, 1), size), edge_color_value(edge_tap(p, 1, 1), size));
 {{/edges_roberts}}
 }
 
@@ -101,14 +108,14 @@ float edge_normal_value(ivec2 q, ivec2 size) {
 
 vec2 edge_normal_response(ivec2 p, ivec2 size) {
 {{^edges_roberts}}
-	return edge_sobel(edge_normal_value(p + ivec2(-1, -1), size), edge_normal_value(p + ivec2(0, -1), size),
-		edge_normal_value(p + ivec2(1, -1), size), edge_normal_value(p + ivec2(-1, 0), size),
-		edge_normal_value(p + ivec2(1, 0), size), edge_normal_value(p + ivec2(-1, 1), size),
-		edge_normal_value(p + ivec2(0, 1), size), edge_normal_value(p + ivec2(1, 1), size));
+	return edge_sobel(edge_normal_value(edge_tap(p, -1, -1), size), edge_normal_value(edge_tap(p, 0, -1), size),
+		edge_normal_value(edge_tap(p, 1, -1), size), edge_normal_value(edge_tap(p, -1, 0), size),
+		edge_normal_value(edge_tap(p, 1, 0), size), edge_normal_value(edge_tap(p, -1, 1), size),
+		edge_normal_value(edge_tap(p, 0, 1), size), edge_normal_value(edge_tap(p, 1, 1), size));
 {{/edges_roberts}}
 {{#edges_roberts}}
-	return edge_roberts(edge_normal_value(p, size), edge_normal_value(p + ivec2(1, 0), size),
-		edge_normal_value(p + ivec2(0, 1), size), edge_normal_value(p + ivec2(1, 1), size));
+	return edge_roberts(edge_normal_value(p, size), edge_normal_value(edge_tap(p, 1, 0), size),
+		edge_normal_value(edge_tap(p, 0, 1), size), edge_normal_value(edge_tap(p, 1, 1), size));
 {{/edges_roberts}}
 }
 
@@ -121,23 +128,23 @@ float edge_normal_magnitude(ivec2 p, ivec2 size) {
 // so an edge between normals that differ in any one component shows.
 float edge_normal_magnitude(ivec2 p, ivec2 size) {
 {{^edges_roberts}}
-	vec3 tl = edge_fetch_normal(edge_clamp(p + ivec2(-1, -1), size));
-	vec3 t = edge_fetch_normal(edge_clamp(p + ivec2(0, -1), size));
-	vec3 tr = edge_fetch_normal(edge_clamp(p + ivec2(1, -1), size));
-	vec3 l = edge_fetch_normal(edge_clamp(p + ivec2(-1, 0), size));
-	vec3 r = edge_fetch_normal(edge_clamp(p + ivec2(1, 0), size));
-	vec3 bl = edge_fetch_normal(edge_clamp(p + ivec2(-1, 1), size));
-	vec3 b = edge_fetch_normal(edge_clamp(p + ivec2(0, 1), size));
-	vec3 br = edge_fetch_normal(edge_clamp(p + ivec2(1, 1), size));
+	vec3 tl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, -1), size));
+	vec3 t = edge_fetch_normal(edge_clamp(edge_tap(p, 0, -1), size));
+	vec3 tr = edge_fetch_normal(edge_clamp(edge_tap(p, 1, -1), size));
+	vec3 l = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 0), size));
+	vec3 r = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 0), size));
+	vec3 bl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 1), size));
+	vec3 b = edge_fetch_normal(edge_clamp(edge_tap(p, 0, 1), size));
+	vec3 br = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 1), size));
 	float mx = edge_magnitude(edge_sobel(tl.x, t.x, tr.x, l.x, r.x, bl.x, b.x, br.x), edge_normal_tolerance);
 	float my = edge_magnitude(edge_sobel(tl.y, t.y, tr.y, l.y, r.y, bl.y, b.y, br.y), edge_normal_tolerance);
 	float mz = edge_magnitude(edge_sobel(tl.z, t.z, tr.z, l.z, r.z, bl.z, b.z, br.z), edge_normal_tolerance);
 {{/edges_roberts}}
 {{#edges_roberts}}
 	vec3 c = edge_fetch_normal(edge_clamp(p, size));
-	vec3 r = edge_fetch_normal(edge_clamp(p + ivec2(1, 0), size));
-	vec3 b = edge_fetch_normal(edge_clamp(p + ivec2(0, 1), size));
-	vec3 br = edge_fetch_normal(edge_clamp(p + ivec2(1, 1), size));
+	vec3 r = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 0), size));
+	vec3 b = edge_fetch_normal(edge_clamp(edge_tap(p, 0, 1), size));
+	vec3 br = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 1), size));
 	float mx = edge_magnitude(edge_roberts(c.x, r.x, b.x, br.x), edge_normal_tolerance);
 	float my = edge_magnitude(edge_roberts(c.y, r.y, b.y, br.y), edge_normal_tolerance);
 	float mz = edge_magnitude(edge_roberts(c.z, r.z, b.z, br.z), edge_normal_tolerance);
@@ -168,16 +175,16 @@ float edge_depth_value(ivec2 q, ivec2 size, vec2 depth_terms) {
 
 vec2 edge_depth_response(ivec2 p, ivec2 size, vec2 depth_terms) {
 {{^edges_roberts}}
-	vec2 response = edge_sobel(edge_depth_value(p + ivec2(-1, -1), size, depth_terms),
-		edge_depth_value(p + ivec2(0, -1), size, depth_terms), edge_depth_value(p + ivec2(1, -1), size, depth_terms),
-		edge_depth_value(p + ivec2(-1, 0), size, depth_terms), edge_depth_value(p + ivec2(1, 0), size, depth_terms),
-		edge_depth_value(p + ivec2(-1, 1), size, depth_terms), edge_depth_value(p + ivec2(0, 1), size, depth_terms),
-		edge_depth_value(p + ivec2(1, 1), size, depth_terms));
+	vec2 response = edge_sobel(edge_depth_value(edge_tap(p, -1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 0, -1), size, depth_terms), edge_depth_value(edge_tap(p, 1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 0), size, depth_terms), edge_depth_value(edge_tap(p, 1, 0), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 1), size, depth_terms), edge_depth_value(edge_tap(p, 0, 1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 1, 1), size, depth_terms));
 {{/edges_roberts}}
 {{#edges_roberts}}
 	vec2 response = edge_roberts(edge_depth_value(p, size, depth_terms),
-		edge_depth_value(p + ivec2(1, 0), size, depth_terms), edge_depth_value(p + ivec2(0, 1), size, depth_terms),
-		edge_depth_value(p + ivec2(1, 1), size, depth_terms));
+		edge_depth_value(edge_tap(p, 1, 0), size, depth_terms), edge_depth_value(edge_tap(p, 0, 1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 1, 1), size, depth_terms));
 {{/edges_roberts}}
 {{#edges_depth_scaled}}
 	// Relative to this pixel's distance: the same threshold means the same at 1 m and at 1 km.
@@ -238,7 +245,8 @@ float edge_dilate_source(ivec2 q, ivec2 size, vec2 depth_terms, vec4 ray_terms) 
 // mask at q: a texture fetch in a second pass (GLSL/HLSL), or the detector itself (Godot).
 // Cost: about pi t^2 / 4 mask reads per pixel (t = 3: 9, t = 8: 52, t = 16: 208).
 float edge_dilate(ivec2 p, ivec2 size, vec2 depth_terms, vec4 ray_terms) {
-	float t = floor(edge_thickness_px + 0.5);
+	// The width in samples of the frame: edge_supersampling of them per picture pixel.
+	float t = floor(edge_thickness_px * floor(edge_supersampling + 0.5) + 0.5);
 	float c = 0.5 - fract(t * 0.5);
 	float radius_sq = t * t * 0.25;
 	int reach = int(t * 0.5) + 1;

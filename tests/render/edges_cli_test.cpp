@@ -25,7 +25,7 @@ TEST(EdgesCli, RenderCompareChecksTheEdgePassToo) {
   EXPECT_EQ(j["compare"]["edges"]["unexplained"].get<int>(), 0);
 }
 
-TEST(EdgesCli, RenderTheEdgesSceneAndRefuseMsaa) {
+TEST(EdgesCli, RenderTheEdgesSceneAntiAliasedOnASquareGridOnly) {
   std::string png = out_path("cli_edges_scene.png"), out, err;
   ASSERT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") + " --scene edges --size 48 -o " +
                               png, &out, &err),
@@ -35,10 +35,30 @@ TEST(EdgesCli, RenderTheEdgesSceneAndRefuseMsaa) {
   std::string error;
   ASSERT_TRUE(read_png(png, &img, &error)) << error;
   EXPECT_EQ(img.width, 48);
-  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") +
-                              " --scene edges --size 32 --aa 4 -o " + png, &out, &err),
+  // --aa 4: 2x2 supersampling, resolved to the asked size, its coverage checked with --compare.
+  ASSERT_EQ(test::run_cli("--json render " + test::source_path("style_presets/comic_ink.json") +
+                              " --scene edges --size 32 --aa 4 --compare -o " + png, &out, &err),
+            0)
+      << err << out;
+  auto j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["width"].get<int>(), 32);
+  EXPECT_EQ(j["supersampling"]["drawn_width"].get<int>(), 64);
+  EXPECT_TRUE(j["compare"]["edges"]["coverage"]["pass"].get<bool>());
+  EXPECT_GT(j["compare"]["edges"]["coverage"]["partial_pixels"].get<int>(), 0);
+  ASSERT_TRUE(read_png(png, &img, &error)) << error;
+  EXPECT_EQ(img.width, 32);
+  // 2 and 8 samples make no square grid.
+  for (int samples : {2, 8}) {
+    EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") +
+                                " --scene edges --size 32 --aa " + std::to_string(samples) + " -o " + png, &out, &err),
+              2);
+    EXPECT_NE(err.find("square grid"), std::string::npos) << err;
+  }
+  // 16 samples are supersampling, for edge presets only.
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " --size 32 --aa 16 -o " + png,
+                          &out, &err),
             2);
-  EXPECT_NE(err.find("single-sampled"), std::string::npos) << err;
+  EXPECT_NE(err.find("MSAA has 1, 2, 4 or 8 samples"), std::string::npos) << err;
 }
 
 TEST(EdgesCli, SheetShowsTheEdgesSceneForPresetsWithEdgeLines) {

@@ -47,12 +47,16 @@ TEST(CliWgslRender, AnEdgePresetIsDrawnWithItsEdgePassAndCompared) {
   EXPECT_TRUE(j["compare"]["edges"]["pass"].get<bool>()) << out;
   EXPECT_GT(j["compare"]["edges"]["line_pixels"].get<int>(), 100) << out;
   EXPECT_EQ(j["compare"]["edges"]["unexplained"].get<int>(), 0) << out;
-  // Like the Vulkan edge pass, it has one sample.
-  code = test::run_cli("render " + test::source_path("style_presets/comic_ink.json") + " -o " +
-                           out_path("cli_wgsl_edges_aa.png") + " --size 64 --target wgsl --aa 4",
+  // Like the Vulkan edge pass, --aa 4 anti-aliases its lines by 2x2 supersampling, and the
+  // resolved coverage matches the CPU reference's.
+  code = test::run_cli("--json render " + test::source_path("style_presets/comic_ink.json") + " -o " +
+                           out_path("cli_wgsl_edges_aa.png") + " --size 48 --scene edges --target wgsl --aa 4 --compare",
                        &out, &err);
-  EXPECT_EQ(code, 2) << out << err;
-  EXPECT_NE(err.find("single-sampled"), std::string::npos) << err;
+  ASSERT_EQ(code, 0) << out << err;
+  j = nlohmann::json::parse(out);
+  EXPECT_EQ(j["width"].get<int>(), 48);
+  EXPECT_TRUE(j["compare"]["edges"]["coverage"]["pass"].get<bool>()) << out;
+  EXPECT_GT(j["compare"]["edges"]["coverage"]["partial_pixels"].get<int>(), 50) << out;
 }
 
 // WebGPU has 1 or 4 samples per pixel: 8 is refused (a usage error), not drawn with fewer.

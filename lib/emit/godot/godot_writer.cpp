@@ -109,8 +109,8 @@ struct PresetPlace {
 };
 
 PresetPlace preset_place(const UniformSpec& u) {
-  const FieldDef* f = find_preset_field(u.preset_field);
-  if (!f) return {SIZE_MAX, 0, 0};
+  const FieldDef* f = u.preset_field.empty() ? nullptr : find_preset_field(u.preset_field);
+  if (!f) return {SIZE_MAX, 0, 0};  // set by the host: after the preset's own
   size_t star = f->path.find('*');
   if (star == std::string_view::npos) return {field_order(*f), 0, 0};
   const FieldDef& array = preset_field(f->path.substr(0, star - 1));
@@ -120,6 +120,8 @@ PresetPlace preset_place(const UniformSpec& u) {
 
 // The inspector group: the preset section the field lives in; the top-level colors are "surface".
 std::string inspector_group(const UniformSpec& u) {
+  // A uniform the host sets (no preset field) joins its feature's section: "edges".
+  if (u.preset_field.empty()) return u.feature.substr(0, u.feature.find('.'));
   std::string_view path = u.preset_field;
   size_t second = path.find('/', 1);
   return second == std::string_view::npos ? "surface" : std::string(path.substr(1, second - 1));

@@ -23,6 +23,7 @@ layout(std140, set = 0, binding = 0) uniform Frame {
 layout(std140, set = 0, binding = 1) uniform EdgesMaterial {
 	vec3 edge_line_color;  // color of the edge lines; linear RGB
 	float edge_opacity;  // [0.0, 1.0] how much the line covers the scene (1 = solid ink)
+	float edge_supersampling;  // [1.0, 4.0] samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times larger and filtered down (anti-aliased lines); set by the host, not the preset
 	float edge_color_weight;  // [0.0, 1.0] strength of the lines this source draws (combined with the others by the combine rule)
 	float edge_color_tolerance;  // [0.0, 16.0] per-axis gray response below which an axis counts as no edge
 	float edge_color_min_magnitude;  // [0.0, 16.0] edge magnitude (gray) from which a line is drawn
@@ -65,6 +66,13 @@ ivec2 edge_clamp(ivec2 q, ivec2 size) {
 	return clamp(q, ivec2(0, 0), size - ivec2(1, 1));
 }
 
+// The neighbour i pixels right and j pixels down of p, in the picture's pixels: a supersampled
+// frame has `edge_supersampling` samples per pixel along each axis, so the taps are that many
+// samples apart and the detector measures the same differences as on a frame of one sample.
+ivec2 edge_tap(ivec2 p, int i, int j) {
+	return p + ivec2(i, j) * int(edge_supersampling + 0.5);
+}
+
 // A per-axis response below `tolerance` counts as no edge (the study's edge tolerance), then the
 // magnitude of what is left.
 float edge_magnitude(vec2 response, float tolerance) {
@@ -101,10 +109,10 @@ float edge_color_value(ivec2 q, ivec2 size) {
 }
 
 vec2 edge_color_response(ivec2 p, ivec2 size) {
-	return edge_sobel(edge_color_value(p + ivec2(-1, -1), size), edge_color_value(p + ivec2(0, -1), size),
-		edge_color_value(p + ivec2(1, -1), size), edge_color_value(p + ivec2(-1, 0), size),
-		edge_color_value(p + ivec2(1, 0), size), edge_color_value(p + ivec2(-1, 1), size),
-		edge_color_value(p + ivec2(0, 1), size), edge_color_value(p + ivec2(1, 1), size));
+	return edge_sobel(edge_color_value(edge_tap(p, -1, -1), size), edge_color_value(edge_tap(p, 0, -1), size),
+		edge_color_value(edge_tap(p, 1, -1), size), edge_color_value(edge_tap(p, -1, 0), size),
+		edge_color_value(edge_tap(p, 1, 0), size), edge_color_value(edge_tap(p, -1, 1), size),
+		edge_color_value(edge_tap(p, 0, 1), size), edge_color_value(edge_tap(p, 1, 1), size));
 }
 
 float edge_color_line(ivec2 p, ivec2 size) {
@@ -115,14 +123,14 @@ float edge_color_line(ivec2 p, ivec2 size) {
 // Per channel: the kernel runs on x, y and z of the normal and the three magnitudes are summed,
 // so an edge between normals that differ in any one component shows.
 float edge_normal_magnitude(ivec2 p, ivec2 size) {
-	vec3 tl = edge_fetch_normal(edge_clamp(p + ivec2(-1, -1), size));
-	vec3 t = edge_fetch_normal(edge_clamp(p + ivec2(0, -1), size));
-	vec3 tr = edge_fetch_normal(edge_clamp(p + ivec2(1, -1), size));
-	vec3 l = edge_fetch_normal(edge_clamp(p + ivec2(-1, 0), size));
-	vec3 r = edge_fetch_normal(edge_clamp(p + ivec2(1, 0), size));
-	vec3 bl = edge_fetch_normal(edge_clamp(p + ivec2(-1, 1), size));
-	vec3 b = edge_fetch_normal(edge_clamp(p + ivec2(0, 1), size));
-	vec3 br = edge_fetch_normal(edge_clamp(p + ivec2(1, 1), size));
+	vec3 tl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, -1), size));
+	vec3 t = edge_fetch_normal(edge_clamp(edge_tap(p, 0, -1), size));
+	vec3 tr = edge_fetch_normal(edge_clamp(edge_tap(p, 1, -1), size));
+	vec3 l = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 0), size));
+	vec3 r = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 0), size));
+	vec3 bl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 1), size));
+	vec3 b = edge_fetch_normal(edge_clamp(edge_tap(p, 0, 1), size));
+	vec3 br = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 1), size));
 	float mx = edge_magnitude(edge_sobel(tl.x, t.x, tr.x, l.x, r.x, bl.x, b.x, br.x), edge_normal_tolerance);
 	float my = edge_magnitude(edge_sobel(tl.y, t.y, tr.y, l.y, r.y, bl.y, b.y, br.y), edge_normal_tolerance);
 	float mz = edge_magnitude(edge_sobel(tl.z, t.z, tr.z, l.z, r.z, bl.z, b.z, br.z), edge_normal_tolerance);
@@ -148,11 +156,11 @@ float edge_depth_value(ivec2 q, ivec2 size, vec2 depth_terms) {
 }
 
 vec2 edge_depth_response(ivec2 p, ivec2 size, vec2 depth_terms) {
-	vec2 response = edge_sobel(edge_depth_value(p + ivec2(-1, -1), size, depth_terms),
-		edge_depth_value(p + ivec2(0, -1), size, depth_terms), edge_depth_value(p + ivec2(1, -1), size, depth_terms),
-		edge_depth_value(p + ivec2(-1, 0), size, depth_terms), edge_depth_value(p + ivec2(1, 0), size, depth_terms),
-		edge_depth_value(p + ivec2(-1, 1), size, depth_terms), edge_depth_value(p + ivec2(0, 1), size, depth_terms),
-		edge_depth_value(p + ivec2(1, 1), size, depth_terms));
+	vec2 response = edge_sobel(edge_depth_value(edge_tap(p, -1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 0, -1), size, depth_terms), edge_depth_value(edge_tap(p, 1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 0), size, depth_terms), edge_depth_value(edge_tap(p, 1, 0), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 1), size, depth_terms), edge_depth_value(edge_tap(p, 0, 1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 1, 1), size, depth_terms));
 	// Relative to this pixel's distance: the same threshold means the same at 1 m and at 1 km.
 	response /= edge_depth_value(p, size, depth_terms);
 	return response;

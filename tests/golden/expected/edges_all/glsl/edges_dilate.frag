@@ -12,6 +12,7 @@ layout(location = 0) out vec4 out_color;  // rgb: scene with lines, linear; a: t
 layout(std140, set = 0, binding = 1) uniform EdgesMaterial {
 	vec3 edge_line_color;  // color of the edge lines; linear RGB
 	float edge_opacity;  // [0.0, 1.0] how much the line covers the scene (1 = solid ink)
+	float edge_supersampling;  // [1.0, 4.0] samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times larger and filtered down (anti-aliased lines); set by the host, not the preset
 	float edge_color_weight;  // [0.0, 1.0] strength of the lines this source draws (combined with the others by the combine rule)
 	float edge_color_tolerance;  // [0.0, 16.0] per-axis gray response below which an axis counts as no edge
 	float edge_color_min_magnitude;  // [0.0, 16.0] edge magnitude (gray) from which a line is drawn
@@ -50,6 +51,13 @@ ivec2 edge_clamp(ivec2 q, ivec2 size) {
 	return clamp(q, ivec2(0, 0), size - ivec2(1, 1));
 }
 
+// The neighbour i pixels right and j pixels down of p, in the picture's pixels: a supersampled
+// frame has `edge_supersampling` samples per pixel along each axis, so the taps are that many
+// samples apart and the detector measures the same differences as on a frame of one sample.
+ivec2 edge_tap(ivec2 p, int i, int j) {
+	return p + ivec2(i, j) * int(edge_supersampling + 0.5);
+}
+
 
 // Thick lines: the largest mask value in a disc `edge_thickness_px` wide around p. The disc holds
 // the offsets (i, j) with (i - c)^2 + (j - c)^2 <= (t / 2)^2, c = 0 for odd and 0.5 for even
@@ -57,7 +65,8 @@ ivec2 edge_clamp(ivec2 q, ivec2 size) {
 // mask at q: a texture fetch in a second pass (GLSL/HLSL), or the detector itself (Godot).
 // Cost: about pi t^2 / 4 mask reads per pixel (t = 3: 9, t = 8: 52, t = 16: 208).
 float edge_dilate(ivec2 p, ivec2 size, vec2 depth_terms, vec4 ray_terms) {
-	float t = floor(edge_thickness_px + 0.5);
+	// The width in samples of the frame: edge_supersampling of them per picture pixel.
+	float t = floor(edge_thickness_px * floor(edge_supersampling + 0.5) + 0.5);
 	float c = 0.5 - fract(t * 0.5);
 	float radius_sq = t * t * 0.25;
 	int reach = int(t * 0.5) + 1;

@@ -20,6 +20,7 @@
 [[vk::binding(1, 0)]] cbuffer EdgesMaterial : register(b1) {
 	float3 edge_line_color;  // color of the edge lines; linear RGB
 	float edge_opacity;  // [0.0, 1.0] how much the line covers the scene (1 = solid ink)
+	float edge_supersampling;  // [1.0, 4.0] samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times larger and filtered down (anti-aliased lines); set by the host, not the preset
 	float edge_color_weight;  // [0.0, 1.0] strength of the lines this source draws (combined with the others by the combine rule)
 	float edge_color_tolerance;  // [0.0, 16.0] per-axis gray response below which an axis counts as no edge
 	float edge_color_min_magnitude;  // [0.0, 16.0] edge magnitude (gray) from which a line is drawn
@@ -68,6 +69,13 @@ int2 edge_clamp(int2 q, int2 size) {
 	return clamp(q, int2(0, 0), size - int2(1, 1));
 }
 
+// The neighbour i pixels right and j pixels down of p, in the picture's pixels: a supersampled
+// frame has `edge_supersampling` samples per pixel along each axis, so the taps are that many
+// samples apart and the detector measures the same differences as on a frame of one sample.
+int2 edge_tap(int2 p, int i, int j) {
+	return p + int2(i, j) * int(edge_supersampling + 0.5);
+}
+
 // A per-axis response below `tolerance` counts as no edge (the study's edge tolerance), then the
 // magnitude of what is left.
 float edge_magnitude(float2 response, float tolerance) {
@@ -104,10 +112,10 @@ float edge_color_value(int2 q, int2 size) {
 }
 
 float2 edge_color_response(int2 p, int2 size) {
-	return edge_sobel(edge_color_value(p + int2(-1, -1), size), edge_color_value(p + int2(0, -1), size),
-		edge_color_value(p + int2(1, -1), size), edge_color_value(p + int2(-1, 0), size),
-		edge_color_value(p + int2(1, 0), size), edge_color_value(p + int2(-1, 1), size),
-		edge_color_value(p + int2(0, 1), size), edge_color_value(p + int2(1, 1), size));
+	return edge_sobel(edge_color_value(edge_tap(p, -1, -1), size), edge_color_value(edge_tap(p, 0, -1), size),
+		edge_color_value(edge_tap(p, 1, -1), size), edge_color_value(edge_tap(p, -1, 0), size),
+		edge_color_value(edge_tap(p, 1, 0), size), edge_color_value(edge_tap(p, -1, 1), size),
+		edge_color_value(edge_tap(p, 0, 1), size), edge_color_value(edge_tap(p, 1, 1), size));
 }
 
 float edge_color_line(int2 p, int2 size) {
@@ -118,14 +126,14 @@ float edge_color_line(int2 p, int2 size) {
 // Per channel: the kernel runs on x, y and z of the normal and the three magnitudes are summed,
 // so an edge between normals that differ in any one component shows.
 float edge_normal_magnitude(int2 p, int2 size) {
-	float3 tl = edge_fetch_normal(edge_clamp(p + int2(-1, -1), size));
-	float3 t = edge_fetch_normal(edge_clamp(p + int2(0, -1), size));
-	float3 tr = edge_fetch_normal(edge_clamp(p + int2(1, -1), size));
-	float3 l = edge_fetch_normal(edge_clamp(p + int2(-1, 0), size));
-	float3 r = edge_fetch_normal(edge_clamp(p + int2(1, 0), size));
-	float3 bl = edge_fetch_normal(edge_clamp(p + int2(-1, 1), size));
-	float3 b = edge_fetch_normal(edge_clamp(p + int2(0, 1), size));
-	float3 br = edge_fetch_normal(edge_clamp(p + int2(1, 1), size));
+	float3 tl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, -1), size));
+	float3 t = edge_fetch_normal(edge_clamp(edge_tap(p, 0, -1), size));
+	float3 tr = edge_fetch_normal(edge_clamp(edge_tap(p, 1, -1), size));
+	float3 l = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 0), size));
+	float3 r = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 0), size));
+	float3 bl = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 1), size));
+	float3 b = edge_fetch_normal(edge_clamp(edge_tap(p, 0, 1), size));
+	float3 br = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 1), size));
 	float mx = edge_magnitude(edge_sobel(tl.x, t.x, tr.x, l.x, r.x, bl.x, b.x, br.x), edge_normal_tolerance);
 	float my = edge_magnitude(edge_sobel(tl.y, t.y, tr.y, l.y, r.y, bl.y, b.y, br.y), edge_normal_tolerance);
 	float mz = edge_magnitude(edge_sobel(tl.z, t.z, tr.z, l.z, r.z, bl.z, b.z, br.z), edge_normal_tolerance);
@@ -151,11 +159,11 @@ float edge_depth_value(int2 q, int2 size, float2 depth_terms) {
 }
 
 float2 edge_depth_response(int2 p, int2 size, float2 depth_terms) {
-	float2 response = edge_sobel(edge_depth_value(p + int2(-1, -1), size, depth_terms),
-		edge_depth_value(p + int2(0, -1), size, depth_terms), edge_depth_value(p + int2(1, -1), size, depth_terms),
-		edge_depth_value(p + int2(-1, 0), size, depth_terms), edge_depth_value(p + int2(1, 0), size, depth_terms),
-		edge_depth_value(p + int2(-1, 1), size, depth_terms), edge_depth_value(p + int2(0, 1), size, depth_terms),
-		edge_depth_value(p + int2(1, 1), size, depth_terms));
+	float2 response = edge_sobel(edge_depth_value(edge_tap(p, -1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 0, -1), size, depth_terms), edge_depth_value(edge_tap(p, 1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 0), size, depth_terms), edge_depth_value(edge_tap(p, 1, 0), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 1), size, depth_terms), edge_depth_value(edge_tap(p, 0, 1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 1, 1), size, depth_terms));
 	// Relative to this pixel's distance: the same threshold means the same at 1 m and at 1 km.
 	response /= edge_depth_value(p, size, depth_terms);
 	return response;
@@ -192,7 +200,8 @@ float edge_mask_at(int2 p, int2 size, float2 depth_terms, float4 ray_terms) {
 // mask at q: a texture fetch in a second pass (GLSL/HLSL), or the detector itself (Godot).
 // Cost: about pi t^2 / 4 mask reads per pixel (t = 3: 9, t = 8: 52, t = 16: 208).
 float edge_dilate(int2 p, int2 size, float2 depth_terms, float4 ray_terms) {
-	float t = floor(edge_thickness_px + 0.5);
+	// The width in samples of the frame: edge_supersampling of them per picture pixel.
+	float t = floor(edge_thickness_px * floor(edge_supersampling + 0.5) + 0.5);
 	float c = 0.5 - frac(t * 0.5);
 	float radius_sq = t * t * 0.25;
 	int reach = int(t * 0.5) + 1;

@@ -21,6 +21,7 @@ struct Frame {
 struct EdgesMaterial {
 	edge_line_color: vec3f,  // color of the edge lines; linear RGB
 	edge_opacity: f32,  // [0.0, 1.0] how much the line covers the scene (1 = solid ink)
+	edge_supersampling: f32,  // [1.0, 4.0] samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times larger and filtered down (anti-aliased lines); set by the host, not the preset
 	edge_color_weight: f32,  // [0.0, 1.0] strength of the lines this source draws (combined with the others by the combine rule)
 	edge_color_tolerance: f32,  // [0.0, 16.0] per-axis gray response below which an axis counts as no edge
 	edge_color_min_magnitude: f32,  // [0.0, 16.0] edge magnitude (gray) from which a line is drawn
@@ -70,6 +71,13 @@ fn edge_clamp(q: vec2i, size: vec2i) -> vec2i {
 	return clamp(q, vec2i(0, 0), size - vec2i(1, 1));
 }
 
+// The neighbour i pixels right and j pixels down of p, in the picture's pixels: a supersampled
+// frame has `edge_supersampling` samples per pixel along each axis, so the taps are that many
+// samples apart and the detector measures the same differences as on a frame of one sample.
+fn edge_tap(p: vec2i, i: i32, j: i32) -> vec2i {
+	return p + vec2i(i, j) * i32(material.edge_supersampling + 0.5);
+}
+
 // A per-axis response below `tolerance` counts as no edge (the study's edge tolerance), then the
 // magnitude of what is left.
 fn edge_magnitude(response: vec2f, tolerance: f32) -> f32 {
@@ -106,10 +114,10 @@ fn edge_color_value(q: vec2i, size: vec2i) -> f32 {
 }
 
 fn edge_color_response(p: vec2i, size: vec2i) -> vec2f {
-	return edge_sobel(edge_color_value(p + vec2i(-1, -1), size), edge_color_value(p + vec2i(0, -1), size),
-		edge_color_value(p + vec2i(1, -1), size), edge_color_value(p + vec2i(-1, 0), size),
-		edge_color_value(p + vec2i(1, 0), size), edge_color_value(p + vec2i(-1, 1), size),
-		edge_color_value(p + vec2i(0, 1), size), edge_color_value(p + vec2i(1, 1), size));
+	return edge_sobel(edge_color_value(edge_tap(p, -1, -1), size), edge_color_value(edge_tap(p, 0, -1), size),
+		edge_color_value(edge_tap(p, 1, -1), size), edge_color_value(edge_tap(p, -1, 0), size),
+		edge_color_value(edge_tap(p, 1, 0), size), edge_color_value(edge_tap(p, -1, 1), size),
+		edge_color_value(edge_tap(p, 0, 1), size), edge_color_value(edge_tap(p, 1, 1), size));
 }
 
 fn edge_color_line(p: vec2i, size: vec2i) -> f32 {
@@ -120,14 +128,14 @@ fn edge_color_line(p: vec2i, size: vec2i) -> f32 {
 // Per channel: the kernel runs on x, y and z of the normal and the three magnitudes are summed,
 // so an edge between normals that differ in any one component shows.
 fn edge_normal_magnitude(p: vec2i, size: vec2i) -> f32 {
-	let tl: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(-1, -1), size));
-	let t: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(0, -1), size));
-	let tr: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(1, -1), size));
-	let l: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(-1, 0), size));
-	let r: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(1, 0), size));
-	let bl: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(-1, 1), size));
-	let b: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(0, 1), size));
-	let br: vec3f = edge_fetch_normal(edge_clamp(p + vec2i(1, 1), size));
+	let tl: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, -1, -1), size));
+	let t: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, 0, -1), size));
+	let tr: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, 1, -1), size));
+	let l: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 0), size));
+	let r: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 0), size));
+	let bl: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, -1, 1), size));
+	let b: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, 0, 1), size));
+	let br: vec3f = edge_fetch_normal(edge_clamp(edge_tap(p, 1, 1), size));
 	let mx: f32 = edge_magnitude(edge_sobel(tl.x, t.x, tr.x, l.x, r.x, bl.x, b.x, br.x), material.edge_normal_tolerance);
 	let my: f32 = edge_magnitude(edge_sobel(tl.y, t.y, tr.y, l.y, r.y, bl.y, b.y, br.y), material.edge_normal_tolerance);
 	let mz: f32 = edge_magnitude(edge_sobel(tl.z, t.z, tr.z, l.z, r.z, bl.z, b.z, br.z), material.edge_normal_tolerance);
@@ -153,11 +161,11 @@ fn edge_depth_value(q: vec2i, size: vec2i, depth_terms: vec2f) -> f32 {
 }
 
 fn edge_depth_response(p: vec2i, size: vec2i, depth_terms: vec2f) -> vec2f {
-	var response: vec2f = edge_sobel(edge_depth_value(p + vec2i(-1, -1), size, depth_terms),
-		edge_depth_value(p + vec2i(0, -1), size, depth_terms), edge_depth_value(p + vec2i(1, -1), size, depth_terms),
-		edge_depth_value(p + vec2i(-1, 0), size, depth_terms), edge_depth_value(p + vec2i(1, 0), size, depth_terms),
-		edge_depth_value(p + vec2i(-1, 1), size, depth_terms), edge_depth_value(p + vec2i(0, 1), size, depth_terms),
-		edge_depth_value(p + vec2i(1, 1), size, depth_terms));
+	var response: vec2f = edge_sobel(edge_depth_value(edge_tap(p, -1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 0, -1), size, depth_terms), edge_depth_value(edge_tap(p, 1, -1), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 0), size, depth_terms), edge_depth_value(edge_tap(p, 1, 0), size, depth_terms),
+		edge_depth_value(edge_tap(p, -1, 1), size, depth_terms), edge_depth_value(edge_tap(p, 0, 1), size, depth_terms),
+		edge_depth_value(edge_tap(p, 1, 1), size, depth_terms));
 	// Relative to this pixel's distance: the same threshold means the same at 1 m and at 1 km.
 	response /= edge_depth_value(p, size, depth_terms);
 	return response;
@@ -194,7 +202,8 @@ fn edge_mask_at(p: vec2i, size: vec2i, depth_terms: vec2f, ray_terms: vec4f) -> 
 // mask at q: a texture fetch in a second pass (GLSL/HLSL), or the detector itself (Godot).
 // Cost: about pi t^2 / 4 mask reads per pixel (t = 3: 9, t = 8: 52, t = 16: 208).
 fn edge_dilate(p: vec2i, size: vec2i, depth_terms: vec2f, ray_terms: vec4f) -> f32 {
-	let t: f32 = floor(material.edge_thickness_px + 0.5);
+	// The width in samples of the frame: edge_supersampling of them per picture pixel.
+	let t: f32 = floor(material.edge_thickness_px * floor(material.edge_supersampling + 0.5) + 0.5);
 	let c: f32 = 0.5 - fract(t * 0.5);
 	let radius_sq: f32 = t * t * 0.25;
 	let reach: i32 = i32(t * 0.5) + 1;
