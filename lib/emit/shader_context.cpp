@@ -222,6 +222,10 @@ void set_pass_maps(TemplateContext& ctx, const Plan& plan, const PassPlan& pass,
   if (ctx.flags.count("maps_vertex_color")) args += (args.empty() ? "" : ", ") + prefix + "vertex_color";
   ctx.values["surface_arguments"] = args;
   ctx.values["shading_normal"] = ctx.flags.count("maps_normal") ? "N" : prefix + "view_normal";
+  // Light 0's received shadow, for toon_shade: taken at the surface's own interpolated normal
+  // (not a normal map's), which says where the surface turns away from the light.
+  ctx.values["shadow_argument"] =
+      ctx.flags.count("shadow") ? ", toon_received_shadow(" + prefix + "view_position, " + prefix + "view_normal)" : "";
 }
 
 std::vector<EmittedFile> emit_module_per_pass(const Plan& plan, const TargetTraits& target, TemplateContext& ctx,

@@ -139,6 +139,9 @@ HatchPixel HatchLayer::at(double fx, double fy, const Vec3& p, const Vec3& n, do
   }
   // "Shadow depth": 1 - light x light 0's received shadow.
   px.depth = clamp01(1 - light * (reads_shadows() ? shadow : 1));
+  // The surface's own shadow starts at N.L = 0, where the tone may still have light: a jump in
+  // the ink, and so a band edge, where the GPU's interpolated normal may fall on either side.
+  if (reads_shadows() && light > 0 && std::abs(n_dot_l) < eps_) px.ambiguous = true;
   if (px.depth <= 0) return px;
   // "Screen tile coordinates", rotated counter-clockwise.
   double u0 = fx / tile_px_, v0 = fy / tile_px_;

@@ -56,7 +56,7 @@ const std::vector<HookSpec>& skeleton_hooks() {
       {"edge_fetch_ndc_depth", "float", {"ivec2"}, "templates/<target>/edge_fetches"},
       {"edge_dilate_source", "float", {"ivec2", "ivec2", "vec2", "vec4"}, "templates/<target>/edge_fetches"},
       {"toon_sample_band_curve", "float", {"float"}, "templates/<target>/band_curve_sampler"},
-      {"toon_received_shadow", "float", {"vec3"}, "templates/<target>/received_shadow"},
+      {"toon_received_shadow", "float", {"vec3", "vec3"}, "templates/<target>/received_shadow"},
       {"hatch_texel", "vec4", {"vec2", "float"}, "the hatch and toon skeletons (templates/<target>/hatch, toon)"},
       {"hatch_texture_size", "float", {}, "the hatch and toon skeletons (templates/<target>/hatch, toon)"},
       // One filtered read per texture map (lib/plan/plan_maps.cpp names them), at its coordinates.

@@ -30,9 +30,10 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 {{/lights_point}}
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n{{#maps_surface}}
-// and what the maps give it{{/maps_surface}}.
-vec3 toon_shade(vec3 p, vec3 n{{#maps_surface}}, ToonSurface surface{{/maps_surface}}) {
+// The toon color of a fragment at view-space position p with interpolated normal n{{#shadow}} and
+// light 0's received shadow key_shadow (only the key light receives shadows){{/shadow}}{{#maps_surface}},
+// given what the maps give it{{/maps_surface}}.
+vec3 toon_shade(vec3 p, vec3 n{{#shadow}}, float key_shadow{{/shadow}}{{#maps_surface}}, ToonSurface surface{{/maps_surface}}) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
@@ -42,10 +43,6 @@ vec3 toon_shade(vec3 p, vec3 n{{#maps_surface}}, ToonSurface surface{{/maps_surf
 {{#lights_accumulate}}
 	vec4 sum = vec4(0.0, 0.0, 0.0, 0.0);
 {{/lights_accumulate}}
-{{#shadow}}
-	// Only light 0, the key light, receives shadows.
-	float key_shadow = toon_received_shadow(p);
-{{/shadow}}
 {{#lights_single}}
 	// The scene has one light: light 0, no loop.
 	vec3 L;

@@ -54,7 +54,7 @@ vec4 hatch_texel(vec2 uv, float lod) {
 {{/maps_alpha_cutout}}
 void main() {
 {{#hatching_received_shadow}}
-	float shadow = toon_received_shadow(view_position);
+	float shadow = toon_received_shadow(view_position, view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	float shadow = 1.0;

@@ -67,7 +67,7 @@ vec4 hatch_texel(vec2 uv, float lod) {
 // The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
 float toon_hatch_alpha() {
 {{#hatching_received_shadow}}
-	float shadow = toon_received_shadow(view_position);
+	float shadow = toon_received_shadow(view_position, view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	float shadow = 1.0;
@@ -93,11 +93,11 @@ void main() {
 {{#hatching_folded}}
 	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
 	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
-	vec3 toon = toon_shade(view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+	vec3 toon = toon_shade(view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}});
 	out_color = vec4(mix(toon, hatch_color, toon_hatch_alpha()), 1.0);
 {{/hatching_folded}}
 {{^hatching_folded}}
-	out_color = vec4(toon_shade(view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
+	out_color = vec4(toon_shade(view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
 {{/hatching_folded}}
 {{#maps_alpha_cutout}}
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.

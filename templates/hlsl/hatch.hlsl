@@ -82,7 +82,7 @@ HatchVaryings hatch_vs(HatchVertexInput input) {
 
 float4 hatch_ps(HatchVaryings input) : SV_Target0 {
 {{#hatching_received_shadow}}
-	float shadow = toon_received_shadow(input.view_position);
+	float shadow = toon_received_shadow(input.view_position, input.view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	float shadow = 1.0;

@@ -1,7 +1,13 @@
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-float toon_received_shadow(float3 p) {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+float toon_received_shadow(float3 p, float3 n) {
+	float4 light = light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) return 0.0;
 	float4 s = mul(view_to_shadow, float4(p, 1.0));
 	float3 ndc = s.xyz / s.w;
 	float2 uv = ndc.xy * 0.5 + 0.5;

@@ -85,7 +85,7 @@ float4 hatch_texel(float2 uv, float lod) {
 // The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
 float toon_hatch_alpha(ToonVaryings input) {
 {{#hatching_received_shadow}}
-	float shadow = toon_received_shadow(input.view_position);
+	float shadow = toon_received_shadow(input.view_position, input.view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	float shadow = 1.0;
@@ -138,7 +138,7 @@ float4 toon_ps(ToonVaryings input) : SV_Target0 {
 {{#hatching_folded}}
 	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
 	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
-	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}});
 {{#maps_alpha_cutout}}
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
 	clip(toon_alpha(input.uv) - alpha_cutoff);
@@ -147,10 +147,10 @@ float4 toon_ps(ToonVaryings input) : SV_Target0 {
 {{/hatching_folded}}
 {{^hatching_folded}}
 {{^maps_alpha_cutout}}
-	return float4(toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
+	return float4(toon_shade(input.view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
 {{/maps_alpha_cutout}}
 {{#maps_alpha_cutout}}
-	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+	float3 toon = toon_shade(input.view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}});
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
 	clip(toon_alpha(input.uv) - alpha_cutoff);
 	return float4(toon, 1.0);

@@ -70,7 +70,7 @@ fn hatch_vs(@location(0) position: vec3f, @location(1) normal: vec3f{{#maps_alph
 @fragment
 fn hatch_fs(in: HatchVaryings) -> @location(0) vec4f {
 {{#hatching_received_shadow}}
-	let shadow = toon_received_shadow(in.view_position);
+	let shadow = toon_received_shadow(in.view_position, in.view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	let shadow = 1.0;

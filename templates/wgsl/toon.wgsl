@@ -61,7 +61,7 @@ struct ToonVaryings {
 // The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
 fn toon_hatch_alpha(in: ToonVaryings) -> f32 {
 {{#hatching_received_shadow}}
-	let shadow = toon_received_shadow(in.view_position);
+	let shadow = toon_received_shadow(in.view_position, in.view_normal);
 {{/hatching_received_shadow}}
 {{^hatching_received_shadow}}
 	let shadow = 1.0;
@@ -119,11 +119,11 @@ fn toon_fs(in: ToonVaryings) -> @location(0) vec4f {
 {{#hatching_folded}}
 	// Folded: the ink is mixed into the unclamped toon color here (layered blends it over the
 	// stored color, which an 8-bit target has clamped: the two differ only where the toon exceeds 1).
-	let toon = toon_shade(in.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}});
+	let toon = toon_shade(in.view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}});
 	let color = vec4f(mix(toon, {{mat}}hatch_color, toon_hatch_alpha(in)), 1.0);
 {{/hatching_folded}}
 {{^hatching_folded}}
-	let color = vec4f(toon_shade(in.view_position, {{shading_normal}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
+	let color = vec4f(toon_shade(in.view_position, {{shading_normal}}{{shadow_argument}}{{#maps_surface}}, surface{{/maps_surface}}), 1.0);
 {{/hatching_folded}}
 {{#maps_alpha_cutout}}
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.

@@ -103,7 +103,7 @@ TEST(HatchEmit, TheHatchLayerOwnsTheReceivedShadows) {
   EXPECT_FALSE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
   EXPECT_TRUE(r.plan.pass(PassKind::Hatch)->uses(ResourceId::ShadowMap));
   EXPECT_EQ(text_of(r, "glsl/toon.frag").find("shadow_map"), std::string::npos);
-  EXPECT_NE(text_of(r, "glsl/hatch.frag").find("toon_received_shadow(view_position)"), std::string::npos);
+  EXPECT_NE(text_of(r, "glsl/hatch.frag").find("toon_received_shadow(view_position, view_normal)"), std::string::npos);
   EXPECT_NE(text_of(r, "godot/hatch.gdshader").find("ATTENUATION"), std::string::npos);
   bool noted = false;
   for (const auto& n : r.plan.notes) noted = noted || n.find("owns the received shadows") != std::string::npos;

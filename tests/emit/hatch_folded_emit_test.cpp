@@ -137,7 +137,7 @@ TEST(HatchFoldedEmit, TheToonPassSamplesTheReceivedShadowsForTheInkOnly) {
   EXPECT_TRUE(r.plan.has(Feature::HatchingReceivedShadow));
   EXPECT_TRUE(r.plan.pass(PassKind::Toon)->uses(ResourceId::ShadowMap));
   const std::string& frag = text_of(r, "glsl/toon.frag");
-  EXPECT_NE(frag.find("float shadow = toon_received_shadow(view_position);"), std::string::npos);
+  EXPECT_NE(frag.find("float shadow = toon_received_shadow(view_position, view_normal);"), std::string::npos);
   EXPECT_EQ(frag.find("key_shadow"), std::string::npos);  // the toon light itself is unshadowed
   EXPECT_NE(text_of(r, "godot/toon.gdshader").find("hatch_shadow_depth(dot(NORMAL, LIGHT), ATTENUATION)"),
             std::string::npos);

@@ -173,9 +173,9 @@ class WideFeather : public ::testing::TestWithParam<double> {};
 
 TEST_P(WideFeather, StepMatchesTheReferenceOnLitSilhouettes) {
   double px = GetParam();
-  // Without received shadows: with `after`, the shade side's limb shows the open limb-pixel
-  // mismatch of the cast shadows (docs/rendering.md, "Cast shadows"); this test is about feathers.
-  BuildResult build = build_text(R"({"name": "wide_feather", "shadows": {"received": "none"},
+  // With received shadows (`after`, the default): the shade side's limb is in the sphere's own
+  // shadow there too.
+  BuildResult build = build_text(R"({"name": "wide_feather",
       "diffuse": {"mode": "step", "threshold": 0.5, "feather_px": )" +
                                  std::to_string(px) + "}}");
   ASSERT_TRUE(build.shaders_ok) << build.diagnostics.format();

@@ -189,10 +189,11 @@ TEST(HatchRender, ContinuousToneMatchesTheCpuReference) {
   StyleModel s = hatch_style();
   s.hatching.tone = HatchTone::Continuous;
   s.hatching.source.pattern = HatchPattern::Dots;
-  // Without received shadows: with them, 26 pixels on the sphere's lower-left limb read lit on
-  // the GPU where the shadow ray says shadowed (open, docs/rendering.md "Cast shadows"); the
-  // cast shadow under the continuous tone is not yet proven here.
-  s.shadows = ShadowMode::None;
+  // With received shadows (the default `after`): the continuous tone inks the unlit side too, so
+  // the sphere's own shadow there shows; just past the terminator the shadow map held nothing in
+  // front of the limb (26 pixels read lit) until a surface turned away from the light was taken
+  // as in its own shadow (templates/<target>/received_shadow).
+  ASSERT_EQ(s.shadows, ShadowMode::After);
   expect_gpu_matches_reference(s, sphere(96));
 }
 
@@ -380,7 +381,7 @@ TEST(HatchFolded, ContinuousToneMatchesTheCpuReference) {
   StyleModel s = folded(hatch_style());
   s.hatching.tone = HatchTone::Continuous;
   s.hatching.source.pattern = HatchPattern::Dots;
-  s.shadows = ShadowMode::None;  // as HatchRender.ContinuousToneMatchesTheCpuReference (the limb pixels)
+  ASSERT_EQ(s.shadows, ShadowMode::After);  // as HatchRender.ContinuousToneMatchesTheCpuReference
   expect_gpu_matches_reference(s, sphere(96));
 }
 

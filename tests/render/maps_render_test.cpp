@@ -43,9 +43,9 @@ render::Scene torus() {
   return s;
 }
 
-// Without received shadows: the shading shift and the normal map light points past the sphere's
-// geometric terminator, where the reference's shadow ray says the sphere shadows itself and the
-// GPU's biased shadow map does not yet (docs/rendering.md, "Cast shadows", open).
+// With received shadows (`after`): the shading shift and the normal map light points past the
+// sphere's geometric terminator, where the sphere shadows itself (the shadow ray; on the GPU, a
+// surface turned away from the light, by its interpolated normal: received_shadow).
 // Every map with linear filtering (nearest texel edges would be a sub-pixel lottery) and no
 // mipmaps: how lavapipe picks a mip level (near the sphere's poles above all) is not what the
 // reference models within the tolerance (docs/shading-model.md, "Maps").
@@ -57,7 +57,7 @@ json every_map() {
     "specular": {"gloss": 8, "threshold": 0.5, "feather_px": 1},
     "rim": {"threshold": 0.3, "feather_px": 1},
     "outline": {"unit": "pixels", "width": 1.5},
-    "shadows": {"received": "none"},
+    "shadows": {"received": "after"},
     "maps": {
       "base": {"texture": "textures/base.png", "mipmaps": false},
       "shade": {"texture": "textures/shade.png", "mipmaps": false},

@@ -63,10 +63,16 @@ float toon_hard_step(float edge, float x) {
 	return smoothstep(edge, edge + 0.0009765625, x);
 }
 
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-float toon_received_shadow(vec3 p) {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+float toon_received_shadow(vec3 p, vec3 n) {
+	vec4 light = light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) return 0.0;
 	vec4 s = view_to_shadow * vec4(p, 1.0);
 	vec3 ndc = s.xyz / s.w;
 	vec2 uv = ndc.xy * 0.5 + 0.5;
@@ -148,14 +154,13 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 	radiance = light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n.
-vec3 toon_shade(vec3 p, vec3 n) {
+// The toon color of a fragment at view-space position p with interpolated normal n and
+// light 0's received shadow key_shadow (only the key light receives shadows).
+vec3 toon_shade(vec3 p, vec3 n, float key_shadow) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
 	vec3 specular = vec3(0.0, 0.0, 0.0);
-	// Only light 0, the key light, receives shadows.
-	float key_shadow = toon_received_shadow(p);
 	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
@@ -168,5 +173,5 @@ vec3 toon_shade(vec3 p, vec3 n) {
 }
 
 void main() {
-	out_color = vec4(toon_shade(view_position, view_normal), 1.0);
+	out_color = vec4(toon_shade(view_position, view_normal, toon_received_shadow(view_position, view_normal)), 1.0);
 }

@@ -63,10 +63,16 @@ float toon_sample_band_curve(float x) {
 	return band_curve.SampleLevel(band_curve_sampler, float2(toon_lut_uv(x, float(width)), 0.5), 0.0).r;
 }
 
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-float toon_received_shadow(float3 p) {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+float toon_received_shadow(float3 p, float3 n) {
+	float4 light = light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) return 0.0;
 	float4 s = mul(view_to_shadow, float4(p, 1.0));
 	float3 ndc = s.xyz / s.w;
 	float2 uv = ndc.xy * 0.5 + 0.5;
@@ -131,13 +137,12 @@ void toon_light_at(int i, float3 p, out float3 L, out float3 radiance) {
 	radiance = light_color[i].rgb * lerp(1.0, falloff * falloff, light.w);
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n.
-float3 toon_shade(float3 p, float3 n) {
+// The toon color of a fragment at view-space position p with interpolated normal n and
+// light 0's received shadow key_shadow (only the key light receives shadows).
+float3 toon_shade(float3 p, float3 n, float key_shadow) {
 	float3 N = toon_safe_normalize(n);
 	float3 V = toon_safe_normalize(-p);
 	float3 diffuse = float3(0.0, 0.0, 0.0);
-	// Only light 0, the key light, receives shadows.
-	float key_shadow = toon_received_shadow(p);
 	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
@@ -159,5 +164,5 @@ ToonVaryings toon_vs(ToonVertexInput input) {
 }
 
 float4 toon_ps(ToonVaryings input) : SV_Target0 {
-	return float4(toon_shade(input.view_position, input.view_normal), 1.0);
+	return float4(toon_shade(input.view_position, input.view_normal, toon_received_shadow(input.view_position, input.view_normal)), 1.0);
 }

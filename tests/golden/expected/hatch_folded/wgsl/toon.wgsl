@@ -90,10 +90,16 @@ fn toon_hard_step(edge: f32, x: f32) -> f32 {
 	return smoothstep(edge, edge + 0.0009765625, x);
 }
 
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-fn toon_received_shadow(p: vec3f) -> f32 {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+fn toon_received_shadow(p: vec3f, n: vec3f) -> f32 {
+	let light = frame.light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) { return 0.0; }
 	let s = shadow.view_to_shadow * vec4f(p, 1.0);
 	let ndc = s.xyz / s.w;
 	let uv = ndc.xy * 0.5 + 0.5;
@@ -285,7 +291,7 @@ fn hatch_alpha(coverage: f32, depth: f32) -> f32 {
 
 // The ink's alpha at this fragment (the layered hatch pass computes the same, as its alpha).
 fn toon_hatch_alpha(in: ToonVaryings) -> f32 {
-	let shadow = toon_received_shadow(in.view_position);
+	let shadow = toon_received_shadow(in.view_position, in.view_normal);
 	let depth = hatch_shadow_depth(hatch_key_n_dot_l(in.view_position, in.view_normal), shadow);
 	// @builtin(position).xy in the fragment stage is the pixel centre, as gl_FragCoord.xy.
 	let coverage = hatch_coverage(in.clip_position.xy, frame.viewport.y, depth);

@@ -103,10 +103,16 @@ float toon_feathered_step(float edge, float w, float x) {
 	return smoothstep(edge, edge + max(w, 0.0009765625), x);
 }
 
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-float toon_received_shadow(vec3 p) {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+float toon_received_shadow(vec3 p, vec3 n) {
+	vec4 light = light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) return 0.0;
 	vec4 s = view_to_shadow * vec4(p, 1.0);
 	vec3 ndc = s.xyz / s.w;
 	vec2 uv = ndc.xy * 0.5 + 0.5;
@@ -288,15 +294,14 @@ void toon_light_at(int i, vec3 p, out vec3 L, out vec3 radiance) {
 	radiance = light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n
-// and what the maps give it.
-vec3 toon_shade(vec3 p, vec3 n, ToonSurface surface) {
+// The toon color of a fragment at view-space position p with interpolated normal n and
+// light 0's received shadow key_shadow (only the key light receives shadows),
+// given what the maps give it.
+vec3 toon_shade(vec3 p, vec3 n, float key_shadow, ToonSurface surface) {
 	vec3 N = toon_safe_normalize(n);
 	vec3 V = toon_safe_normalize(-p);
 	vec3 diffuse = vec3(0.0, 0.0, 0.0);
 	vec3 specular = vec3(0.0, 0.0, 0.0);
-	// Only light 0, the key light, receives shadows.
-	float key_shadow = toon_received_shadow(p);
 	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	int count = min(light_count.x, 4);
 	for (int i = 0; i < count; ++i) {
@@ -311,7 +316,7 @@ vec3 toon_shade(vec3 p, vec3 n, ToonSurface surface) {
 void main() {
 	ToonSurface surface = toon_surface(uv, vertex_color);
 	vec3 N = toon_normal_mapped(view_normal, view_tangent, normal_map_texel(normal_map_uv(uv)));
-	out_color = vec4(toon_shade(view_position, N, surface), 1.0);
+	out_color = vec4(toon_shade(view_position, N, toon_received_shadow(view_position, view_normal), surface), 1.0);
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
 	if (toon_alpha(uv) < alpha_cutoff) {
 		discard;

@@ -107,10 +107,16 @@ fn toon_feathered_step(edge: f32, w: f32, x: f32) -> f32 {
 	return smoothstep(edge, edge + max(w, 0.0009765625), x);
 }
 
-// 1 where view-space point p is lit by light 0, 0 where something nearer the light hides it.
-// shadow_params.x is the depth bias; shadow_params.y the PCF radius r: the mean of (2r+1)^2
-// nearest-texel comparisons around the point (r = 0: one tap, a hard edge; at most 3).
-fn toon_received_shadow(p: vec3f) -> f32 {
+// 1 where view-space point p (interpolated surface normal n) is lit by light 0, 0 where something
+// nearer the light hides it. shadow_params.x is the depth bias; shadow_params.y the PCF radius r:
+// the mean of (2r+1)^2 nearest-texel comparisons around the point (r = 0: one tap, a hard edge;
+// at most 3).
+// A surface turned away from the light (N.L <= 0) is in its own shadow, as a shadow ray from it
+// says, and gets 0 without a lookup: the map holds only the faces toward the light, and just
+// past the terminator a tessellated silhouette can leave nothing in front of the point there.
+fn toon_received_shadow(p: vec3f, n: vec3f) -> f32 {
+	let light = frame.light_position[0];
+	if (dot(n, light.xyz - p * light.w) <= 0.0) { return 0.0; }
 	let s = shadow.view_to_shadow * vec4f(p, 1.0);
 	let ndc = s.xyz / s.w;
 	let uv = ndc.xy * 0.5 + 0.5;
@@ -292,15 +298,14 @@ fn toon_light_at(i: i32, p: vec3f, L: ptr<function, vec3f>, radiance: ptr<functi
 	*radiance = frame.light_color[i].rgb * mix(1.0, falloff * falloff, light.w);
 }
 
-// The toon color of a fragment at view-space position p with interpolated normal n
-// and what the maps give it.
-fn toon_shade(p: vec3f, n: vec3f, surface: ToonSurface) -> vec3f {
+// The toon color of a fragment at view-space position p with interpolated normal n and
+// light 0's received shadow key_shadow (only the key light receives shadows),
+// given what the maps give it.
+fn toon_shade(p: vec3f, n: vec3f, key_shadow: f32, surface: ToonSurface) -> vec3f {
 	let N: vec3f = toon_safe_normalize(n);
 	let V: vec3f = toon_safe_normalize(-p);
 	var diffuse: vec3f = vec3f(0.0, 0.0, 0.0);
 	var specular: vec3f = vec3f(0.0, 0.0, 0.0);
-	// Only light 0, the key light, receives shadows.
-	let key_shadow: f32 = toon_received_shadow(p);
 	// A uniform loop bound keeps the derivatives (dFdx, dFdy) in uniform control flow.
 	let count: i32 = min(frame.light_count.x, 4);
 	for (var i: i32 = 0; i < count; i++) {
@@ -333,7 +338,7 @@ fn toon_vs(@location(0) position: vec3f, @location(1) normal: vec3f, @location(2
 fn toon_fs(in: ToonVaryings) -> @location(0) vec4f {
 	let surface = toon_surface(in.uv, in.vertex_color);
 	let N = toon_normal_mapped(in.view_normal, in.view_tangent, normal_map_texel(normal_map_uv(in.uv)));
-	let color = vec4f(toon_shade(in.view_position, N, surface), 1.0);
+	let color = vec4f(toon_shade(in.view_position, N, toon_received_shadow(in.view_position, in.view_normal), surface), 1.0);
 	// maps.alpha "cutout", after the shading so its derivatives stay in uniform control flow.
 	if (toon_alpha(in.uv) < material.alpha_cutoff) {
 		discard;
