@@ -2,6 +2,7 @@
 // preset's emitted GLSL or HLSL with the headless Vulkan renderer (its WGSL with Chromium's
 // WebGPU, lib/wgsl_render) and, with --compare, checks the picture against the CPU reference
 // (docs/rendering.md).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -209,6 +210,12 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   }
   if (!edge_pass && a.aa == 16) {
     std::cerr << "toonc: error: MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for edge presets\n";
+    return kUsageError;
+  }
+  if (supersampling > 1 && std::max(scene.width, scene.height) * supersampling > render::kMaxSupersampledSide) {
+    std::cerr << "toonc: error: --aa " << a.aa << " would draw the frame " << scene.width * supersampling << "x"
+              << scene.height * supersampling << "; at most " << render::kMaxSupersampledSide
+              << " per side: lower --size or --aa\n";
     return kUsageError;
   }
   if (supersampling > 1) {

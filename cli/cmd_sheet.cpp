@@ -6,6 +6,7 @@
 // Godot 4.6's render of the same preset (GLSL | HLSL | Godot | cube). With --target wgsl the cells
 // are the WGSL drawn by Chromium's WebGPU (lib/wgsl_render, every cell in one browser boot).
 // Nothing generated is committed; docs/rendering.md shows how to make one.
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -74,7 +75,9 @@ constexpr int kEdgesCell = 3;  // after sheet_scenes' sphere, cube and plane
 
 // The edge cell anti-aliases its lines by supersampling (render/supersample.h) with the largest
 // square grid --aa holds: 2x2 for the default 4 samples, as the other cells' MSAA.
-int edge_cell_grid(const SheetArgs& a) { return render::supersampling_factor_within(a.aa); }
+int edge_cell_grid(const SheetArgs& a) {
+  return std::max(1, std::min(render::supersampling_factor_within(a.aa), render::kMaxSupersampledSide / a.size));
+}
 
 render::Scene edges_cell_scene(const SheetArgs& a) {
   return render::supersampled_scene(render::make_edges_scene(a.size), edge_cell_grid(a));

@@ -20,6 +20,10 @@ int supersampling_factor(int samples);
 // edge cell uses for its --aa.
 int supersampling_factor_within(int samples);
 
+// The largest side a supersampled frame may have, as `--size` (memory stays bounded: the edge
+// pass holds several RGBA32F buffers of it).
+constexpr int kMaxSupersampledSide = 8192;
+
 // `scene` drawn `factor` times wider and taller: the same camera, lights and objects.
 Scene supersampled_scene(const Scene& scene, int factor);
 

@@ -54,6 +54,11 @@ TEST(EdgesCli, RenderTheEdgesSceneAntiAliasedOnASquareGridOnly) {
               2);
     EXPECT_NE(err.find("square grid"), std::string::npos) << err;
   }
+  // The supersampled frame stays within --size's limit.
+  EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/comic_ink.json") +
+                              " --scene edges --size 5000 --aa 4 -o " + png, &out, &err),
+            2);
+  EXPECT_NE(err.find("at most 8192 per side"), std::string::npos) << err;
   // 16 samples are supersampling, for edge presets only.
   EXPECT_EQ(test::run_cli("render " + test::source_path("style_presets/study.json") + " --size 32 --aa 16 -o " + png,
                           &out, &err),
