@@ -30,6 +30,7 @@ UniformSpec spec_of(const FieldDef& row, UniformType type, std::vector<double> v
     spec.min = u.own_hint ? u.hint_min : row.min;
     spec.max = u.own_hint ? u.hint_max : row.max;
     if (u.hint_grows) spec.max = std::max(spec.max, spec.value[0]);
+    spec.whole = row.type == FieldType::Integer;
   }
   spec.comment = filled(u.comment, fill);
   spec.feature = std::string(u.feature);

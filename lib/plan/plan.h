@@ -31,6 +31,7 @@ struct UniformSpec {
   UniformType type = UniformType::Float;
   std::vector<double> value;   // float: 1 value; color: 3 sRGB-encoded channels, as in the preset
   double min = 0, max = 1;     // hint_range for floats
+  bool whole = false;          // takes whole numbers only (an integer field): the inspector steps by 1
   std::string comment;         // one line for artists, printed above the uniform
   std::string feature;         // the feature that owns it
   std::string preset_field;    // where it comes from, as a JSON pointer

@@ -37,6 +37,7 @@ UniformSpec supersampling_uniform(int samples) {
   u.value = {double(samples)};
   u.min = 1;
   u.max = std::max(4, samples);
+  u.whole = true;
   u.comment = "samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times "
               "larger and filtered down (anti-aliased lines); set by the host, not the preset";
   u.feature = "edges";

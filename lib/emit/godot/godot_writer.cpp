@@ -140,7 +140,7 @@ std::string godot_uniform(const UniformSpec& u) {
   std::string out = "/** " + u.comment + " */\n";
   if (u.type == UniformType::Color)
     return out + "uniform vec3 " + u.name + " : source_color = " + format_vec3(u.value) + ";\n";
-  double step = (u.max - u.min) > 10 ? 0.01 : 0.001;
+  double step = u.whole ? 1 : (u.max - u.min) > 10 ? 0.01 : 0.001;
   return out + "uniform float " + u.name + " : hint_range(" + format_float(u.min) + ", " + format_float(u.max) +
          ", " + format_float(step) + ") = " + format_float(u.value[0]) + ";\n";
 }

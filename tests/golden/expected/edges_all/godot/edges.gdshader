@@ -34,9 +34,9 @@ uniform vec3 edge_line_color : source_color = vec3(0.101960786, 0.0627451, 0.125
 /** how much the line covers the scene (1 = solid ink) */
 uniform float edge_opacity : hint_range(0.0, 1.0, 0.001) = 0.9;
 /** line width in pixels: the edge mask is dilated with a disc this wide */
-uniform float edge_thickness_px : hint_range(1.0, 16.0, 0.01) = 3.0;
+uniform float edge_thickness_px : hint_range(1.0, 16.0, 1.0) = 3.0;
 /** samples per pixel along each axis of the frame this pass reads: 1, or N for a frame drawn N times larger and filtered down (anti-aliased lines); set by the host, not the preset */
-uniform float edge_supersampling : hint_range(1.0, 4.0, 0.001) = 1.0;
+uniform float edge_supersampling : hint_range(1.0, 4.0, 1.0) = 1.0;
 group_uniforms;
 
 // The frame as the scene left it, read texel by texel: nearest, and no wrap at the border.
