@@ -11,12 +11,14 @@
 // targets use a real second pass instead.
 {{/edges_dilate}}
 shader_type spatial;
-// No lighting, fog or depth writes: the quad only shows the frame it reads.
+// No lighting, fog or depth writes: the quad only blends its lines over the frame.
 render_mode unshaded, fog_disabled, depth_draw_never;
 
 {{uniforms}}
 
 {{edge_textures}}
+
+{{color_space}}
 
 {{edge_fetches}}
 
@@ -40,5 +42,25 @@ void fragment() {
 {{^edges_dilate}}
 	float mask = edge_mask_at(p, size, depth_terms, ray_terms);
 {{/edges_dilate}}
-	ALBEDO = mix(edge_fetch_color(p), edge_line_color, mask * edge_opacity);
+	// The lines go over the frame as it is when the quad draws (last: it is transparent and
+	// nearest), where they are only. Rewriting every pixel from screen_texture would erase what
+	// the transparent pass drew after that copy was taken (the layered hatch ink, transparent
+	// objects), and in Compatibility would send every byte through Godot's ALBEDO decode and
+	// encode, which do not invert each other in the shade (docs/godot.md, "Edge lines in Godot").
+	float coverage = mask * edge_opacity;
+{{^baked}}
+	vec3 line = toon_linear_color(edge_line_color);
+{{/baked}}
+{{#baked}}
+	vec3 line = edge_line_color;  // the baked constant is linear already
+{{/baked}}
+	if (OUTPUT_IS_SRGB) {
+		// Compatibility blends over the sRGB-encoded frame: a partly covering line is mixed in
+		// linear light here, over the screen copy, and written opaque.
+		ALBEDO = toon_emission_color(mix(edge_fetch_color(p), line, coverage));
+		ALPHA = coverage > 0.0 ? 1.0 : 0.0;
+	} else {
+		ALBEDO = line;
+		ALPHA = coverage;
+	}
 }

@@ -310,8 +310,9 @@ class GodotBackend final : public Backend {
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
     ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
     shading::Library helpers = add_shading_library(ctx, kTraits, plan);
-    // toon_linear_color for the toon and hatch passes, toon_emission_color for the toon pass,
-    // the one that writes EMISSION through it (not when baked).
+    // toon_linear_color for every pass; toon_emission_color (the inverse of Godot's cubic
+    // decode) for the toon pass, which writes EMISSION through it (not when baked), and the edge
+    // pass, which writes its line color as ALBEDO (decoded by the same cubic).
     TemplateContext color_space = ctx;
     color_space.set_flag("color_space_emission", true);
     const std::string toon_color_space = render_target_piece(kTraits, "color_space", color_space);
@@ -336,7 +337,8 @@ class GodotBackend final : public Backend {
       std::string name = std::string(pass_name(pass.kind)) + ".gdshader";
       f.path = "godot/" + name;
       TemplateContext pass_ctx = ctx;
-      pass_ctx.values["color_space"] = pass.kind == PassKind::Toon ? toon_color_space : hatch_color_space;
+      const bool writes_decoded_color = pass.kind == PassKind::Toon || pass.kind == PassKind::Edges;
+      pass_ctx.values["color_space"] = writes_decoded_color ? toon_color_space : hatch_color_space;
       if (pass.kind == PassKind::Toon && !plan.baked)
         pass_ctx.values["lighting"] = linear_color_reads(ctx.values["lighting"], pass);
       f.text = render_template(embedded_file("templates/godot/" + name), pass_ctx, "templates/godot/" + name);

@@ -7,7 +7,7 @@
 // that wide, about pi t^2 / 4 detections per pixel (t = 3: 9, t = 8: 52); the GLSL/HLSL
 // targets use a real second pass instead.
 shader_type spatial;
-// No lighting, fog or depth writes: the quad only shows the frame it reads.
+// No lighting, fog or depth writes: the quad only blends its lines over the frame.
 render_mode unshaded, fog_disabled, depth_draw_never;
 
 group_uniforms edges;
@@ -44,8 +44,39 @@ uniform sampler2D normal_roughness_texture : hint_normal_roughness_texture, filt
 // Raw depth: NDC z (reversed Z) in Forward+ and Mobile; [0, 1] for NDC [-1, 1] in Compatibility.
 uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_disable;
 
+// Colors for the toon model, which works in linear light. Godot's Compatibility renderer
+// (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
+// holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
+// linear. light() therefore decodes them here (the exact sRGB curve), and EMISSION is encoded
+// back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
+vec3 toon_linear_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+	}
+	return c;
+}
+
+// The Compatibility renderer decodes EMISSION with the cubic fit
+// e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878), not the exact curve (measured: it
+// gives Godot's output at every value tried, docs/godot.md). So the value handed over is the
+// cubic's inverse, by Newton's method from the exact encoding (already within 2%: three steps
+// reach float precision), and the engine's decode gives `linear` back.
+vec3 toon_emission_color(vec3 linear) {
+	if (OUTPUT_IS_SRGB) {
+		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+		for (int i = 0; i < 3; i++) {
+			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
+			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
+			e = max(e - (decoded - linear) / slope, vec3(0.0));
+		}
+		return e;
+	}
+	return linear;
+}
+
+// Linear, as the edge math expects: Compatibility's screen texture holds the sRGB-encoded frame.
 vec3 edge_fetch_color(ivec2 q) {
-	return texelFetch(screen_texture, q, 0).rgb;
+	return toon_linear_color(texelFetch(screen_texture, q, 0).rgb);
 }
 
 // The documented unpacking of the normal_roughness buffer: xyz * 2 - 1, renormalized.
@@ -233,5 +264,20 @@ void fragment() {
 	vec4 ray_terms = vec4(PROJECTION_MATRIX[0][0], PROJECTION_MATRIX[1][1], PROJECTION_MATRIX[2][0],
 			PROJECTION_MATRIX[2][1]);
 	float mask = edge_dilate(p, size, depth_terms, ray_terms);
-	ALBEDO = mix(edge_fetch_color(p), edge_line_color, mask * edge_opacity);
+	// The lines go over the frame as it is when the quad draws (last: it is transparent and
+	// nearest), where they are only. Rewriting every pixel from screen_texture would erase what
+	// the transparent pass drew after that copy was taken (the layered hatch ink, transparent
+	// objects), and in Compatibility would send every byte through Godot's ALBEDO decode and
+	// encode, which do not invert each other in the shade (docs/godot.md, "Edge lines in Godot").
+	float coverage = mask * edge_opacity;
+	vec3 line = toon_linear_color(edge_line_color);
+	if (OUTPUT_IS_SRGB) {
+		// Compatibility blends over the sRGB-encoded frame: a partly covering line is mixed in
+		// linear light here, over the screen copy, and written opaque.
+		ALBEDO = toon_emission_color(mix(edge_fetch_color(p), line, coverage));
+		ALPHA = coverage > 0.0 ? 1.0 : 0.0;
+	} else {
+		ALBEDO = line;
+		ALPHA = coverage;
+	}
 }
