@@ -2,14 +2,24 @@
 // scene, in the same pack as the parity jobs. The web export has only the Compatibility
 // renderer, where hint_normal_roughness_texture does not compile, so an edge shader that reads
 // the normal buffer is replaced in the pack by its Compatibility variant (the same preset with
-// the normal source and grazing mask left out, godot_engine/edges_variant.h); the lavapipe
-// picture it is compared with is that variant's GLSL edge pass on the same scene.
+// the normal source and grazing mask left out, godot_engine/edges_variant.h).
+//
+// The comparison is fair by construction: Godot's edge shader reads the screen and depth
+// textures Godot made (8-bit sRGB color and a 24-bit depth copy taken after the opaque pass,
+// the outline hull's depth included), not lavapipe's float G-buffer. Two probe quads read those
+// very textures back (same scene, same quad setup), the lavapipe edge pass of the same (variant)
+// shaders runs on a G-buffer built from them, and its lines, drawn over Godot's frame without
+// the quad, are the picture Godot's lines must match under toonc's rule (docs/godot.md).
 #pragma once
 
 #include <deque>
 #include <string>
+#include <vector>
 
+#include "compare/compare.h"
+#include "compare/edges_check.h"
 #include "godot_render/godot_project.h"
+#include "godot_render/godot_render.h"
 
 namespace toonc::godot_render {
 
@@ -17,12 +27,42 @@ struct EdgesOverlay {
   GodotRenderJob job;           // the edges scene, the toon material, edges_quad.tscn on the camera
   const BuildResult* compared = nullptr;  // the build whose GLSL edge pass is the lavapipe side
   bool variant = false;         // the pack holds the Compatibility variant of edges.gdshader
+
+  // The four pictures of one comparison, in this order: the lines, the same scene without the
+  // quad, and the two probes (the screen texture and the depth texture the quad reads).
+  std::vector<GodotRenderJob> jobs() const;
 };
+inline constexpr size_t kEdgesJobsPerOverlay = 4;
 
 // False with *error when the preset has no edge pass, or only normal-buffer sources (nothing
 // the Compatibility renderer can draw). `variants` owns the variant builds; `project` gets the
-// replacement of <preset>/godot/edges.gdshader.
+// replacement of <preset>/godot/edges.gdshader and the probe scenes.
 bool edges_overlay_job(const BuildResult& build, const render::Scene& scene, std::deque<BuildResult>* variants,
                        ProjectOptions* project, EdgesOverlay* out, std::string* error);
+
+// What Godot's edge quad can see, read back by the probes, as a G-buffer for the lavapipe edge
+// pass: the color decoded from sRGB, the depth turned from Godot's (window depth of its
+// reversed-Z OpenGL projection) into the lavapipe scene's NDC z at the same view distance.
+// `normals` keeps lavapipe's (the Compatibility variant has no normal source).
+render::GBuffer gbuffer_from_godot(const render::Scene& scene, const ImageRGBA8& screen, const ImageRGBA8& depth,
+                                   const render::GBuffer& normals);
+
+struct EdgesParity {
+  compare::EdgesCheck lavapipe;    // the lavapipe edge pass on gbuffer_from_godot
+  ImageRGBA8 expected;             // its lines over Godot's frame without the quad
+  compare::CompareReport report;   // Godot's lines against `expected`, by toonc's rule
+  compare::CompareReport screen;   // the screen probe against the frame without the quad
+  // Why Godot's lines are not lavapipe's own (measured, not asserted): the pixels where Godot's
+  // depth copy and lavapipe's G-buffer depth give view distances more than 0.1% apart, and
+  // where the lavapipe line mask on its own G-buffer differs from the one on Godot's inputs.
+  size_t depth_differs = 0;
+  size_t mask_differs = 0;
+  bool pass() const { return report.pass && lavapipe.pass(); }
+};
+
+// `frames` are the overlay's jobs() frames, in order. False with *error when a frame is missing
+// or the lavapipe pass cannot run.
+bool compare_edges_with_lavapipe(render::Renderer& renderer, const EdgesOverlay& overlay, const GodotFrame* frames,
+                                 EdgesParity* out, std::string* error);
 
 }  // namespace toonc::godot_render

@@ -187,7 +187,8 @@ bool make_godot_project(const std::vector<GodotRenderJob>& jobs, const ProjectOp
               {"lights", lights},
               {"objects", objects}};
     if (!job.material.empty()) j["material"] = "res://" + pack_path(*job.build, job.material);
-    if (!job.overlay.empty()) j["overlay"] = "res://" + pack_path(*job.build, job.overlay);
+    if (!job.overlay.empty())
+      j["overlay"] = job.overlay.rfind("res://", 0) == 0 ? job.overlay : "res://" + pack_path(*job.build, job.overlay);
     list.push_back(j);
     if (packed.insert(job.build).second) {
       for (const auto& f : job.build->files) {

@@ -22,6 +22,7 @@ struct GodotRenderJob {
   int samples = 1;                       // MSAA: 1, 2, 4 or 8
   std::string material = "godot/toon_material.tres";  // relative to the preset folder; empty: none
   std::string overlay;                   // a scene instanced under the camera, e.g. "godot/edges_quad.tscn"
+                                         // (relative to the preset folder, or a res:// path as it is)
   // Instead of the mirrored scene: a project scene drawn as it is (res:// path, e.g. the example
   // project's "res://main.tscn"), with its files given by ProjectOptions::files. `build` and
   // `scene` are then unused but for the size.

@@ -5,7 +5,9 @@
 // writer and the output parser need no browser; the engine test needs the harness installed
 // (scripts/install-godot-check.sh) and fails, not skips, without it. ONE engine boot runs every
 // preset plus two materials that must fail: a toon shader that multiplies by ALBEDO twice, and a
-// .tres whose ext_resource path is broken.
+// .tres whose ext_resource path is broken; and the edge lines (edges_quad.tscn) against the
+// lavapipe edge pass fed the screen and depth textures Godot's edge shader reads
+// (godot_render/godot_edges.h), with an edge shader that must fail.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -234,21 +236,37 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   example.scene.height = 90;
   options.extra_jobs.push_back(example);
   // The edge lines: edges_quad.tscn on the edges scene (the Compatibility variant where the
-  // emitted shader reads the normal buffer), and the same scene without it, per edge preset.
-  std::deque<BuildResult> variants;
+  // emitted shader reads the normal buffer), the same scene without it and the two probes of
+  // what the quad reads, per edge preset and for the golden edges_all; and one edge shader that
+  // must fail: study_edges' variant that forgets Compatibility's depth range (NDC z = 2 d - 1).
+  std::deque<BuildResult> variants, edge_extras;
   std::vector<gr::EdgesOverlay> overlays;
   const render::Scene edges_scene = render::make_edges_scene(128);
-  for (size_t i = 0; i < bundled; ++i) {
-    if (!builds[i].plan.pass(PassKind::Edges)) continue;
+  std::vector<const BuildResult*> edge_presets;
+  for (size_t i = 0; i < bundled; ++i)
+    if (builds[i].plan.pass(PassKind::Edges)) edge_presets.push_back(&builds[i]);
+  for (const auto* b : edge_presets)
+    if (b->style.name == "study_edges") edge_extras.push_back(*b);
+  ASSERT_EQ(edge_extras.size(), 1u);
+  edge_extras.back().style.name = "wrong_depth_edges";
+  // And the golden input with every source: its variant has the color source (weight 0.5), 3 px
+  // lines at opacity 0.9, so partly covering lines (blended in linear light by the shader).
+  edge_extras.push_back(build_for_godot(test::source_path("tests/golden/inputs/edges_all.json")));
+  ASSERT_TRUE(edge_extras.back().shaders_ok) << edge_extras.back().diagnostics.format();
+  edge_presets.push_back(&edge_extras.back());
+  edge_presets.push_back(&edge_extras.front());
+  for (const auto* b : edge_presets) {
     gr::EdgesOverlay o;
-    ASSERT_TRUE(gr::edges_overlay_job(builds[i], edges_scene, &variants, &options.project, &o, &error)) << error;
+    ASSERT_TRUE(gr::edges_overlay_job(*b, edges_scene, &variants, &options.project, &o, &error)) << error;
     overlays.push_back(o);
-    options.extra_jobs.push_back(o.job);
-    gr::GodotRenderJob plain = o.job;
-    plain.id += ".plain";
-    plain.overlay.clear();
-    options.extra_jobs.push_back(plain);
+    for (const auto& job : o.jobs()) options.extra_jobs.push_back(job);
   }
+  std::string& wrong_shader = options.project.replacements.back().second;
+  ASSERT_EQ(options.project.replacements.back().first, "wrong_depth_edges/godot/edges.gdshader");
+  const std::string unpack = "return depth * 2.0 - 1.0;";
+  at = wrong_shader.find(unpack);
+  ASSERT_NE(at, std::string::npos);
+  wrong_shader.replace(at, unpack.size(), "return depth;");
   ASSERT_GE(overlays.size(), 1u);
   gr::ParityRun run;
   bool env_missing = false;
@@ -259,8 +277,8 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   EXPECT_NE(run.godot.renderer.find("Compatibility"), std::string::npos) << run.godot.renderer;
   ASSERT_EQ(run.presets.size(), builds.size());
   // Measured (docs/godot.md, "Tolerance and results"): these match the GLSL render under toonc's
-  // rule and the probes; comic_ink renders without an error but its pixel-unit outline's inner
-  // edge differs by up to 2 px, and is reported, not passed.
+  // rule and the probes; comic_ink renders without an error but its hatch ink on the shade side
+  // comes out darker in the darkest channels (its outline matches), and is reported, not passed.
   const std::set<std::string> matching = {"anime_cel", "flat_minimal", "painted_cel", "pastel_soft",
                                           "study",     "study_edges",  "study_hatch", "study_step"};
   size_t matched = 0;
@@ -302,30 +320,42 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   EXPECT_TRUE(at_tres) << said;
   EXPECT_NE(said.find("no_such_toon.gdshader"), std::string::npos) << said;
   std::printf("[ godot    ] broken_tres:\n%s", said.c_str());
-  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1 + 2 * overlays.size());
+  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1 + gr::kEdgesJobsPerOverlay * overlays.size());
   const gr::GodotFrame& ex = run.godot.frames[builds.size()];
   for (size_t k = 0; k < overlays.size(); ++k) {
-    const gr::GodotFrame& lines = run.godot.frames[builds.size() + 1 + 2 * k];
-    const gr::GodotFrame& plain = run.godot.frames[builds.size() + 2 + 2 * k];
+    const gr::GodotFrame* frames = &run.godot.frames[builds.size() + 1 + gr::kEdgesJobsPerOverlay * k];
+    const gr::GodotFrame &lines = frames[0], &plain = frames[1];
     std::string lines_said;
-    for (const auto& d : lines.diagnostics) lines_said += format_diagnostic(d) + "\n";
-    EXPECT_TRUE(lines.rendered && plain.rendered) << lines.id << "\n" << lines_said;
-    EXPECT_FALSE(lines.has_errors()) << lines.id << "\n" << lines_said;
-    if (!lines.rendered || !plain.rendered) continue;
-    // The quad drew lines: a share of the pixels changed against the same scene without it.
+    for (size_t f = 0; f < gr::kEdgesJobsPerOverlay; ++f)
+      for (const auto& d : frames[f].diagnostics) lines_said += format_diagnostic(d) + "\n";
+    gr::EdgesParity parity;
+    ASSERT_TRUE(gr::compare_edges_with_lavapipe(*renderer, overlays[k], frames, &parity, &error))
+        << error << "\n" << lines_said;
+    // Against the lavapipe edge pass of the same (variant) shaders fed Godot's screen and depth
+    // textures, its lines over Godot's frame: toonc's rule, no widening (docs/godot.md).
     compare::CompareReport drawn = compare::compare_images(lines.image, plain.image, {});
-    EXPECT_GT(drawn.fraction_over, 0.01) << lines.id << ": the edge quad drew nothing";
-    // Against the lavapipe edge pass of the same (variant) shaders on the same scene.
-    compare::EdgesCheck glsl;
-    render::RenderError rerr;
-    ASSERT_TRUE(compare::check_edges(*renderer, *overlays[k].compared, Target::Glsl, edges_scene, &glsl, &rerr))
-        << rerr.message;
-    compare::CompareReport vs = compare::compare_images(lines.image, glsl.gpu.image, {});
-    std::printf("[ godot    ] %s%s: lines change %.1f%% of the pixels; vs lavapipe edge pass: %s\n", lines.id.c_str(),
-                overlays[k].variant ? " (Compatibility variant)" : "", drawn.fraction_over * 100, vs.summary().c_str());
+    const bool must_fail = overlays[k].job.build->style.name == "wrong_depth_edges";
+    if (must_fail) {
+      EXPECT_FALSE(parity.report.pass) << lines.id << ": the wrong depth range was not caught";
+    } else {
+      // The quad drew lines: a share of the pixels changed against the same scene without it.
+      EXPECT_GT(drawn.fraction_over, 0.01) << lines.id << ": the edge quad drew nothing";
+      EXPECT_TRUE(parity.pass()) << lines.id << ": " << parity.report.summary() << "\n" << lines_said;
+    }
+    const double pixels = double(plain.image.width) * plain.image.height;
+    std::printf("[ godot    ] %s%s: lines change %.1f%% of the pixels; vs lavapipe edge pass on Godot's inputs: %s; "
+                "lavapipe mask vs CPU reference %s; screen probe vs frame: %s; Godot's depth vs lavapipe's "
+                "differs at %.1f%%, lavapipe's mask on its own G-buffer at %.1f%% of the pixels\n",
+                lines.id.c_str(), overlays[k].variant ? " (Compatibility variant)" : "", drawn.fraction_over * 100,
+                parity.report.summary().c_str(), parity.lavapipe.pass() ? "agrees" : "DIFFERS",
+                parity.screen.summary().c_str(), 100 * parity.depth_differs / pixels,
+                100 * parity.mask_differs / pixels);
     std::string ignored;
     write_png(work + "/" + lines.id + ".godot.png", lines.image, &ignored);
-    write_png(work + "/" + lines.id + ".glsl.png", glsl.gpu.image, &ignored);
+    write_png(work + "/" + lines.id + ".expected.png", parity.expected, &ignored);
+    write_png(work + "/" + lines.id + ".screen.png", frames[2].image, &ignored);
+    write_png(work + "/" + lines.id + ".depth.png", frames[3].image, &ignored);
+    write_png(work + "/" + lines.id + ".plain.png", plain.image, &ignored);
   }
   std::string ex_said;
   for (const auto& d : ex.diagnostics) ex_said += format_diagnostic(d) + "\n";
