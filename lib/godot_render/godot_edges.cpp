@@ -76,7 +76,9 @@ void add_probes(ProjectOptions* project) {
   project->replacements.push_back({"toonc/probes/depth.tscn", probe_scene("res://toonc/probes/depth.gdshader")});
 }
 
-double srgb8_to_linear(uint8_t v) { return srgb_to_linear(v / 255.0); }
+// A byte of Godot's frame back to linear: the inverse of Compatibility's encode 1.055 x^(1/2.4)
+// - 0.055 (no linear segment), as the emitted shaders' toon_frame_color() decodes it.
+double frame_byte_to_linear(uint8_t v) { return std::pow((v / 255.0 + 0.055) / 1.055, 2.4); }
 
 // Godot's depth copy at one pixel, as the view distance: Godot 4.3+ renders Compatibility with
 // a reversed-Z OpenGL projection (its depth correction negates NDC z: near 1, far -1; the depth
@@ -145,7 +147,7 @@ render::GBuffer gbuffer_from_godot(const render::Scene& scene, const ImageRGBA8&
   const render::Mat4 projection = scene.projection();
   const size_t pixels = size_t(g.width) * g.height;
   for (size_t i = 0; i < pixels; ++i) {
-    for (int c = 0; c < 3; ++c) g.color[i * 4 + c] = float(srgb8_to_linear(screen.pixels[i * 4 + c]));
+    for (int c = 0; c < 3; ++c) g.color[i * 4 + c] = float(frame_byte_to_linear(screen.pixels[i * 4 + c]));
     g.color[i * 4 + 3] = 1.0f;
     const double distance = godot_view_distance(&depth.pixels[i * 4], scene.camera.near_z, scene.camera.far_z);
     g.depth[i] = float(render::transform_point(projection, {0, 0, -distance}).z);
@@ -165,7 +167,7 @@ ImageRGBA8 lines_over(const ImageRGBA8& frame, const std::vector<float>& final_r
     const double a = final_rgba[i * 4 + 3] * style.opacity;
     if (a <= 0) continue;
     for (int c = 0; c < 3; ++c) {
-      const double under = srgb8_to_linear(frame.pixels[i * 4 + c]);
+      const double under = frame_byte_to_linear(frame.pixels[i * 4 + c]);
       out.pixels[i * 4 + c] = render::linear_to_srgb8(float(under + (line_rgb[c] - under) * a));
     }
   }

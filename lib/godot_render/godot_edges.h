@@ -41,7 +41,7 @@ bool edges_overlay_job(const BuildResult& build, const render::Scene& scene, std
                        ProjectOptions* project, EdgesOverlay* out, std::string* error);
 
 // What Godot's edge quad can see, read back by the probes, as a G-buffer for the lavapipe edge
-// pass: the color decoded from sRGB, the depth turned from Godot's (window depth of its
+// pass: the color decoded as Godot encoded it, the depth turned from Godot's (window depth of its
 // reversed-Z OpenGL projection) into the lavapipe scene's NDC z at the same view distance.
 // `normals` keeps lavapipe's (the Compatibility variant has no normal source).
 render::GBuffer gbuffer_from_godot(const render::Scene& scene, const ImageRGBA8& screen, const ImageRGBA8& depth,

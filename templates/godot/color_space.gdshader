@@ -28,4 +28,17 @@ vec3 toon_emission_color(vec3 linear) {
 	}
 	return linear;
 }
+
 {{/color_space_emission}}
+{{#color_space_frame}}
+// The frame Godot drew, read back (hint_screen_texture), to linear. Compatibility wrote those
+// bytes with its own encode 1.055 x^(1/2.4) - 0.055, which has no linear segment, so its inverse
+// is the power curve alone: the exact curve of toon_linear_color() decodes the darkest bytes up
+// to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch, docs/godot.md).
+vec3 toon_frame_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return pow((c + 0.055) / 1.055, vec3(2.4));
+	}
+	return c;
+}
+{{/color_space_frame}}

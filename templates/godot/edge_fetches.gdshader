@@ -1,6 +1,6 @@
 // Linear, as the edge math expects: Compatibility's screen texture holds the sRGB-encoded frame.
 vec3 edge_fetch_color(ivec2 q) {
-	return toon_linear_color(texelFetch(screen_texture, q, 0).rgb);
+	return toon_frame_color(texelFetch(screen_texture, q, 0).rgb);
 }
 {{#edges_normal_buffer}}
 

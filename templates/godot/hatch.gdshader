@@ -98,7 +98,7 @@ void light() {
 		if (OUTPUT_IS_SRGB) {
 			// ink over the toon color in linear light, written opaque where there is ink
 			// (SPECULAR_LIGHT reaches the output as it is); elsewhere nothing is written.
-			vec3 under = toon_linear_color(texture(toon_under, SCREEN_UV).rgb);
+			vec3 under = toon_frame_color(texture(toon_under, SCREEN_UV).rgb);
 			SPECULAR_LIGHT = mix(under, toon_linear_color(hatch_color), ink);
 			ALPHA = step(0.000001, ink);
 		} else {

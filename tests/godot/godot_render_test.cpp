@@ -276,11 +276,10 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   EXPECT_TRUE(run.godot.booted) << run.godot.error;
   EXPECT_NE(run.godot.renderer.find("Compatibility"), std::string::npos) << run.godot.renderer;
   ASSERT_EQ(run.presets.size(), builds.size());
-  // Measured (docs/godot.md, "Tolerance and results"): these match the GLSL render under toonc's
-  // rule and the probes; comic_ink renders without an error but its hatch ink on the shade side
-  // comes out darker in the darkest channels (its outline matches), and is reported, not passed.
-  const std::set<std::string> matching = {"anime_cel", "flat_minimal", "painted_cel", "pastel_soft",
-                                          "study",     "study_edges",  "study_hatch", "study_step"};
+  // Measured (docs/godot.md, "Tolerance and results"): every bundled preset matches the GLSL
+  // render under toonc's rule and the probes.
+  const std::set<std::string> matching = {"anime_cel", "comic_ink",   "flat_minimal", "painted_cel", "pastel_soft",
+                                          "study",     "study_edges", "study_hatch",  "study_step"};
   size_t matched = 0;
   for (size_t i = 0; i < bundled; ++i) {
     const auto& p = run.presets[i];

@@ -291,6 +291,18 @@ std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked) {
   return {tres, tscn};
 }
 
+// The color functions a pass prints (templates/godot/color_space.gdshader): toon_linear_color
+// for every pass; toon_emission_color (the inverse of Godot's cubic decode) for the toon pass,
+// which writes EMISSION through it, and the edge pass, which writes its line color as ALBEDO
+// (decoded by the same cubic); toon_frame_color for the passes that read the frame back (the
+// hatch pass under Compatibility, the edge pass).
+std::string color_space_for(PassKind pass, const TemplateContext& ctx) {
+  TemplateContext color_space = ctx;
+  color_space.set_flag("color_space_emission", pass == PassKind::Toon || pass == PassKind::Edges);
+  color_space.set_flag("color_space_frame", pass == PassKind::Hatch || pass == PassKind::Edges);
+  return render_target_piece(kTraits, "color_space", color_space);
+}
+
 class GodotBackend final : public Backend {
  public:
   Target target() const override { return Target::Godot; }
@@ -310,14 +322,6 @@ class GodotBackend final : public Backend {
     // Lines wider than a pixel are widened in the one edge pass (a next pass cannot read a mask).
     ctx.set_flag("edges_one_pass_dilate", plan.has(Feature::EdgesDilate));
     shading::Library helpers = add_shading_library(ctx, kTraits, plan);
-    // toon_linear_color for every pass; toon_emission_color (the inverse of Godot's cubic
-    // decode) for the toon pass, which writes EMISSION through it (not when baked), and the edge
-    // pass, which writes its line color as ALBEDO (decoded by the same cubic).
-    TemplateContext color_space = ctx;
-    color_space.set_flag("color_space_emission", true);
-    const std::string toon_color_space = render_target_piece(kTraits, "color_space", color_space);
-    color_space.set_flag("color_space_emission", false);
-    const std::string hatch_color_space = render_target_piece(kTraits, "color_space", color_space);
 
     std::vector<EmittedFile> files;
     for (const auto& pass : plan.passes) {
@@ -337,8 +341,7 @@ class GodotBackend final : public Backend {
       std::string name = std::string(pass_name(pass.kind)) + ".gdshader";
       f.path = "godot/" + name;
       TemplateContext pass_ctx = ctx;
-      const bool writes_decoded_color = pass.kind == PassKind::Toon || pass.kind == PassKind::Edges;
-      pass_ctx.values["color_space"] = writes_decoded_color ? toon_color_space : hatch_color_space;
+      pass_ctx.values["color_space"] = color_space_for(pass.kind, ctx);
       if (pass.kind == PassKind::Toon && !plan.baked)
         pass_ctx.values["lighting"] = linear_color_reads(ctx.values["lighting"], pass);
       f.text = render_template(embedded_file("templates/godot/" + name), pass_ctx, "templates/godot/" + name);

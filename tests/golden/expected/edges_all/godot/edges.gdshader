@@ -74,9 +74,20 @@ vec3 toon_emission_color(vec3 linear) {
 	return linear;
 }
 
+// The frame Godot drew, read back (hint_screen_texture), to linear. Compatibility wrote those
+// bytes with its own encode 1.055 x^(1/2.4) - 0.055, which has no linear segment, so its inverse
+// is the power curve alone: the exact curve of toon_linear_color() decodes the darkest bytes up
+// to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch, docs/godot.md).
+vec3 toon_frame_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return pow((c + 0.055) / 1.055, vec3(2.4));
+	}
+	return c;
+}
+
 // Linear, as the edge math expects: Compatibility's screen texture holds the sRGB-encoded frame.
 vec3 edge_fetch_color(ivec2 q) {
-	return toon_linear_color(texelFetch(screen_texture, q, 0).rgb);
+	return toon_frame_color(texelFetch(screen_texture, q, 0).rgb);
 }
 
 // The documented unpacking of the normal_roughness buffer: xyz * 2 - 1, renormalized.

@@ -41,6 +41,17 @@ vec3 toon_linear_color(vec3 c) {
 	return c;
 }
 
+// The frame Godot drew, read back (hint_screen_texture), to linear. Compatibility wrote those
+// bytes with its own encode 1.055 x^(1/2.4) - 0.055, which has no linear segment, so its inverse
+// is the power curve alone: the exact curve of toon_linear_color() decodes the darkest bytes up
+// to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch, docs/godot.md).
+vec3 toon_frame_color(vec3 c) {
+	if (OUTPUT_IS_SRGB) {
+		return pow((c + 0.055) / 1.055, vec3(2.4));
+	}
+	return c;
+}
+
 // The toon pass under the ink. The Compatibility renderer (OUTPUT_IS_SRGB) keeps the frame
 // sRGB-encoded and blends a transparent pass over the encoded values, which darkens a partly
 // transparent ink against the linear-light blend of the other targets (measured: docs/godot.md,
@@ -188,7 +199,7 @@ void light() {
 		if (OUTPUT_IS_SRGB) {
 			// ink over the toon color in linear light, written opaque where there is ink
 			// (SPECULAR_LIGHT reaches the output as it is); elsewhere nothing is written.
-			vec3 under = toon_linear_color(texture(toon_under, SCREEN_UV).rgb);
+			vec3 under = toon_frame_color(texture(toon_under, SCREEN_UV).rgb);
 			SPECULAR_LIGHT = mix(under, toon_linear_color(hatch_color), ink);
 			ALPHA = step(0.000001, ink);
 		} else {
