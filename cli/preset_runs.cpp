@@ -22,8 +22,12 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
   std::mutex progress_mutex;
   ValidatorWarmup warmup;  // pipeline/validator_warmup.h; -j1 stays on one thread
   bool warm = options.validate && process_jobs() > 1;
+  BuildOptions batch = options;
+  batch.output_dir = out_dir;  // messages name the emitted files where they would be written
   // Presets compile on worker threads (-j), each into its own slot: the report's order is the
-  // command line's at any -j.
+  // command line's at any -j. Every preset is emitted before any is validated: while glslang
+  // builds its tables (~130 ms, under its process-wide lock) the workers emit the next presets
+  // instead of waiting on the lock behind the first validation.
   parallel_for(paths.size(), [&](size_t i) {
     const std::string& path = paths[i];
     PresetRun& run = runs[i];
@@ -36,8 +40,7 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
       std::lock_guard<std::mutex> lock(progress_mutex);
       std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
     }
-    BuildOptions o = options;
-    o.output_dir = out_dir;  // messages name the emitted files where they would be written
+    BuildOptions o = batch;
     std::string folder_problem;
     o.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
     if (shader_file_kind(path) != ShaderFileKind::Unknown)  // `toonc check toon.frag`
@@ -55,8 +58,9 @@ std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, co
       }
     }
     if (warm) warmup.start(o.targets);  // only once a preset needs compiling: a no-op build never waits for it
-    run.result = compile_preset_file(path, o);
+    run.result = emit_preset_file(path, o);
   });
+  parallel_for(paths.size(), [&](size_t i) { validate_emitted(runs[i].result, runs[i].preset_path, batch); });
   // Schema files are noted, in the command line's order, and leave the report.
   for (const auto& run : runs)
     if (run.skipped) std::cerr << "note: " << run.preset_path << " is a toonc JSON Schema, not a preset; skipped\n";

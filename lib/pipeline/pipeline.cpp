@@ -148,8 +148,8 @@ const StageResult* BuildResult::find_stage(Target language, PassKind pass, const
   return nullptr;
 }
 
-BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
-                                const BuildOptions& options) {
+BuildResult emit_preset_text(const std::string& json_text, const std::string& display_path,
+                             const BuildOptions& options) {
   Diagnostics diags;
   auto style = read_preset_text(json_text, display_path, diags, options.preset);
   if (!style) {
@@ -160,7 +160,14 @@ BuildResult compile_preset_text(const std::string& json_text, const std::string&
   }
   BuildOptions with_inputs = options;
   with_inputs.inputs_fingerprint = inputs_fingerprint(json_text, *style, options);
-  return compile_style(*style, display_path, with_inputs);
+  return emit_style(*style, display_path, with_inputs);
+}
+
+BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
+                                const BuildOptions& options) {
+  BuildResult r = emit_preset_text(json_text, display_path, options);
+  validate_emitted(r, display_path, options);
+  return r;
 }
 
 BuildResult read_preset_only(const std::string& path, const BuildOptions& options) {
@@ -181,7 +188,7 @@ BuildResult read_preset_only(const std::string& path, const BuildOptions& option
   return r;
 }
 
-BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
+BuildResult emit_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
   BuildResult r;
   r.style = style;
   r.inputs_fingerprint = options.inputs_fingerprint;
@@ -208,6 +215,13 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   }
   add_texture_files(r, options, display_path);
   r.diagnostics.set_missing_rules("preset");  // the hatch texture the preset names
+  r.validation_pending = true;
+  return r;
+}
+
+void validate_emitted(BuildResult& r, const std::string& display_path, const BuildOptions& options) {
+  if (!r.validation_pending) return;  // stopped before emitting: nothing to validate, no manifest
+  r.validation_pending = false;
   std::string display_root = (options.output_dir.empty() ? "" : options.output_dir + "/") + r.folder + "/";
   if (options.validate) {
     validate_files(r, display_root, options.measure_cost);
@@ -217,10 +231,15 @@ BuildResult compile_style(const StyleModel& style, const std::string& display_pa
   r.shaders_ok = !r.diagnostics.has_errors();
   // A file name need not be UTF-8; the manifest (JSON) names it escaped.
   r.manifest_json = make_manifest(r, printable_text(std::filesystem::path(display_path).filename().string()));
+}
+
+BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options) {
+  BuildResult r = emit_style(style, display_path, options);
+  validate_emitted(r, display_path, options);
   return r;
 }
 
-BuildResult compile_preset_file(const std::string& path, const BuildOptions& options) {
+BuildResult emit_preset_file(const std::string& path, const BuildOptions& options) {
   CheckedRead file = read_checked_file(path, {kMaxDocumentBytes, "", "the preset file"});
   if (!file.ok) {
     BuildResult r;
@@ -228,7 +247,13 @@ BuildResult compile_preset_file(const std::string& path, const BuildOptions& opt
     r.diagnostics.set_missing_rules("preset");
     return r;
   }
-  return compile_preset_text(file.bytes, path, options);
+  return emit_preset_text(file.bytes, path, options);
+}
+
+BuildResult compile_preset_file(const std::string& path, const BuildOptions& options) {
+  BuildResult r = emit_preset_file(path, options);
+  validate_emitted(r, path, options);
+  return r;
 }
 
 }  // namespace toonc

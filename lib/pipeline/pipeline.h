@@ -46,6 +46,8 @@ struct BuildResult {
   std::string manifest_json;         // contents of manifest.json
   std::string inputs_fingerprint;    // pipeline/build_inputs.h; empty for a style made in code
   Diagnostics diagnostics;
+  // Emitted but not yet validated (emit_preset_file): validate_emitted finishes it.
+  bool validation_pending = false;
 
   // Every file of the preset's folder but the manifest, in a fixed order: path and bytes
   // (a deferred texture is left out). The manifest lists these; the output writer writes them.
@@ -60,6 +62,15 @@ BuildResult compile_preset_file(const std::string& path, const BuildOptions& opt
 BuildResult compile_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options);
 BuildResult compile_preset_text(const std::string& json_text, const std::string& display_path,
                                 const BuildOptions& options);
+// The two halves of each call above: emit_* reads, plans, emits and makes the textures, which
+// needs no glslang; validate_emitted validates and writes the manifest (nothing when the emit
+// half stopped on an error). A batch emits presets while glslang builds its built-in tables on
+// another thread (cli/preset_runs.cpp), so no worker waits on glslang's lock with nothing to do.
+// compile_preset_file(p, o) is validate_emitted(emit_preset_file(p, o), p, o).
+BuildResult emit_preset_file(const std::string& path, const BuildOptions& options);
+BuildResult emit_preset_text(const std::string& json_text, const std::string& display_path, const BuildOptions& options);
+BuildResult emit_style(const StyleModel& style, const std::string& display_path, const BuildOptions& options);
+void validate_emitted(BuildResult& result, const std::string& display_path, const BuildOptions& options);
 // Reads and checks the preset and fingerprints its inputs, compiling nothing: what an
 // incremental build needs to decide whether the preset's folder is up to date.
 BuildResult read_preset_only(const std::string& path, const BuildOptions& options);
