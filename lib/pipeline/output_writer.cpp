@@ -6,17 +6,21 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
 
+#include "concurrency/parallel_for.h"
 #include "io/file_io.h"
 #include "pipeline/build_inputs.h"
 
@@ -34,16 +38,17 @@ constexpr const char* kManifest = "manifest.json";
 // Test-only: TOONC_TEST_KILL_AT=N (or set_output_writer_kill_point) kills this process
 // (SIGKILL, no cleanup) at the Nth step of the writer, so the kill tests can stop a build
 // between any two steps. Steps: each staged file, the journal, each rename and deletion.
-long g_kill_at = -1;  // -1: not read from the environment yet
-long g_steps = 0;
+// Atomic: presets are staged and committed on worker threads (-j).
+std::atomic<long> g_kill_at{-1};  // -1: not read from the environment yet
+std::atomic<long> g_steps{0};
 
 void step_done() {
-  if (g_kill_at < 0) {
+  if (g_kill_at < 0) {  // every thread reads the same value
     const char* v = std::getenv("TOONC_TEST_KILL_AT");
     g_kill_at = v ? std::atol(v) : 0L;
   }
-  ++g_steps;
-  if (g_kill_at > 0 && g_steps == g_kill_at) ::kill(::getpid(), SIGKILL);
+  long step = ++g_steps;
+  if (g_kill_at > 0 && step == g_kill_at) ::kill(::getpid(), SIGKILL);
 }
 
 struct WriteError : std::runtime_error {
@@ -353,6 +358,35 @@ void discard(const std::vector<StagedPreset>& staged) {
   }
 }
 
+void add_summary(WriteSummary& total, const WriteSummary& part) {
+  total.warnings.insert(total.warnings.end(), part.warnings.begin(), part.warnings.end());
+  total.written += part.written;
+  total.unchanged += part.unchanged;
+  total.deleted += part.deleted;
+}
+
+// Runs `write_one(i, summary)` for each of `n` presets on worker threads (-j): each preset has
+// its own folder, so they are independent, and writing ~900 small files one after another was
+// most of a 30-preset build's serial tail. Summaries are added and the first failure reported
+// in preset order, so the outcome is the same at any -j. Returns the failed preset's index and
+// message; nullopt when all succeeded.
+std::optional<std::pair<size_t, std::string>> for_each_preset(
+    size_t n, WriteSummary& total, const std::function<void(size_t, WriteSummary&)>& write_one) {
+  std::vector<WriteSummary> parts(n);
+  std::vector<std::string> errors(n);
+  parallel_for(n, [&](size_t i) {
+    try {
+      write_one(i, parts[i]);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const auto& part : parts) add_summary(total, part);
+  for (size_t i = 0; i < n; ++i)
+    if (!errors[i].empty()) return std::make_pair(i, errors[i]);
+  return std::nullopt;
+}
+
 void commit_preset(const StagedPreset& s, WriteSummary& summary) {
   if (s.journal.puts.empty() && s.journal.deletes.empty()) {
     std::error_code ec;
@@ -467,26 +501,23 @@ std::string write_outputs(const std::vector<const BuildResult*>& results, const 
     if (!why.empty()) return "cannot write the outputs: " + why;
   }
   std::vector<StagedPreset> staged;
-  try {
-    for (const BuildResult* r : results) {
-      staged.push_back({fs::path(out_dir) / r->folder, false, {}});
-      stage_preset(*r, staged.back(), sum);
-    }
-  } catch (const std::exception& e) {
+  for (const BuildResult* r : results) staged.push_back({fs::path(out_dir) / r->folder, false, {}});
+  auto stage_failure = for_each_preset(results.size(), sum, [&](size_t i, WriteSummary& part) {
+    stage_preset(*results[i], staged[i], part);
+  });
+  if (stage_failure) {
     discard(staged);
     sum.written = 0;
-    return std::string("cannot write the outputs (nothing was changed): ") + e.what();
+    return "cannot write the outputs (nothing was changed): " + stage_failure->second;
   }
   // Every preset is staged: commit each. A rename inside one folder does not run out of space,
   // so a failure here is rare; the journal then stays and the next build finishes it.
-  for (const auto& s : staged) {
-    try {
-      commit_preset(s, sum);
-    } catch (const std::exception& e) {
-      return std::string("cannot write the outputs: ") + e.what() + " (" + s.folder.string() +
-             " is half-updated; its journal lets the next build finish it)";
-    }
-  }
+  auto commit_failure = for_each_preset(staged.size(), sum, [&](size_t i, WriteSummary& part) {
+    commit_preset(staged[i], part);
+  });
+  if (commit_failure)
+    return "cannot write the outputs: " + commit_failure->second + " (" + staged[commit_failure->first].folder.string() +
+           " is half-updated; its journal lets the next build finish it)";
   return "";
 }
 

@@ -17,6 +17,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "concurrency/parallel_for.h"
 #include "pipeline/build_inputs.h"
 #include "pipeline/output_writer.h"
 #include "pipeline/pipeline.h"
@@ -186,6 +187,38 @@ TEST_F(OutputWriter, AStagingFailureInAnyPresetChangesNothing) {
   EXPECT_NE(error.find("cannot write the outputs (nothing was changed)"), std::string::npos) << error;
   EXPECT_NE(error.find("flat_minimal/glsl is not a folder"), std::string::npos) << error;
   EXPECT_EQ(files_in(out_), before);  // study_hatch as before, no stage folder, no journal
+}
+
+// Presets are staged and committed on worker threads (-j): the summary and the failure a build
+// reports are the same at any -j, the first failing preset in the order given.
+TEST_F(OutputWriter, EveryJobCountReportsTheSameSummaryAndFirstFailure) {
+  const Builds& b = builds();
+  struct RestoreJobs {
+    ~RestoreJobs() { set_default_jobs(default_jobs()); }
+  } restore;
+  std::vector<std::string> errors, summaries;
+  for (int jobs : {1, 4}) {
+    set_default_jobs(jobs);
+    fs::remove_all(out_);
+    WriteSummary summary;
+    ASSERT_EQ(write({&b.a, &b.other}, &summary), "") << "-j" << jobs;
+    ASSERT_EQ(write({&b.b, &b.other}, &summary), "") << "-j" << jobs;
+    EXPECT_EQ(files_in(out_ / "study_hatch"), expected_files(b.b)) << "-j" << jobs;
+    EXPECT_EQ(files_in(out_ / "flat_minimal"), expected_files(b.other)) << "-j" << jobs;
+    summaries.push_back(std::to_string(summary.written) + " " + std::to_string(summary.unchanged) + " " +
+                        std::to_string(summary.deleted));
+    // Both presets' folders cannot take their files: `glsl` is a file in each.
+    fs::remove_all(out_);
+    write_text(out_ / "flat_minimal/glsl", "in the way\n");
+    write_text(out_ / "study_hatch/glsl", "in the way\n");
+    write_text(out_ / ".toonc.lock", "");  // made by the first write; not a change
+    Files before = files_in(out_);
+    errors.push_back(write({&b.b, &b.other}));
+    EXPECT_NE(errors.back().find("study_hatch/glsl is not a folder"), std::string::npos) << errors.back();
+    EXPECT_EQ(files_in(out_), before) << "-j" << jobs;
+  }
+  EXPECT_EQ(summaries[0], summaries[1]);
+  EXPECT_EQ(errors[0], errors[1]);
 }
 
 TEST_F(OutputWriter, LeftoversOfDeadBuildsAreCleanedUp) {
