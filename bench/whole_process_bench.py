@@ -13,6 +13,11 @@ Times, as medians of --runs runs, on this machine, in one run:
 Prints a Markdown table (docs/benchmarks.md). Needs glslangValidator, spirv-val, spirv-cross.
 
   python3 bench/whole_process_bench.py --toonc build/toonc --floor build/bench/toonc_glslang_floor
+
+--speedup ROUNDS times only issue 14's -j2 target: cold builds of the 30 every-section presets,
+-j1 and -j2 interleaved (j1, j2, j2, j1, ...) for ROUNDS rounds, so a change in the other load on
+the machine falls on both; it prints the medians, the speed-up and the load average, and checks
+that the two output folders are byte-identical. Needs only toonc.
 """
 import argparse
 import concurrent.futures
@@ -104,6 +109,42 @@ def texture_presets(folder):
     return out
 
 
+def same_tree(a, b):
+    """True when folders a and b hold the same files with the same bytes."""
+    def files(root):
+        return sorted(os.path.relpath(os.path.join(d, f), root) for d, _, fs in os.walk(root) for f in fs
+                      if not f.startswith(".toonc"))
+    names = files(a)
+    if names != files(b):
+        return False
+    return all(open(os.path.join(a, n), "rb").read() == open(os.path.join(b, n), "rb").read() for n in names)
+
+
+def batch_speedup(toonc, rounds):
+    """Issue 14's target: a cold -j2 build of the 30 every-section presets >= 1.7x -j1."""
+    work = tempfile.mkdtemp(prefix="toonc_speedup_")
+    try:
+        presets = every_section_presets(work, 30)
+        walls = {1: [], 2: []}
+        loads = []
+        for r in range(rounds):
+            for j in ((1, 2) if r % 2 == 0 else (2, 1)):
+                out = os.path.join(work, "out_j%d" % j)
+                shutil.rmtree(out, ignore_errors=True)
+                walls[j].append(timed([toonc, "build", "-j%d" % j] + presets + ["-o", out]))
+            loads.append(os.getloadavg()[0])
+        if not same_tree(os.path.join(work, "out_j1"), os.path.join(work, "out_j2")):
+            sys.exit("whole_process_bench: the -j1 and -j2 outputs differ")
+        j1, j2 = statistics.median(walls[1]), statistics.median(walls[2])
+        print("cold `build` of 30 every-section presets, %d interleaved rounds: -j1 %.0f ms, -j2 %.0f ms (medians), "
+              "speed-up %.2fx; outputs identical" % (rounds, j1, j2, j1 / j2))
+        print("-j1 runs: %s" % " ".join("%.0f" % w for w in walls[1]))
+        print("-j2 runs: %s" % " ".join("%.0f" % w for w in walls[2]))
+        print("1-min load average after each round: %s (%d cores)" % (" ".join("%.1f" % l for l in loads), os.cpu_count()))
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def shell_commands(out_dir, work):
     """Per emitted GLSL/HLSL stage, the command-line tools' commands (from each manifest)."""
     jobs = []
@@ -152,7 +193,10 @@ def main():
     ap.add_argument("--floor", default=os.path.join(ROOT, "build", "bench", "toonc_glslang_floor"))
     ap.add_argument("--runs", type=int, default=3)
     ap.add_argument("--json", help="also write the numbers here")
+    ap.add_argument("--speedup", type=int, metavar="ROUNDS", help="only the interleaved 30-preset -j1/-j2 cold builds")
     args = ap.parse_args()
+    if args.speedup:
+        return batch_speedup(args.toonc, args.speedup)
     for tool in ("glslangValidator", "spirv-val", "spirv-cross"):
         if not shutil.which(tool):
             sys.exit("whole_process_bench: %s is not on PATH (scripts/install-deps.sh installs it)" % tool)
