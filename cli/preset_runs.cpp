@@ -16,51 +16,74 @@
 
 namespace toonc::cli {
 
+namespace {
+
+// Reads what decides whether `run` (its preset_path set) must be compiled: false for a toonc
+// JSON Schema (skipped), a path that is no preset or gives no folder (an error), and a preset
+// whose folder is already up to date. `options` gets the preset's output folder name.
+bool needs_compiling(PresetRun& run, BuildOptions& options, const RunOptions& run_options) {
+  const std::string& path = run.preset_path;
+  if (is_toonc_schema_file(path)) {  // kept beside the presets for editors (docs/preset.md), so looks/*.json has it
+    run.skipped = true;
+    return false;
+  }
+  std::string folder_problem;
+  options.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
+  if (shader_file_kind(path) != ShaderFileKind::Unknown)  // `toonc check toon.frag`
+    folder_problem = "this is a shader file, not a preset; check it with `toonc validate " + path + "`";
+  if (!folder_problem.empty()) {
+    run.result.diagnostics.error(path, {}, folder_problem);
+    return false;
+  }
+  if (run_options.up_to_date) {
+    BuildResult probe = read_preset_only(path, options);
+    if (probe.preset_ok && run_options.up_to_date(probe)) {
+      run.result = std::move(probe);
+      run.up_to_date = true;
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 std::vector<PresetRun> compile_presets(const std::vector<std::string>& paths, const BuildOptions& options,
                                        const std::string& out_dir, const RunOptions& run_options) {
   std::vector<PresetRun> runs(paths.size());
+  std::vector<BuildOptions> preset_options(paths.size(), options);
+  std::vector<char> compile(paths.size(), 0);
   std::mutex progress_mutex;
-  ValidatorWarmup warmup;  // pipeline/validator_warmup.h; -j1 stays on one thread
-  bool warm = options.validate && process_jobs() > 1;
-  BuildOptions batch = options;
-  batch.output_dir = out_dir;  // messages name the emitted files where they would be written
   // Presets compile on worker threads (-j), each into its own slot: the report's order is the
-  // command line's at any -j. Every preset is emitted before any is validated: while glslang
-  // builds its tables (~130 ms, under its process-wide lock) the workers emit the next presets
-  // instead of waiting on the lock behind the first validation.
+  // command line's at any -j.
   parallel_for(paths.size(), [&](size_t i) {
-    const std::string& path = paths[i];
-    PresetRun& run = runs[i];
-    run.preset_path = path;
-    if (is_toonc_schema_file(path)) {  // kept beside the presets for editors (docs/preset.md), so looks/*.json has it
-      run.skipped = true;
-      return;
-    }
-    if (run_options.progress) {
+    runs[i].preset_path = paths[i];
+    preset_options[i].output_dir = out_dir;  // messages name the emitted files where they would be written
+    compile[i] = needs_compiling(runs[i], preset_options[i], run_options);
+    if (run_options.progress && !runs[i].skipped) {
       std::lock_guard<std::mutex> lock(progress_mutex);
-      std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << path << "\n" << std::flush;
+      std::cerr << "[" << i + 1 << "/" << paths.size() << "] " << paths[i] << "\n" << std::flush;
     }
-    BuildOptions o = batch;
-    std::string folder_problem;
-    o.folder_name = folder_for(run_options.folder_name_mode, path, &folder_problem);
-    if (shader_file_kind(path) != ShaderFileKind::Unknown)  // `toonc check toon.frag`
-      folder_problem = "this is a shader file, not a preset; check it with `toonc validate " + path + "`";
-    if (!folder_problem.empty()) {
-      run.result.diagnostics.error(path, {}, folder_problem);
-      return;
-    }
-    if (run_options.up_to_date) {
-      BuildResult probe = read_preset_only(path, o);
-      if (probe.preset_ok && run_options.up_to_date(probe)) {
-        run.result = std::move(probe);
-        run.up_to_date = true;
-        return;
-      }
-    }
-    if (warm) warmup.start(o.targets);  // only once a preset needs compiling: a no-op build never waits for it
-    run.result = emit_preset_file(path, o);
   });
-  parallel_for(paths.size(), [&](size_t i) { validate_emitted(runs[i].result, runs[i].preset_path, batch); });
+  std::vector<size_t> to_compile;
+  for (size_t i = 0; i < paths.size(); ++i)
+    if (compile[i]) to_compile.push_back(i);
+  // Every preset is emitted before any is validated. With a core to spare, glslang's tables
+  // (~130 ms under its process-wide lock, pipeline/validator_warmup.h) are the first piece of
+  // work, so one worker builds them while the others emit; a no-op build never builds them.
+  size_t tables = options.validate && process_jobs() > 1 && !to_compile.empty() ? 1 : 0;
+  parallel_for(tables + to_compile.size(), [&](size_t k) {
+    if (k < tables) {
+      prepare_validators(options.targets);
+    } else {
+      size_t i = to_compile[k - tables];
+      runs[i].result = emit_preset_file(paths[i], preset_options[i]);
+    }
+  });
+  parallel_for(to_compile.size(), [&](size_t k) {
+    size_t i = to_compile[k];
+    validate_emitted(runs[i].result, paths[i], preset_options[i]);
+  });
   // Schema files are noted, in the command line's order, and leave the report.
   for (const auto& run : runs)
     if (run.skipped) std::cerr << "note: " << run.preset_path << " is a toonc JSON Schema, not a preset; skipped\n";

@@ -1,32 +1,19 @@
 // glslang builds its built-in symbol tables on the first compile of each language, once per
 // process: ~100 ms for GLSL 450/Vulkan and ~30 ms for HLSL, most of a one-preset build. With a
-// core to spare (-j 2 or more) a build starts that on its own thread when the first preset needs
-// compiling, so it overlaps reading, planning, emitting and drawing the textures instead of
-// waiting behind them. Only glslang's process-wide tables are shared, so the output is the same.
+// core to spare (-j 2 or more) a batch builds them as one more piece of its first parallel_for,
+// beside the presets being emitted (cli/preset_runs.cpp): on a worker of its own rather than an
+// extra thread, so the tables get a whole core while the other workers emit, and no core sits
+// idle waiting on glslang's lock. Only glslang's process-wide tables are shared, so the output
+// is the same.
 #pragma once
 
-#include <mutex>
 #include <set>
-#include <thread>
 
 #include "emit/backend.h"
 
 namespace toonc {
 
-class ValidatorWarmup {
- public:
-  ValidatorWarmup() = default;
-  ValidatorWarmup(const ValidatorWarmup&) = delete;
-  ValidatorWarmup& operator=(const ValidatorWarmup&) = delete;
-  ~ValidatorWarmup();  // waits for the thread: glslang's tables outlive no process
-
-  // The first call starts one thread that prepares each of `targets`' validators
-  // (Backend::prepare_validation), in the registry's order; later calls do nothing.
-  void start(const std::set<Target>& targets);
-
- private:
-  std::once_flag started_;
-  std::thread thread_;
-};
+// Prepares each of `targets`' validators (Backend::prepare_validation), in the registry's order.
+void prepare_validators(const std::set<Target>& targets);
 
 }  // namespace toonc
