@@ -192,7 +192,13 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   // A model is drawn with its own base texture as the base map, unless --preset-base-map.
   const render::SceneObject* textured_model =
       a.scene.model.empty() || a.scene.preset_base_map ? nullptr : &scene.objects[0];
-  if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene), false, textured_model)) return code;
+  // An edge preset anti-aliases by supersampling (render/supersample.h): the whole frame drawn
+  // `grid` times larger with the preset's pixel lengths scaled (compile_for_render), then
+  // resolved; any other preset takes --aa as MSAA. 0: no square grid of --aa samples.
+  const int grid = render::supersampling_factor(a.aa);
+  if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene), false, textured_model,
+                          std::max(grid, 1)))
+    return code;
   render::RenderOptions options;
   options.samples = a.aa;
   options.shadow = a.shadow;
@@ -200,9 +206,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   compare::RenderCheck check;
   bool ok;
   const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
-  // An edge preset anti-aliases by supersampling (render/supersample.h): the whole frame drawn
-  // `supersampling` times larger with the preset's pixel lengths scaled, then resolved.
-  const int supersampling = edge_pass ? render::supersampling_factor(a.aa) : 1;
+  const int supersampling = edge_pass ? grid : 1;
   if (supersampling == 0) {
     std::cerr << "toonc: error: the edge pass anti-aliases by supersampling a square grid of samples: --aa 4 (2x2) "
                  "or --aa 16 (4x4), not " << a.aa << "\n";
@@ -219,8 +223,6 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     return kUsageError;
   }
   if (supersampling > 1) {
-    if (!compile_for_render(a.preset, &build, &code, plan_for_render_scene(scene), false, textured_model, supersampling))
-      return code;
     scene = render::supersampled_scene(scene, supersampling);
     options.samples = 1;
   }

@@ -128,8 +128,8 @@ int render_wgsl_cells(const SheetArgs& a, std::map<std::pair<std::string, int>, 
     std::cerr << "toonc: error: " << rerr.message << "\n";
     return render_error_exit_code(rerr);
   }
+  const render::Scene edges = edges_cell_scene(a);
   for (size_t i = 0; i < keys.size(); ++i) {
-    const render::Scene edges = edges_cell_scene(a);
     (*cells)[keys[i]] = keys[i].second != kEdgesCell ? std::move(run.frames[i].image)
                         : render::resolved_srgb_image(run.frames[i].edges.final_rgba, edges.width, edges.height,
                                                       edge_cell_grid(a));

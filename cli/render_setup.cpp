@@ -233,14 +233,14 @@ bool compile_validated(const std::string& preset, const BuildOptions& options, B
 }
 
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code, const PlanOptions& plan,
-                        bool measure_cost, const render::SceneObject* model_object, int pixel_scale) {
+                        bool measure_cost, const render::SceneObject* model_object, int edge_supersampling) {
   BuildOptions options;
   // WGSL too: `--target wgsl` draws it (text only here; Tint compiles it in the browser).
   options.targets = {Target::Glsl, Target::Hlsl, Target::Wgsl};
   options.plan = plan;
   options.measure_cost = measure_cost;
   const bool textured_model = model_object && model_object->model_base_texture;
-  if (!textured_model && pixel_scale == 1) return compile_validated(preset, options, result, exit_code);
+  if (!textured_model && edge_supersampling == 1) return compile_validated(preset, options, result, exit_code);
   BuildResult read = read_preset_only(preset, options);
   if (!read.preset_ok) return report_compile(preset, read, exit_code);
   std::string error;
@@ -249,7 +249,7 @@ bool compile_for_render(const std::string& preset, BuildResult* result, int* exi
     *exit_code = kInternalError;
     return false;
   }
-  scale_for_supersampling(&read.style, pixel_scale);
+  if (read.style.edges.has_pass()) scale_for_supersampling(&read.style, edge_supersampling);
   *result = compile_style(read.style, preset, options);
   return report_compile(preset, *result, exit_code);
 }

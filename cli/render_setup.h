@@ -59,11 +59,12 @@ bool compile_validated(const std::string& preset, const BuildOptions& options, B
 // With `measure_cost`, each stage also gets its `toonc cost` counts (StageResult::cost). With a
 // `model_object` whose model has a base texture, that texture is the preset's base map (in place
 // of its own, with the default sampler state): a model is drawn in its own colors, as an engine
-// puts a model's texture in the material's base slot (docs/models.md). `pixel_scale` multiplies
-// the preset's lengths in pixels (style/supersampling.h), for a supersampled render.
+// puts a model's texture in the material's base slot (docs/models.md). A preset with edge lines
+// is prepared for a frame supersampled `edge_supersampling` times (style/supersampling.h); any
+// other preset is compiled as it is (its --aa is MSAA).
 bool compile_for_render(const std::string& preset, BuildResult* result, int* exit_code,
                         const PlanOptions& plan = {}, bool measure_cost = false,
-                        const render::SceneObject* model_object = nullptr, int pixel_scale = 1);
+                        const render::SceneObject* model_object = nullptr, int edge_supersampling = 1);
 
 // kEnvironmentMissing (no device), kUsageError (the device cannot do what was asked),
 // kValidationFailed (shaders do not match the interface), kInternalError (Vulkan failed).

@@ -48,7 +48,7 @@ UniformSpec supersampling_uniform(int samples) {
 
 void plan_edges(const StyleModel& style, Plan& plan) {
   const EdgeStyle& e = style.edges;
-  if (!e.enabled || !e.any_source()) return;
+  if (!e.has_pass()) return;
   PassPlan pass;
   pass.kind = PassKind::Edges;
   pass.material_block = "EdgesMaterial";

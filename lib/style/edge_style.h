@@ -67,6 +67,7 @@ struct EdgeStyle {
   int supersampling = 1;
 
   bool any_source() const { return color.enabled || normal.enabled || depth.enabled; }
+  bool has_pass() const { return enabled && any_source(); }  // the plan gives it an edge pass
 };
 
 }  // namespace toonc
