@@ -34,11 +34,16 @@ struct EmittedFile {
   std::string path;                  // relative to the preset folder, e.g. "glsl/toon.frag"
   Target language = Target::Glsl;
   PassKind pass = PassKind::Toon;    // meaningless for kind "material"
-  std::string kind = "shader";       // "shader" or "material" (Godot .tres)
+  // "shader" (a pass's), "material" (Godot .tres), "scene" (.tscn), "uid" (a .gdshader.uid
+  // sidecar) or "resolve" (Godot's edges_resolve.gdshader: no pass plan's uniforms)
+  std::string kind = "shader";
   std::string text;
   std::vector<StageResult> stages;   // GLSL: one; HLSL: vertex + pixel; Godot: none
-  std::string godot_shader_type;     // "spatial" for Godot shaders
+  std::string godot_shader_type;     // "spatial" for the passes' Godot shaders, "canvas_item" for the resolve
   bool valid = true;                 // every stage (or the Godot lint) passed
+
+  // A Godot .gdshader, what the real engine compiles.
+  bool is_godot_shader() const { return language == Target::Godot && (kind == "shader" || kind == "resolve"); }
 };
 
 struct BinaryFile {

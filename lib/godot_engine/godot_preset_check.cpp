@@ -67,8 +67,8 @@ std::string plan_godot_check(const std::vector<const BuildResult*>& results, con
   for (const BuildResult* r : results) {
     const std::string& name = r->style.name;
     for (const auto& f : r->files) {
-      if (f.language != Target::Godot || f.kind != "shader") continue;
-      if (f.pass == PassKind::Edges && edges_reads_normal(r->plan)) {  // Forward+ only: check a variant
+      if (!f.is_godot_shader()) continue;  // the passes' shaders and the resolve
+      if (f.kind == "shader" && f.pass == PassKind::Edges && edges_reads_normal(r->plan)) {  // Forward+ only: check a variant
         std::string error = plan_edges_variant(*r, f, work, out);
         if (!error.empty()) return error;
         continue;
@@ -163,8 +163,10 @@ GodotCheckReport check_godot_shaders(const std::vector<const BuildResult*>& resu
   for (size_t i = 0; i < report.run.files.size() && i < jobs.size(); ++i) {
     const FileResult& f = report.run.files[i];
     for (const auto& d : f.diagnostics) report.diagnostics.add(d);
-    if (f.ok) cross_check_uniforms(f, report.planned.job_plan[i]->pass(report.planned.job_file[i]->pass),
-                                   &report.diagnostics);
+    // The resolve's one uniform is its own, not a pass plan's.
+    const EmittedFile& file = *report.planned.job_file[i];
+    if (f.ok && file.kind == "shader")
+      cross_check_uniforms(f, report.planned.job_plan[i]->pass(file.pass), &report.diagnostics);
   }
   return report;
 }

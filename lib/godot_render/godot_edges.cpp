@@ -5,6 +5,8 @@
 
 #include "render/preset_input.h"
 #include "render/renderer.h"
+#include "render/supersample.h"
+#include "style/supersampling.h"
 
 namespace toonc::godot_render {
 
@@ -80,6 +82,12 @@ void add_probes(ProjectOptions* project) {
 // - 0.055 (no linear segment), as the emitted shaders' toon_frame_color() decodes it.
 double frame_byte_to_linear(uint8_t v) { return std::pow((v / 255.0 + 0.055) / 1.055, 2.4); }
 
+// Its inverse: linear light to a byte of Godot's frame.
+uint8_t linear_to_frame_byte(double linear) {
+  const double encoded = 1.055 * std::pow(std::max(linear, 0.0), 1 / 2.4) - 0.055;
+  return uint8_t(std::lround(std::clamp(encoded, 0.0, 1.0) * 255));
+}
+
 // Godot's depth copy at one pixel, as the view distance: Godot 4.3+ renders Compatibility with
 // a reversed-Z OpenGL projection (its depth correction negates NDC z: near 1, far -1; the depth
 // buffer is cleared to 0 and tested GL_GEQUAL), so NDC z = 2 d - 1 and, solving the projection,
@@ -100,7 +108,21 @@ std::vector<GodotRenderJob> EdgesOverlay::jobs() const {
   screen.overlay = kScreenProbeScene;
   depth.id += ".depth_probe";
   depth.overlay = kDepthProbeScene;
-  return {job, plain, screen, depth};
+  std::vector<GodotRenderJob> all = {job, plain, screen, depth};
+  if (supersampling == 1) return all;
+  GodotRenderJob resolved = job;
+  resolved.id += ".resolved";
+  resolved.resolve_shader = "godot/edges_resolve.gdshader";
+  resolved.resolve_factor = supersampling;
+  all.push_back(resolved);
+  if (!has_scaling_3d()) return all;
+  GodotRenderJob scaled = job;
+  scaled.id += ".scaling_3d";
+  scaled.scene.width /= supersampling;
+  scaled.scene.height /= supersampling;
+  scaled.scaling_3d_scale = supersampling;
+  all.push_back(scaled);
+  return all;
 }
 
 bool edges_overlay_job(const BuildResult& build, const render::Scene& scene, std::deque<BuildResult>* variants,
@@ -138,6 +160,32 @@ bool edges_overlay_job(const BuildResult& build, const render::Scene& scene, std
       project->replacements.push_back({pack_path(build, f.path), f.text});
   }
   out->compared = &v;
+  return true;
+}
+
+bool supersampled_edges_overlay_job(const BuildResult& build, const render::Scene& scene, int factor,
+                                    std::deque<BuildResult>* variants, ProjectOptions* project, EdgesOverlay* out,
+                                    std::string* error) {
+  if (factor < 2 || render::supersampling_factor(factor * factor) != factor ||
+      scene.width * factor > render::kMaxSupersampledSide || scene.height * factor > render::kMaxSupersampledSide) {
+    *error = "cannot supersample " + scene.name + " " + std::to_string(factor) + " times";
+    return false;
+  }
+  StyleModel scaled = build.style;
+  scale_for_supersampling(&scaled, factor);
+  // Its own name: the pack holds its files beside the preset's, under their own uids.
+  scaled.name = build.style.name + "_aa" + std::to_string(factor);
+  BuildOptions options;
+  options.targets = {Target::Glsl, Target::Hlsl, Target::Godot};
+  options.plan.scene = build.plan.scene;
+  variants->push_back(compile_style(scaled, scaled.name, options));
+  const BuildResult& v = variants->back();
+  if (!v.shaders_ok) {
+    *error = scaled.name + ": its shaders did not validate";
+    return false;
+  }
+  if (!edges_overlay_job(v, render::supersampled_scene(scene, factor), variants, project, out, error)) return false;
+  out->supersampling = factor;
   return true;
 }
 
@@ -197,11 +245,49 @@ size_t masks_differ(const std::vector<float>& a_rgba, const std::vector<float>& 
   return n;
 }
 
+// A supersampled Godot frame box-filtered to its picture's pixels (render/supersample.h): in
+// linear light, decoded and encoded again as Godot's frame is; or, `in_linear_light` false, on
+// the encoded bytes themselves (what a filter that ignores the encoding makes).
+ImageRGBA8 resolve_godot_frame(const ImageRGBA8& frame, int factor, bool in_linear_light) {
+  std::vector<double> values(frame.pixels.size());
+  for (size_t i = 0; i < values.size(); ++i)
+    values[i] = in_linear_light && i % 4 != 3 ? frame_byte_to_linear(frame.pixels[i]) : frame.pixels[i] / 255.0;
+  const std::vector<double> mean = render::box_resolve(values, frame.width, frame.height, 4, factor);
+  ImageRGBA8 out;
+  out.width = frame.width / factor;
+  out.height = frame.height / factor;
+  out.pixels.resize(mean.size());
+  for (size_t i = 0; i < mean.size(); ++i)
+    out.pixels[i] = in_linear_light && i % 4 != 3 ? linear_to_frame_byte(mean[i])
+                                                   : uint8_t(std::lround(std::clamp(mean[i], 0.0, 1.0) * 255));
+  return out;
+}
+
+// The supersampled overlay's pictures resolved to the picture's pixels and compared again;
+// Godot's own resolves against Godot's supersampled frame resolved on the CPU.
+void compare_resolved(const EdgesOverlay& overlay, const GodotFrame* frames, EdgesParity* out) {
+  const int factor = overlay.supersampling;
+  out->factor = factor;
+  out->godot_resolved = resolve_godot_frame(frames[0].image, factor, true);
+  out->expected_resolved = resolve_godot_frame(out->expected, factor, true);
+  out->resolved = compare::compare_images(out->godot_resolved, out->expected_resolved, {});
+  out->coverage = compare::resolve_supersampled(out->lavapipe, overlay.compared->style.edges, {}, factor).coverage;
+  out->resolved_in_godot = frames[4].image;
+  out->in_godot = compare::compare_images(out->resolved_in_godot, out->godot_resolved, {});
+  out->has_scaling_3d = overlay.has_scaling_3d();
+  if (!out->has_scaling_3d) return;
+  const ImageRGBA8& scaled = frames[5].image;
+  out->scaling_3d = compare::compare_images(scaled, out->godot_resolved, {});
+  out->scaling_3d_max_vs_linear = out->scaling_3d.max_abs;
+  out->scaling_3d_max_vs_encoded =
+      compare::compare_images(scaled, resolve_godot_frame(frames[0].image, factor, false), {}).max_abs;
+}
+
 }  // namespace
 
 bool compare_edges_with_lavapipe(render::Renderer& renderer, const EdgesOverlay& overlay, const GodotFrame* frames,
                                  EdgesParity* out, std::string* error) {
-  for (size_t k = 0; k < kEdgesJobsPerOverlay; ++k) {
+  for (size_t k = 0; k < overlay.jobs().size(); ++k) {
     if (!frames[k].rendered || frames[k].has_errors()) {
       *error = frames[k].id + ": Godot drew no frame, or with errors";
       return false;
@@ -233,6 +319,7 @@ bool compare_edges_with_lavapipe(render::Renderer& renderer, const EdgesOverlay&
   out->expected = lines_over(plain.image, out->lavapipe.gpu.final_rgba, overlay.compared->style.edges);
   out->report = compare::compare_images(lines.image, out->expected, {});
   out->screen = compare::compare_images(screen.image, plain.image, {});
+  if (overlay.supersampling > 1) compare_resolved(overlay, frames, out);
   return true;
 }
 

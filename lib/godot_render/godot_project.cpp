@@ -186,6 +186,9 @@ bool make_godot_project(const std::vector<GodotRenderJob>& jobs, const ProjectOp
                 {"far", c.far_z}}},
               {"lights", lights},
               {"objects", objects}};
+    if (job.scaling_3d_scale != 1) j["scaling_3d_scale"] = job.scaling_3d_scale;
+    if (!job.resolve_shader.empty())
+      j["resolve"] = {{"shader", "res://" + pack_path(*job.build, job.resolve_shader)}, {"factor", job.resolve_factor}};
     if (!job.material.empty()) j["material"] = "res://" + pack_path(*job.build, job.material);
     if (!job.overlay.empty())
       j["overlay"] = job.overlay.rfind("res://", 0) == 0 ? job.overlay : "res://" + pack_path(*job.build, job.overlay);

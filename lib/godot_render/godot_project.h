@@ -20,6 +20,16 @@ struct GodotRenderJob {
   const BuildResult* build = nullptr;    // the preset whose Godot files the pack holds
   render::Scene scene;
   int samples = 1;                       // MSAA: 1, 2, 4 or 8
+  // Viewport.scaling_3d_scale under bilinear scaling: the 3D view drawn this many times wider
+  // and taller, then filtered down to the viewport's size by Godot. 1: off; at most 2 (Godot's
+  // limit for supersampling).
+  double scaling_3d_scale = 1;
+  // Shown through a canvas shader instead of read back as it is: the 3D view at the scene's
+  // size in a SubViewport, on a TextureRect `resolve_factor` times smaller with `resolve_shader`
+  // (relative to the preset folder, e.g. "godot/edges_resolve.gdshader"; its samples_per_side
+  // set to the factor), and that smaller viewport read back. Empty: none.
+  std::string resolve_shader;
+  int resolve_factor = 1;
   std::string material = "godot/toon_material.tres";  // relative to the preset folder; empty: none
   std::string overlay;                   // a scene instanced under the camera, e.g. "godot/edges_quad.tscn"
                                          // (relative to the preset folder, or a res:// path as it is)

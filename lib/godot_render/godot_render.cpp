@@ -107,7 +107,7 @@ void attribute_missing_files(GodotFrame* frame, const GodotRenderJob& job) {
     if (present.count(d.file) || d.file.rfind(job.build->style.name + "/", 0) != 0) continue;
     // A file the pack does not hold: point at the line of the resource that asks for it.
     for (const auto& f : job.build->files) {
-      if (f.language != Target::Godot || f.kind == "shader") continue;
+      if (f.language != Target::Godot || f.is_godot_shader()) continue;  // only resources refer
       const std::string referrer = pack_path(*job.build, f.path);
       std::istringstream lines(f.text);
       std::string line;

@@ -1,9 +1,10 @@
 // The GDScript of toonc's Godot render project (res://toonc/runner.gd, the main scene's script).
 // It reads res://toonc/jobs.json and, for each job, builds the job's scene in a SubViewport of
-// the job's size and MSAA (camera, lights, environment, ArrayMeshes from toonc's own mesh
-// data), loads the emitted material with Godot's ResourceLoader (its next_pass chain and
-// textures come with it), lets the engine draw a fixed number of frames and prints the
-// viewport's pixels as Godot read them back (Image, RGBA8, rows top to bottom):
+// the job's size, MSAA and 3D scaling (camera, lights, environment, ArrayMeshes from toonc's
+// own mesh data), loads the emitted material with Godot's ResourceLoader (its next_pass chain
+// and textures come with it), lets the engine draw a fixed number of frames and prints the
+// viewport's pixels as Godot read them back (Image, RGBA8, rows top to bottom; a job with a
+// resolve shader reads back the smaller viewport that shows the 3D one through it):
 //   TOONC-BEGIN <job>
 //   TOONC-LOAD-FAILED <job> <res:// path>       (when ResourceLoader returned null)
 //   TOONC-FRAME <job> <width> <height> <base64 of width*height*4 bytes>
@@ -153,6 +154,9 @@ func run_job(job: Dictionary) -> void:
 	var vp := SubViewport.new()
 	vp.size = Vector2i(job["width"], job["height"])
 	vp.msaa_3d = MSAA[int(job["msaa"])]
+	if job.has("scaling_3d_scale"):
+		vp.scaling_3d_mode = Viewport.SCALING_3D_MODE_BILINEAR
+		vp.scaling_3d_scale = float(job["scaling_3d_scale"])
 	vp.render_target_update_mode = SubViewport.UPDATE_ALWAYS
 	vp.own_world_3d = true
 	add_child(vp)
@@ -165,14 +169,47 @@ func run_job(job: Dictionary) -> void:
 			var overlay: PackedScene = load_or_say(id, job["overlay"])
 			if overlay != null:
 				cam.add_child(overlay.instantiate())
+	var shown := vp
+	if job.has("resolve"):
+		shown = resolve_view(id, vp, job["resolve"])
+		if shown == null:
+			vp.queue_free()
+			print("TOONC-END ", id)
+			return
 	for i in int(job["frames"]):
 		await RenderingServer.frame_post_draw
-	var image := vp.get_texture().get_image()
+	var image := shown.get_texture().get_image()
 	image.convert(Image.FORMAT_RGBA8)
 	print("TOONC-FRAME ", id, " ", image.get_width(), " ", image.get_height(), " ", Marshalls.raw_to_base64(image.get_data()))
 	print("TOONC-END ", id)
+	if shown != vp:
+		shown.queue_free()
 	vp.queue_free()
 	await RenderingServer.frame_post_draw
+
+
+# The 3D view shown at 1/factor of its size through a canvas shader (edges_resolve.gdshader):
+# a TextureRect of the view's ViewportTexture, stretched, in a SubViewport of the picture's size.
+func resolve_view(id: String, view: SubViewport, resolve: Dictionary) -> SubViewport:
+	var shader: Shader = load_or_say(id, resolve["shader"])
+	if shader == null:
+		return null
+	var factor := int(resolve["factor"])
+	var out := SubViewport.new()
+	out.size = view.size / factor
+	out.render_target_update_mode = SubViewport.UPDATE_ALWAYS
+	var rect := TextureRect.new()
+	rect.texture = view.get_texture()
+	rect.expand_mode = TextureRect.EXPAND_IGNORE_SIZE
+	rect.stretch_mode = TextureRect.STRETCH_SCALE
+	rect.size = Vector2(out.size)
+	var material := ShaderMaterial.new()
+	material.shader = shader
+	material.set_shader_parameter("samples_per_side", factor)
+	rect.material = material
+	out.add_child(rect)
+	add_child(out)
+	return out
 
 
 func _ready() -> void:

@@ -54,7 +54,7 @@ ordered_json file_entries(const BuildResult& result) {
     if (f.stages.empty()) {
       bool resource = f.kind == "material" || f.kind == "scene" || f.kind == "uid";  // .tres, .tscn, .uid
       ordered_json j = base(resource ? f.kind : f.godot_shader_type);
-      if (resource) j["kind"] = f.kind;
+      if (resource || f.kind == "resolve") j["kind"] = f.kind;
       j["validation"] = {{"ok", f.valid},
                          {"checks", f.kind == "material" ? "resource structure"
                                     : f.kind == "scene"  ? "Godot text format, scene structure, references emitted"

@@ -145,8 +145,11 @@ void check_header(const std::vector<std::string>& lines, const std::string& path
     std::string code = strip_comment(lines[i]);
     std::smatch m;
     if (!found_type && code.find_first_not_of(" \t\r") != std::string::npos) {
-      if (!std::regex_search(code, m, shader_type) || m[1] != "spatial") {
-        out.push_back(path + ":" + std::to_string(i + 1) + ":1: error: the first statement must be `shader_type spatial;`");
+      // toonc's passes are spatial; a supersampled view's resolve (edges_resolve.gdshader) is a
+      // canvas_item shader.
+      if (!std::regex_search(code, m, shader_type) || (m[1] != "spatial" && m[1] != "canvas_item")) {
+        out.push_back(path + ":" + std::to_string(i + 1) +
+                      ":1: error: the first statement must be `shader_type spatial;` or `shader_type canvas_item;`");
       }
       found_type = true;
     }

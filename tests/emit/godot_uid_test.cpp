@@ -54,7 +54,7 @@ TEST(GodotUid, EveryReferenceCarriesTheUidItsTargetDeclares) {
       }
     }
     for (const auto& f : r.files)
-      if (f.kind == "shader" && f.language == Target::Godot) {
+      if (f.is_godot_shader()) {
         EXPECT_TRUE(declared.count(f.path)) << f.path << " has no .uid";
       }
     static const std::regex ext(R"re(\[ext_resource type="(\w+)"(?: uid="([^"]+)")? path="([^"]+)")re");

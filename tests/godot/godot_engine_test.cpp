@@ -238,7 +238,7 @@ TEST(GodotEngineParser, PlanWritesEveryGodotShaderAndTheCurveTexture) {
   ge::PlannedCheck planned;
   ASSERT_EQ(ge::plan_godot_check({&study}, opt, &planned), "");
   size_t godot_shaders = 0;
-  for (const auto& f : study.files) godot_shaders += f.language == Target::Godot && f.kind == "shader";
+  for (const auto& f : study.files) godot_shaders += f.is_godot_shader();
   ASSERT_EQ(planned.jobs.size(), godot_shaders);
   ASSERT_GE(planned.jobs.size(), 2u);  // toon and outline
   EXPECT_EQ(planned.jobs[0].display_path, "study/godot/toon.gdshader");
@@ -346,7 +346,7 @@ TEST(GodotEngine, EveryBundledPresetCompilesInGodot) {
   for (const auto& p : all) {
     args += " " + p;
     BuildResult r = compile_preset_file(p, o);
-    for (const auto& f : r.files) expected_files += f.language == Target::Godot && f.kind == "shader";
+    for (const auto& f : r.files) expected_files += f.is_godot_shader();
   }
   std::string out, err;
   int code = test::run_cli(args, &out, &err);

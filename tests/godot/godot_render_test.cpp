@@ -268,6 +268,21 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   ASSERT_NE(at, std::string::npos);
   wrong_shader.replace(at, unpack.size(), "return depth;");
   ASSERT_GE(overlays.size(), 1u);
+  // Anti-aliased lines, 2 x 2 samples per pixel: study_edges (1 px lines) and edges_all (3 px,
+  // partly covering) scaled for it and drawn twice as large, then resolved on the CPU; and the
+  // recipe of docs/godot.md, Godot's own scaling_3d_scale 2 at the picture's size.
+  const BuildResult* study_edges = nullptr;
+  for (const auto* b : edge_presets)
+    if (b->style.name == "study_edges") study_edges = b;
+  ASSERT_NE(study_edges, nullptr);
+  const BuildResult* const anti_aliased[] = {study_edges, &edge_extras.back()};
+  for (const BuildResult* b : anti_aliased) {
+    gr::EdgesOverlay o;
+    ASSERT_TRUE(gr::supersampled_edges_overlay_job(*b, edges_scene, 2, &variants, &options.project, &o, &error))
+        << error;
+    overlays.push_back(o);
+    for (const auto& job : o.jobs()) options.extra_jobs.push_back(job);
+  }
   gr::ParityRun run;
   bool env_missing = false;
   ASSERT_TRUE(gr::check_godot_parity(*renderer, all, render::make_sphere_scene(128), engine, options, &run, &error,
@@ -319,13 +334,17 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   EXPECT_TRUE(at_tres) << said;
   EXPECT_NE(said.find("no_such_toon.gdshader"), std::string::npos) << said;
   std::printf("[ godot    ] broken_tres:\n%s", said.c_str());
-  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1 + gr::kEdgesJobsPerOverlay * overlays.size());
+  size_t overlay_frames = 0;
+  for (const auto& o : overlays) overlay_frames += o.jobs().size();
+  ASSERT_EQ(run.godot.frames.size(), builds.size() + 1 + overlay_frames);
   const gr::GodotFrame& ex = run.godot.frames[builds.size()];
+  size_t first_frame = builds.size() + 1;
   for (size_t k = 0; k < overlays.size(); ++k) {
-    const gr::GodotFrame* frames = &run.godot.frames[builds.size() + 1 + gr::kEdgesJobsPerOverlay * k];
+    const gr::GodotFrame* frames = &run.godot.frames[first_frame];
+    first_frame += overlays[k].jobs().size();
     const gr::GodotFrame &lines = frames[0], &plain = frames[1];
     std::string lines_said;
-    for (size_t f = 0; f < gr::kEdgesJobsPerOverlay; ++f)
+    for (size_t f = 0; f < overlays[k].jobs().size(); ++f)
       for (const auto& d : frames[f].diagnostics) lines_said += format_diagnostic(d) + "\n";
     gr::EdgesParity parity;
     ASSERT_TRUE(gr::compare_edges_with_lavapipe(*renderer, overlays[k], frames, &parity, &error))
@@ -349,7 +368,41 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
                 parity.report.summary().c_str(), parity.lavapipe.pass() ? "agrees" : "DIFFERS",
                 parity.screen.summary().c_str(), 100 * parity.depth_differs / pixels,
                 100 * parity.mask_differs / pixels);
+    if (parity.factor > 1) {
+      // Resolved to the picture's pixels: Godot's lines against the lavapipe pass's, by toonc's
+      // rule; the lavapipe pass's line coverage against the CPU detector's (CoverageAgreement).
+      EXPECT_TRUE(parity.resolved.pass) << lines.id << " resolved: " << parity.resolved.summary();
+      EXPECT_TRUE(parity.coverage.pass()) << lines.id << ": " << parity.coverage.unexplained
+                                          << " pixels' coverage unexplained";
+      EXPECT_GT(parity.coverage.partial, 0) << lines.id << ": no partly covered pixel, nothing anti-aliased";
+      std::printf("[ godot    ] %s resolved %dx%d: vs lavapipe %s; coverage vs CPU detector: %d partial pixels, "
+                  "max error %.4f, %d unexplained\n",
+                  lines.id.c_str(), parity.factor, parity.factor, parity.resolved.summary().c_str(),
+                  parity.coverage.partial, parity.coverage.max_error, parity.coverage.unexplained);
+      // In Godot itself, through the emitted edges_resolve.gdshader: the CPU resolve of its own
+      // supersampled frame, by toonc's rule.
+      EXPECT_TRUE(parity.in_godot.pass) << lines.id << " edges_resolve.gdshader: " << parity.in_godot.summary();
+      std::printf("[ godot    ] %s through edges_resolve.gdshader vs the CPU resolve of Godot's %dx frame: %s\n",
+                  lines.id.c_str(), parity.factor, parity.in_godot.summary().c_str());
+      // Viewport.scaling_3d_scale 2, as measured (docs/godot.md): Compatibility's bilinear filter
+      // averages the encoded bytes (within 7 levels of that resolve: its scaled frame also
+      // encodes the darkest values lower), not linear light (tens of levels off at partly covered
+      // line pixels).
+      ASSERT_TRUE(parity.has_scaling_3d);
+      EXPECT_LE(parity.scaling_3d_max_vs_encoded, 8) << lines.id;
+      EXPECT_GT(parity.scaling_3d_max_vs_linear, parity.scaling_3d_max_vs_encoded) << lines.id;
+      std::printf("[ godot    ] %s scaling_3d_scale 2 vs the CPU resolve of Godot's 2x frame: %s; largest "
+                  "difference %d levels to a linear-light resolve, %d to an encoded-bytes one\n",
+                  lines.id.c_str(), parity.scaling_3d.summary().c_str(), parity.scaling_3d_max_vs_linear,
+                  parity.scaling_3d_max_vs_encoded);
+    }
     std::string ignored;
+    if (parity.factor > 1) {
+      write_png(work + "/" + lines.id + ".godot_resolved.png", parity.godot_resolved, &ignored);
+      write_png(work + "/" + lines.id + ".expected_resolved.png", parity.expected_resolved, &ignored);
+      write_png(work + "/" + lines.id + ".resolved_in_godot.png", frames[4].image, &ignored);
+      write_png(work + "/" + lines.id + ".scaling_3d.png", frames[5].image, &ignored);
+    }
     write_png(work + "/" + lines.id + ".godot.png", lines.image, &ignored);
     write_png(work + "/" + lines.id + ".expected.png", parity.expected, &ignored);
     write_png(work + "/" + lines.id + ".screen.png", frames[2].image, &ignored);

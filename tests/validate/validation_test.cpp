@@ -33,8 +33,9 @@ TEST_P(BundledPreset, EveryTargetValidates) {
   EXPECT_EQ(wgsl, static_cast<int>(r.plan.passes.size()));  // one module per pass
   size_t passes = r.plan.passes.size();
   bool edges = r.plan.pass(PassKind::Edges) != nullptr;
-  // Shaders, their .uid sidecars and the .tres; the edge pass adds its own .tres and the quad's .tscn.
-  EXPECT_EQ(godot, 2 * static_cast<int>(passes) + 1 + (edges ? 2 : 0));
+  // Shaders, their .uid sidecars and the .tres; the edge pass adds its own .tres, the quad's
+  // .tscn and the resolve for anti-aliased lines (edges_resolve.gdshader and its .uid).
+  EXPECT_EQ(godot, 2 * static_cast<int>(passes) + 1 + (edges ? 4 : 0));
   // vert + frag per pass; thick edge lines add the dilation pass edges_dilate.frag.
   EXPECT_EQ(glsl, static_cast<int>(passes) * 2 + (r.plan.has(Feature::EdgesDilate) ? 1 : 0));
   EXPECT_EQ(hlsl, static_cast<int>(passes));
@@ -128,9 +129,9 @@ TEST(GodotLint, LibraryErrorsComeFromGlslangAtTheGodotLine) {
 }
 
 TEST(GodotLint, HeaderAndRenderModes) {
-  auto msgs = lint_godot_shader("shader_type canvas_item;\nrender_mode cull_sideways;\n", "t.gdshader");
+  auto msgs = lint_godot_shader("shader_type sky;\nrender_mode cull_sideways;\n", "t.gdshader");
   ASSERT_EQ(msgs.size(), 2u);
-  EXPECT_EQ(msgs[0], "t.gdshader:1:1: error: the first statement must be `shader_type spatial;`");
+  EXPECT_EQ(msgs[0], "t.gdshader:1:1: error: the first statement must be `shader_type spatial;` or `shader_type canvas_item;`");
   EXPECT_EQ(msgs[1], "t.gdshader:2:1: error: unknown render mode `cull_sideways`");
 }
 

@@ -70,7 +70,7 @@ void add_godot_uids(const std::string& preset_name, std::vector<EmittedFile>& fi
   for (auto& f : files) {
     if (f.language != Target::Godot) continue;
     if (f.kind == "material" || f.kind == "scene") f.text = with_uids(f, preset_name, ids);
-    if (f.kind != "shader") continue;
+    if (!f.is_godot_shader()) continue;
     EmittedFile uid;
     uid.language = Target::Godot;
     uid.pass = f.pass;

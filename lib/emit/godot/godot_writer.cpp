@@ -264,8 +264,9 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
   return out + "[resource]\n" + body(0);
 }
 
-// godot/edges_material.tres and godot/edges_quad.tscn, for the edge pass.
-std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked) {
+// godot/edges_material.tres, godot/edges_quad.tscn and godot/edges_resolve.gdshader (the
+// canvas shader that resolves a supersampled view: anti-aliased lines), for the edge pass.
+std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked, const TemplateContext& ctx) {
   EmittedFile tres;
   tres.language = Target::Godot;
   tres.kind = "material";
@@ -290,7 +291,16 @@ std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked) {
               "[sub_resource type=\"QuadMesh\" id=\"QuadMesh_edges\"]\nflip_faces = true\nsize = Vector2(2, 2)\n\n"
               "[node name=\"EdgeLines\" type=\"MeshInstance3D\"]\ncast_shadow = 0\nextra_cull_margin = 16384.0\n"
               "mesh = SubResource(\"QuadMesh_edges\")\nsurface_material_override/0 = ExtResource(\"1_edges_material\")\n";
-  return {tres, tscn};
+
+  EmittedFile resolve;
+  resolve.language = Target::Godot;
+  resolve.kind = "resolve";  // a shader of its own: no pass plan's uniforms, not a spatial pass
+  resolve.pass = PassKind::Edges;
+  resolve.path = "godot/edges_resolve.gdshader";
+  resolve.godot_shader_type = "canvas_item";
+  const std::string name = "templates/godot/edges_resolve.gdshader";
+  resolve.text = render_template(embedded_file(name), ctx, name);
+  return {tres, tscn, resolve};
 }
 
 // The color functions a pass prints (templates/godot/color_space.gdshader): toon_linear_color
@@ -357,7 +367,7 @@ class GodotBackend final : public Backend {
     tres.text = material_tres(style, plan);
     files.push_back(std::move(tres));
     if (const PassPlan* edges = plan.pass(PassKind::Edges))
-      for (auto& f : edges_resources(*edges, plan.baked)) files.push_back(std::move(f));
+      for (auto& f : edges_resources(*edges, plan.baked, ctx)) files.push_back(std::move(f));
     add_godot_uids(style.name, files);  // godot_uid.h: uid= headers and ext_resources, .gdshader.uid sidecars
     return files;
   }
