@@ -4,13 +4,16 @@
 // (docs/rendering.md).
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "command_registry.h"
 #include "compare/edges_check.h"
 #include "compare/render_check.h"
 #include "exit_codes.h"
+#include "godot_render/godot_edges.h"
 #include "godot_render_setup.h"
 #include "image/image.h"
 #include "render/preset_input.h"
@@ -37,11 +40,8 @@ struct RenderArgs {
   SceneArgs scene;
 };
 
-nlohmann::json report_json(const compare::RenderCheck& c) {
-  const compare::CompareReport& r = c.report;
-  nlohmann::json probes = nlohmann::json::array();
-  for (auto& p : c.probes)
-    probes.push_back({{"name", p.probe.name}, {"x", p.probe.x}, {"y", p.probe.y}, {"error", p.error}, {"pass", p.pass}});
+// One image comparison (compare.h) as JSON.
+nlohmann::json compare_report_json(const compare::CompareReport& r) {
   return {{"max_abs", r.max_abs},
           {"mean_abs", r.mean_abs},
           {"psnr_db", std::isinf(r.psnr) ? nlohmann::json("inf") : nlohmann::json(r.psnr)},
@@ -50,9 +50,157 @@ nlohmann::json report_json(const compare::RenderCheck& c) {
           {"edge_displacement_mean_px", r.edge_mean_px},
           {"edge_displacement_max_px", r.edge_max_px},
           {"passed_by", r.passed_by()},
-          {"probes", probes},
-          {"pass", c.pass()},
-          {"reference_ms", c.reference.ms}};
+          {"pass", r.pass}};
+}
+
+nlohmann::json report_json(const compare::RenderCheck& c) {
+  nlohmann::json probes = nlohmann::json::array();
+  for (auto& p : c.probes)
+    probes.push_back({{"name", p.probe.name}, {"x", p.probe.x}, {"y", p.probe.y}, {"error", p.error}, {"pass", p.pass}});
+  nlohmann::json j = compare_report_json(c.report);
+  j["probes"] = probes;
+  j["pass"] = c.pass();
+  j["reference_ms"] = c.reference.ms;
+  return j;
+}
+
+// What the Godot edge comparison found, as JSON (godot_render::EdgesParity).
+nlohmann::json edges_parity_json(const godot_render::EdgesParity& p) {
+  nlohmann::json j = {{"pass", p.pass()},
+                      {"against", "the lavapipe edge pass on the screen and depth textures Godot's quad read"},
+                      {"lines", compare_report_json(p.report)},
+                      {"mask_vs_reference", p.lavapipe.pass()}};
+  if (p.factor == 1) return j;
+  j["resolved"] = compare_report_json(p.resolved);
+  j["coverage"] = {{"pass", p.coverage.pass()},
+                   {"partial_pixels", p.coverage.partial},
+                   {"unexplained", p.coverage.unexplained},
+                   {"max_error", p.coverage.max_error}};
+  j["edges_resolve_in_godot"] = compare_report_json(p.in_godot);
+  if (p.has_scaling_3d)
+    j["scaling_3d_scale_measured"] = {{"vs_linear_light_resolve", compare_report_json(p.scaling_3d)},
+                                      {"max_abs_vs_encoded_bytes_resolve", p.scaling_3d_max_vs_encoded}};
+  return j;
+}
+
+// An edge preset's --aa must make a square grid (render/supersample.h): usage error otherwise.
+int refuse_edge_samples(int aa) {
+  std::cerr << "toonc: error: the edge pass anti-aliases by supersampling a square grid of samples: --aa 4 (2x2) "
+               "or --aa 16 (4x4), not " << aa << "\n";
+  return kUsageError;
+}
+
+// Godot's messages over all of a run's frames, each once (the frames load the same files).
+void print_godot_messages(const godot_render::GodotRenderRun& run) {
+  std::set<std::string> said;
+  for (const auto& f : run.frames)
+    for (const auto& d : f.diagnostics)
+      if (said.insert(format_diagnostic(d)).second) std::cerr << format_diagnostic(d) << "\n";
+}
+
+// `render --target godot --json` on an edge preset; `parity` null when nothing was compared.
+void print_godot_edges_json(const RenderArgs& a, const godot_render::GodotRenderRun& run, const ImageRGBA8& picture,
+                            const godot_render::EdgesOverlay& overlay, const godot_render::EdgesParity* parity,
+                            int code) {
+  nlohmann::json j = {{"preset", a.preset},       {"target", "godot"},          {"engine", run.engine_version},
+                      {"renderer", run.renderer}, {"webgl", run.webgl},         {"output", a.out},
+                      {"width", picture.width},   {"height", picture.height},   {"samples", a.aa},
+                      {"godot_ms", run.wall_ms},  {"exit_code", code}};
+  if (overlay.supersampling > 1)
+    j["supersampling"] = {{"grid", overlay.supersampling}, {"resolved_by", "godot/edges_resolve.gdshader"}};
+  if (overlay.variant) j["edges_variant"] = "Compatibility (no normal source or grazing mask)";
+  if (parity) j["compare"] = {{"edges", edges_parity_json(*parity)}};
+  std::cout << j.dump(2) << "\n";
+}
+
+void print_godot_edges_text(const RenderArgs& a, const godot_render::GodotRenderRun& run, const ImageRGBA8& picture,
+                            const godot_render::EdgesOverlay& overlay, const godot_render::EdgesParity* parity) {
+  const int factor = overlay.supersampling;
+  std::cout << "wrote " << a.out << " (" << picture.width << "x" << picture.height << ", godot with edge lines"
+            << (overlay.variant ? " (Compatibility variant)" : "");
+  if (factor > 1) std::cout << ", anti-aliased: " << factor << "x" << factor << " samples resolved by edges_resolve.gdshader";
+  std::cout << ", " << run.wall_ms << " ms with the engine boot)\n";
+  if (!parity) return;
+  std::cout << "godot lines vs the lavapipe edge pass on Godot's inputs: " << parity->report.summary() << "\n"
+            << "lavapipe line mask vs the CPU edge reference: " << (parity->lavapipe.pass() ? "agrees" : "DIFFERS")
+            << "\n";
+  if (factor > 1) {
+    std::cout << "resolved: " << parity->resolved.summary() << "\n"
+              << "resolved line coverage vs the CPU edge reference: " << parity->coverage.partial
+              << " partly covered pixels, max error " << parity->coverage.max_error << ", "
+              << parity->coverage.unexplained << " unexplained\n"
+              << "edges_resolve.gdshader in Godot vs the CPU resolve: " << parity->in_godot.summary() << "\n";
+  }
+  std::cout << (parity->pass() ? "Godot's edge lines match" : "Godot's edge lines do NOT match") << "\n";
+}
+
+// The overlay `render --target godot` draws for an edge preset at `factor` x `factor` samples.
+bool plan_godot_edges(const BuildResult& build, const render::Scene& scene, int factor,
+                      std::deque<BuildResult>* variants, godot_render::ProjectOptions* project,
+                      godot_render::EdgesOverlay* overlay) {
+  std::string error;
+  const bool planned = factor == 1
+                           ? godot_render::edges_overlay_job(build, scene, variants, project, overlay, &error)
+                           : godot_render::supersampled_edges_overlay_job(build, scene, factor, variants, project,
+                                                                          overlay, &error);
+  if (!planned) std::cerr << "toonc: error: " << error << "\n";
+  return planned;
+}
+
+// `--target godot` on a preset with edge lines: the scene with the preset's edges_quad.tscn
+// under its camera (the Compatibility variant where the preset reads the normal buffer). --aa 4
+// or 16 draws it 2x2 or 4x4 times larger with the preset scaled for it and shows it through
+// edges_resolve.gdshader, as docs/godot.md tells users to. With --compare, against the lavapipe
+// edge pass on the screen and depth textures Godot's quad read (godot_render/godot_edges.h).
+int run_render_godot_edges(const RenderArgs& a, const BuildResult& build, const render::Scene& scene,
+                           const godot_engine::EngineLocation& engine, const std::string& work,
+                           const GlobalOptions& global) {
+  const int factor = render::supersampling_factor(a.aa);
+  if (factor == 0) return refuse_edge_samples(a.aa);
+  std::deque<BuildResult> variants;
+  godot_render::ProjectOptions project;
+  godot_render::EdgesOverlay overlay;
+  if (!plan_godot_edges(build, scene, factor, &variants, &project, &overlay)) return kUsageError;
+  std::string error;
+  // Without --compare only the picture: no frame without the lines, no probes.
+  std::vector<godot_render::GodotRenderJob> jobs = overlay.jobs();
+  if (!a.compare) jobs = {jobs[overlay.picture_job()]};
+  godot_render::GodotRenderRun run = godot_render::render_in_godot(engine, jobs, project, work);
+  const size_t picture_at = a.compare ? overlay.picture_job() : 0;
+  if (run.frames.size() != jobs.size() || !run.frames[picture_at].rendered) {
+    print_godot_messages(run);
+    std::cerr << "toonc: error: " << (run.error.empty() ? "Godot drew no frame" : run.error) << "\n";
+    return run.environment_missing ? kEnvironmentMissing : kValidationFailed;
+  }
+  const godot_render::GodotFrame& picture = run.frames[picture_at];
+  if (!write_png(a.out, picture.image, &error)) {
+    std::cerr << "toonc: error: " << error << "\n";
+    return kInternalError;
+  }
+  int code = kOk;
+  for (const auto& f : run.frames)
+    if (f.has_errors()) code = kValidationFailed;
+  godot_render::EdgesParity parity;
+  if (a.compare && code == kOk) {
+    auto renderer = open_renderer(a.device, &code);
+    if (!renderer) return code;
+    if (!godot_render::compare_edges_with_lavapipe(*renderer, overlay, run.frames.data(), &parity, &error)) {
+      std::cerr << "toonc: error: " << error << "\n";
+      return kValidationFailed;
+    }
+    if (!parity.pass()) code = kCompareFailed;
+    const ImageRGBA8& expected = factor == 1 ? parity.expected : parity.expected_resolved;
+    if ((!a.diff.empty() && !write_png(a.diff, compare::diff_image(picture.image, expected, {}), &error)) ||
+        (!a.reference_out.empty() && !write_png(a.reference_out, expected, &error))) {
+      std::cerr << "toonc: error: " << error << "\n";
+      return kInternalError;
+    }
+  }
+  print_godot_messages(run);
+  const bool compared = a.compare && code != kValidationFailed;
+  if (global.json) print_godot_edges_json(a, run, picture.image, overlay, compared ? &parity : nullptr, code);
+  else print_godot_edges_text(a, run, picture.image, overlay, compared ? &parity : nullptr);
+  return code;
 }
 
 // `--target godot`: the preset's Godot material in the real Godot 4.6 engine on the same scene
@@ -61,6 +209,12 @@ int run_render_godot(const RenderArgs& a, const render::Scene& scene, const Glob
   int code = kOk;
   BuildResult build;
   if (!compile_for_godot_render(a.preset, &build, &code)) return code;
+  const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
+  if (!edge_pass && a.aa == 16) {
+    std::cerr << "toonc: error: Godot's MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for edge "
+                 "presets\n";
+    return kUsageError;
+  }
   godot_engine::EngineLocation engine;
   if (!locate_godot(a.engine_dir, &engine, &code)) return code;
   GodotWorkDir work(a.work_dir);
@@ -68,6 +222,7 @@ int run_render_godot(const RenderArgs& a, const render::Scene& scene, const Glob
     std::cerr << "toonc: error: cannot create a work folder for Godot\n";
     return kInternalError;
   }
+  if (edge_pass) return run_render_godot_edges(a, build, scene, engine, work.path(), global);
   godot_render::ParityRun parity;
   godot_render::GodotFrame frame;
   if (a.compare) {
@@ -182,11 +337,6 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
     return bad_file ? kBadPreset : kUsageError;
   }
   if (!a.scene.model.empty() && !use_model(a.scene.model, &scene.objects[0], &code, global.json)) return code;
-  if (a.target == "godot" && a.aa == 16) {
-    std::cerr << "toonc: error: Godot's MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for the "
-                 "Vulkan and WebGPU edge pass\n";
-    return kUsageError;
-  }
   if (a.target == "godot") return run_render_godot(a, scene, global);
   BuildResult build;
   // A model is drawn with its own base texture as the base map, unless --preset-base-map.
@@ -208,9 +358,7 @@ int run_render(const RenderArgs& a, const GlobalOptions& global) {
   const bool edge_pass = build.plan.pass(PassKind::Edges) != nullptr;
   const int supersampling = edge_pass ? grid : 1;
   if (supersampling == 0) {
-    std::cerr << "toonc: error: the edge pass anti-aliases by supersampling a square grid of samples: --aa 4 (2x2) "
-                 "or --aa 16 (4x4), not " << a.aa << "\n";
-    return kUsageError;
+    return refuse_edge_samples(a.aa);
   }
   if (!edge_pass && a.aa == 16) {
     std::cerr << "toonc: error: MSAA has 1, 2, 4 or 8 samples; --aa 16 (4x4 supersampling) is for edge presets\n";

@@ -272,11 +272,11 @@ void compare_resolved(const EdgesOverlay& overlay, const GodotFrame* frames, Edg
   out->expected_resolved = resolve_godot_frame(out->expected, factor, true);
   out->resolved = compare::compare_images(out->godot_resolved, out->expected_resolved, {});
   out->coverage = compare::resolve_supersampled(out->lavapipe, overlay.compared->style.edges, {}, factor).coverage;
-  out->resolved_in_godot = frames[4].image;
+  out->resolved_in_godot = frames[EdgesOverlay::kResolvedJob].image;
   out->in_godot = compare::compare_images(out->resolved_in_godot, out->godot_resolved, {});
   out->has_scaling_3d = overlay.has_scaling_3d();
   if (!out->has_scaling_3d) return;
-  const ImageRGBA8& scaled = frames[5].image;
+  const ImageRGBA8& scaled = frames[EdgesOverlay::kScaling3dJob].image;
   out->scaling_3d = compare::compare_images(scaled, out->godot_resolved, {});
   out->scaling_3d_max_vs_linear = out->scaling_3d.max_abs;
   out->scaling_3d_max_vs_encoded =

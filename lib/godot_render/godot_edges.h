@@ -45,7 +45,10 @@ struct EdgesOverlay {
   // where Godot's scaling reaches the factor, last the lines at the picture's size under
   // scaling_3d_scale = factor.
   std::vector<GodotRenderJob> jobs() const;
+  static constexpr size_t kResolvedJob = 4, kScaling3dJob = 5;  // their places in jobs()
   bool has_scaling_3d() const { return supersampling > 1 && supersampling <= kMaxGodotScaling3d; }
+  // The picture a user sees: the lines, or when supersampled the lines through the resolve.
+  size_t picture_job() const { return supersampling == 1 ? 0 : kResolvedJob; }
 };
 
 // False with *error when the preset has no edge pass, or only normal-buffer sources (nothing

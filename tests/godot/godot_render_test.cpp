@@ -268,17 +268,14 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   ASSERT_NE(at, std::string::npos);
   wrong_shader.replace(at, unpack.size(), "return depth;");
   ASSERT_GE(overlays.size(), 1u);
-  // Anti-aliased lines, 2 x 2 samples per pixel: study_edges (1 px lines) and edges_all (3 px,
-  // partly covering) scaled for it and drawn twice as large, then resolved on the CPU; and the
-  // recipe of docs/godot.md, Godot's own scaling_3d_scale 2 at the picture's size.
-  const BuildResult* study_edges = nullptr;
-  for (const auto* b : edge_presets)
-    if (b->style.name == "study_edges") study_edges = b;
-  ASSERT_NE(study_edges, nullptr);
-  const BuildResult* const anti_aliased[] = {study_edges, &edge_extras.back()};
-  for (const BuildResult* b : anti_aliased) {
+  // Anti-aliased lines, 2 x 2 samples per pixel: edges_all (3 px, partly covering, two sources)
+  // scaled for it and drawn twice as large, resolved on the CPU and by edges_resolve.gdshader in
+  // Godot; and Godot's own scaling_3d_scale 2 at the picture's size, measured. (study_edges' 1 px
+  // lines: GodotRenderCli below, through `toonc render`.)
+  {
     gr::EdgesOverlay o;
-    ASSERT_TRUE(gr::supersampled_edges_overlay_job(*b, edges_scene, 2, &variants, &options.project, &o, &error))
+    ASSERT_TRUE(gr::supersampled_edges_overlay_job(edge_extras.back(), edges_scene, 2, &variants, &options.project,
+                                                   &o, &error))
         << error;
     overlays.push_back(o);
     for (const auto& job : o.jobs()) options.extra_jobs.push_back(job);
@@ -400,8 +397,8 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
     if (parity.factor > 1) {
       write_png(work + "/" + lines.id + ".godot_resolved.png", parity.godot_resolved, &ignored);
       write_png(work + "/" + lines.id + ".expected_resolved.png", parity.expected_resolved, &ignored);
-      write_png(work + "/" + lines.id + ".resolved_in_godot.png", frames[4].image, &ignored);
-      write_png(work + "/" + lines.id + ".scaling_3d.png", frames[5].image, &ignored);
+      write_png(work + "/" + lines.id + ".resolved_in_godot.png", parity.resolved_in_godot, &ignored);
+      write_png(work + "/" + lines.id + ".scaling_3d.png", frames[gr::EdgesOverlay::kScaling3dJob].image, &ignored);
     }
     write_png(work + "/" + lines.id + ".godot.png", lines.image, &ignored);
     write_png(work + "/" + lines.id + ".expected.png", parity.expected, &ignored);
@@ -429,6 +426,39 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   // TOONC_GODOT_KEEP=1 keeps the pack, the harness output and every frame (as PNG) for a look.
   if (std::getenv("TOONC_GODOT_KEEP")) std::printf("[ godot    ] kept %s\n", work.c_str());
   else fs::remove_all(work);
+}
+
+// `toonc render --target godot` on an edge preset: Godot draws its lines (edges_quad.tscn), at
+// --aa 4 on a 2x2 supersampled view shown through edges_resolve.gdshader, and --compare holds
+// them to the lavapipe edge pass on Godot's own inputs and the CPU detector's coverage.
+TEST(GodotRenderCli, AnEdgePresetDrawsAntiAliasedLinesThroughTheEmittedResolve) {
+  const std::string png = (fs::temp_directory_path() / ("toonc-godot-cli-aa-" + std::to_string(::getpid()) + ".png")).string();
+  std::string out, err;
+  int code = test::run_cli("--json render " + test::source_path("style_presets/study_edges.json") + " -o " + png +
+                               " --target godot --compare --aa 4 --scene edges --size 64",
+                           &out, &err);
+  ASSERT_EQ(code, 0) << out << err;
+  json j = json::parse(out, nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << out;
+  EXPECT_EQ(j["width"].get<int>(), 64);
+  EXPECT_EQ(j["supersampling"]["grid"].get<int>(), 2);
+  const json& edges = j["compare"]["edges"];
+  EXPECT_TRUE(edges["pass"].get<bool>()) << out;
+  EXPECT_TRUE(edges["mask_vs_reference"].get<bool>()) << out;
+  EXPECT_TRUE(edges["coverage"]["pass"].get<bool>()) << out;
+  EXPECT_GT(edges["coverage"]["partial_pixels"].get<int>(), 50) << out;
+  EXPECT_TRUE(edges["edges_resolve_in_godot"]["pass"].get<bool>()) << out;
+  ImageRGBA8 image;
+  std::string error;
+  ASSERT_TRUE(read_png(png, &image, &error)) << error;
+  EXPECT_EQ(image.width, 64);
+  fs::remove(png);
+  // No square grid of 2 samples: refused before Godot starts.
+  code = test::run_cli("render " + test::source_path("style_presets/study_edges.json") + " -o " + png +
+                           " --target godot --aa 2",
+                       &out, &err);
+  EXPECT_EQ(code, 2) << out << err;
+  EXPECT_NE(err.find("square grid"), std::string::npos) << err;
 }
 
 }  // namespace
