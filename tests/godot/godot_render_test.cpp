@@ -382,9 +382,9 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
       std::printf("[ godot    ] %s through edges_resolve.gdshader vs the CPU resolve of Godot's %dx frame: %s\n",
                   lines.id.c_str(), parity.factor, parity.in_godot.summary().c_str());
       // Viewport.scaling_3d_scale 2, as measured (docs/godot.md): Compatibility's bilinear filter
-      // averages the encoded bytes (within 7 levels of that resolve: its scaled frame also
-      // encodes the darkest values lower), not linear light (tens of levels off at partly covered
-      // line pixels).
+      // averages the encoded bytes (3 levels from that resolve on edges_all, 7 on study_edges:
+      // its scaled frame also encodes the darkest values lower), not linear light (tens of levels
+      // off at partly covered line pixels).
       ASSERT_TRUE(parity.has_scaling_3d);
       EXPECT_LE(parity.scaling_3d_max_vs_encoded, 8) << lines.id;
       EXPECT_GT(parity.scaling_3d_max_vs_linear, parity.scaling_3d_max_vs_encoded) << lines.id;
