@@ -287,7 +287,8 @@ void compare_resolved(const EdgesOverlay& overlay, const GodotFrame* frames, Edg
 
 bool compare_edges_with_lavapipe(render::Renderer& renderer, const EdgesOverlay& overlay, const GodotFrame* frames,
                                  EdgesParity* out, std::string* error) {
-  for (size_t k = 0; k < overlay.jobs().size(); ++k) {
+  const size_t frame_count = overlay.jobs().size();
+  for (size_t k = 0; k < frame_count; ++k) {
     if (!frames[k].rendered || frames[k].has_errors()) {
       *error = frames[k].id + ": Godot drew no frame, or with errors";
       return false;

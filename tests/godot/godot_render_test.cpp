@@ -338,10 +338,11 @@ TEST(GodotParity, BundledPresetsInGodotOnTheLavapipeSceneAgainstGlsl) {
   size_t first_frame = builds.size() + 1;
   for (size_t k = 0; k < overlays.size(); ++k) {
     const gr::GodotFrame* frames = &run.godot.frames[first_frame];
-    first_frame += overlays[k].jobs().size();
+    const size_t frame_count = overlays[k].jobs().size();
+    first_frame += frame_count;
     const gr::GodotFrame &lines = frames[0], &plain = frames[1];
     std::string lines_said;
-    for (size_t f = 0; f < overlays[k].jobs().size(); ++f)
+    for (size_t f = 0; f < frame_count; ++f)
       for (const auto& d : frames[f].diagnostics) lines_said += format_diagnostic(d) + "\n";
     gr::EdgesParity parity;
     ASSERT_TRUE(gr::compare_edges_with_lavapipe(*renderer, overlays[k], frames, &parity, &error))

@@ -264,6 +264,29 @@ std::string material_tres(const StyleModel& style, const Plan& plan) {
   return out + "[resource]\n" + body(0);
 }
 
+// The color functions a pass prints (templates/godot/color_space.gdshader): toon_linear_color
+// for every pass; toon_emission_color (the inverse of Godot's cubic decode) for the toon pass,
+// which writes EMISSION through it, and the edge pass, which writes its line color as ALBEDO
+// (decoded by the same cubic); toon_frame_color for the passes that read the frame back (the
+// hatch pass under Compatibility, the edge pass); `resolve`: instead of a pass's, the view's
+// curves of edges_resolve.gdshader. The transfer curves themselves (sRGB both ways,
+// Compatibility's power decode) are printed where a function printed calls them.
+std::string render_color_space(const TemplateContext& ctx, bool pass_colors, bool emission, bool frame, bool resolve) {
+  TemplateContext color_space = ctx;
+  color_space.set_flag("color_space_pass", pass_colors);
+  color_space.set_flag("color_space_emission", emission);
+  color_space.set_flag("color_space_frame", frame);
+  color_space.set_flag("color_space_resolve", resolve);
+  color_space.set_flag("color_space_srgb_encode", emission || resolve);
+  color_space.set_flag("color_space_power_decode", frame || resolve);
+  return render_target_piece(kTraits, "color_space", color_space);
+}
+
+std::string color_space_for(PassKind pass, const TemplateContext& ctx) {
+  return render_color_space(ctx, true, pass == PassKind::Toon || pass == PassKind::Edges,
+                            pass == PassKind::Hatch || pass == PassKind::Edges, false);
+}
+
 // godot/edges_material.tres, godot/edges_quad.tscn and godot/edges_resolve.gdshader (the
 // canvas shader that resolves a supersampled view: anti-aliased lines), for the edge pass.
 std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked, const TemplateContext& ctx) {
@@ -299,21 +322,12 @@ std::vector<EmittedFile> edges_resources(const PassPlan& pass, bool baked, const
   resolve.path = "godot/edges_resolve.gdshader";
   resolve.godot_shader_type = "canvas_item";
   const std::string name = "templates/godot/edges_resolve.gdshader";
-  resolve.text = render_template(embedded_file(name), ctx, name);
+  TemplateContext resolve_ctx = ctx;
+  resolve_ctx.values["color_space"] = render_color_space(ctx, false, false, false, true);
+  resolve.text = render_template(embedded_file(name), resolve_ctx, name);
   return {tres, tscn, resolve};
 }
 
-// The color functions a pass prints (templates/godot/color_space.gdshader): toon_linear_color
-// for every pass; toon_emission_color (the inverse of Godot's cubic decode) for the toon pass,
-// which writes EMISSION through it, and the edge pass, which writes its line color as ALBEDO
-// (decoded by the same cubic); toon_frame_color for the passes that read the frame back (the
-// hatch pass under Compatibility, the edge pass).
-std::string color_space_for(PassKind pass, const TemplateContext& ctx) {
-  TemplateContext color_space = ctx;
-  color_space.set_flag("color_space_emission", pass == PassKind::Toon || pass == PassKind::Edges);
-  color_space.set_flag("color_space_frame", pass == PassKind::Hatch || pass == PassKind::Edges);
-  return render_target_piece(kTraits, "color_space", color_space);
-}
 
 class GodotBackend final : public Backend {
  public:

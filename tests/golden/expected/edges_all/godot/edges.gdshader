@@ -46,6 +46,24 @@ uniform sampler2D normal_roughness_texture : hint_normal_roughness_texture, filt
 // Raw depth: NDC z (reversed Z) in Forward+ and Mobile; [0, 1] for NDC [-1, 1] in Compatibility.
 uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_disable;
 
+// The sRGB transfer curve, decoding.
+vec3 toon_srgb_to_linear(vec3 c) {
+	return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+// The sRGB transfer curve, encoding.
+vec3 toon_linear_to_srgb(vec3 linear) {
+	return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+}
+
+// Compatibility's own encode of the frame, 1.055 x^(1/2.4) - 0.055, has no linear segment: its
+// inverse is the power curve alone. The exact curve (toon_srgb_to_linear) decodes the darkest
+// bytes up to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch,
+// docs/godot.md).
+vec3 toon_power_to_linear(vec3 c) {
+	return pow((c + 0.055) / 1.055, vec3(2.4));
+}
+
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
 // holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
@@ -53,7 +71,7 @@ uniform sampler2D depth_texture : hint_depth_texture, filter_nearest, repeat_dis
 // back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
 vec3 toon_linear_color(vec3 c) {
 	if (OUTPUT_IS_SRGB) {
-		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+		return toon_srgb_to_linear(c);
 	}
 	return c;
 }
@@ -65,7 +83,7 @@ vec3 toon_linear_color(vec3 c) {
 // reach float precision), and the engine's decode gives `linear` back.
 vec3 toon_emission_color(vec3 linear) {
 	if (OUTPUT_IS_SRGB) {
-		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+		vec3 e = toon_linear_to_srgb(linear);
 		for (int i = 0; i < 3; i++) {
 			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
 			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
@@ -76,13 +94,11 @@ vec3 toon_emission_color(vec3 linear) {
 	return linear;
 }
 
-// The frame Godot drew, read back (hint_screen_texture), to linear. Compatibility wrote those
-// bytes with its own encode 1.055 x^(1/2.4) - 0.055, which has no linear segment, so its inverse
-// is the power curve alone: the exact curve of toon_linear_color() decodes the darkest bytes up
-// to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch, docs/godot.md).
+// The frame Godot drew, read back (hint_screen_texture), to linear: Compatibility holds it
+// in its own encoding; Forward+ and Mobile hand it over linear.
 vec3 toon_frame_color(vec3 c) {
 	if (OUTPUT_IS_SRGB) {
-		return pow((c + 0.055) / 1.055, vec3(2.4));
+		return toon_power_to_linear(c);
 	}
 	return c;
 }

@@ -14,22 +14,40 @@ shader_type canvas_item;
 // Samples per pixel along each axis: the edge material's edge_supersampling.
 uniform int samples_per_side : hint_range(1, 4, 1) = 2;
 
-// The viewport holds sRGB-encoded bytes. Compatibility encodes them as 1.055 x^(1/2.4) - 0.055
-// (no linear segment); Forward+ and Mobile with the sRGB curve. Decode and encode with the same
-// pair, so that a pixel whose samples agree keeps its byte.
-vec3 resolve_to_linear(vec3 c) {
-#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
-	return pow((c + 0.055) / 1.055, vec3(2.4));
-#else
+// The sRGB transfer curve, decoding.
+vec3 toon_srgb_to_linear(vec3 c) {
 	return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+// The sRGB transfer curve, encoding.
+vec3 toon_linear_to_srgb(vec3 linear) {
+	return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+}
+
+// Compatibility's own encode of the frame, 1.055 x^(1/2.4) - 0.055, has no linear segment: its
+// inverse is the power curve alone. The exact curve (toon_srgb_to_linear) decodes the darkest
+// bytes up to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch,
+// docs/godot.md).
+vec3 toon_power_to_linear(vec3 c) {
+	return pow((c + 0.055) / 1.055, vec3(2.4));
+}
+
+// A viewport's texture, shown by a canvas shader, holds sRGB-encoded bytes in every renderer:
+// Compatibility's encoding there, the sRGB curve elsewhere. Decode and encode with the same
+// pair, so that a pixel whose samples agree keeps its byte.
+vec3 toon_view_to_linear(vec3 c) {
+#if CURRENT_RENDERER == RENDERER_COMPATIBILITY
+	return toon_power_to_linear(c);
+#else
+	return toon_srgb_to_linear(c);
 #endif
 }
 
-vec3 resolve_to_encoded(vec3 c) {
+vec3 toon_linear_to_view(vec3 linear) {
 #if CURRENT_RENDERER == RENDERER_COMPATIBILITY
-	return 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
+	return 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055;
 #else
-	return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+	return toon_linear_to_srgb(linear);
 #endif
 }
 
@@ -40,8 +58,8 @@ void fragment() {
 	vec3 sum = vec3(0.0);
 	for (int j = 0; j < n; j++) {
 		for (int i = 0; i < n; i++) {
-			sum += resolve_to_linear(texelFetch(TEXTURE, first + ivec2(i, j), 0).rgb);
+			sum += toon_view_to_linear(texelFetch(TEXTURE, first + ivec2(i, j), 0).rgb);
 		}
 	}
-	COLOR = vec4(resolve_to_encoded(sum / float(n * n)), 1.0);
+	COLOR = vec4(toon_linear_to_view(sum / float(n * n)), 1.0);
 }

@@ -29,6 +29,19 @@ uniform float hatch_max_density : hint_range(0.0, 1.0, 0.001) = 0.6;
 uniform float hatch_edge_softness : hint_range(0.0, 0.5, 0.001) = 0.04;
 group_uniforms;
 
+// The sRGB transfer curve, decoding.
+vec3 toon_srgb_to_linear(vec3 c) {
+	return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+// Compatibility's own encode of the frame, 1.055 x^(1/2.4) - 0.055, has no linear segment: its
+// inverse is the power curve alone. The exact curve (toon_srgb_to_linear) decodes the darkest
+// bytes up to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch,
+// docs/godot.md).
+vec3 toon_power_to_linear(vec3 c) {
+	return pow((c + 0.055) / 1.055, vec3(2.4));
+}
+
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
 // holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
@@ -36,18 +49,16 @@ group_uniforms;
 // back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
 vec3 toon_linear_color(vec3 c) {
 	if (OUTPUT_IS_SRGB) {
-		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+		return toon_srgb_to_linear(c);
 	}
 	return c;
 }
 
-// The frame Godot drew, read back (hint_screen_texture), to linear. Compatibility wrote those
-// bytes with its own encode 1.055 x^(1/2.4) - 0.055, which has no linear segment, so its inverse
-// is the power curve alone: the exact curve of toon_linear_color() decodes the darkest bytes up
-// to half too low (byte 2: 0.0006 for 0.0012; measured on comic_ink's hatch, docs/godot.md).
+// The frame Godot drew, read back (hint_screen_texture), to linear: Compatibility holds it
+// in its own encoding; Forward+ and Mobile hand it over linear.
 vec3 toon_frame_color(vec3 c) {
 	if (OUTPUT_IS_SRGB) {
-		return pow((c + 0.055) / 1.055, vec3(2.4));
+		return toon_power_to_linear(c);
 	}
 	return c;
 }

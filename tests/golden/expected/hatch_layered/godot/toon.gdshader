@@ -26,6 +26,16 @@ uniform vec3 band_2_color : source_color = vec3(1.0, 1.0, 1.0);
 uniform float band_feather_px : hint_range(0.0, 16.0, 0.01) = 1.0;
 group_uniforms;
 
+// The sRGB transfer curve, decoding.
+vec3 toon_srgb_to_linear(vec3 c) {
+	return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+// The sRGB transfer curve, encoding.
+vec3 toon_linear_to_srgb(vec3 linear) {
+	return mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+}
+
 // Colors for the toon model, which works in linear light. Godot's Compatibility renderer
 // (OUTPUT_IS_SRGB) hands `source_color` uniforms over as the sRGB-encoded values the material
 // holds and converts ALBEDO and EMISSION to linear itself; Forward+ and Mobile hand them over
@@ -33,7 +43,7 @@ group_uniforms;
 // back where Godot expects sRGB. Measured in Godot 4.6 (docs/godot.md, "Godot parity").
 vec3 toon_linear_color(vec3 c) {
 	if (OUTPUT_IS_SRGB) {
-		return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+		return toon_srgb_to_linear(c);
 	}
 	return c;
 }
@@ -45,7 +55,7 @@ vec3 toon_linear_color(vec3 c) {
 // reach float precision), and the engine's decode gives `linear` back.
 vec3 toon_emission_color(vec3 linear) {
 	if (OUTPUT_IS_SRGB) {
-		vec3 e = mix(linear * 12.92, 1.055 * pow(linear, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), linear));
+		vec3 e = toon_linear_to_srgb(linear);
 		for (int i = 0; i < 3; i++) {
 			vec3 decoded = e * (e * (e * 0.305306011 + 0.682171111) + 0.012522878);
 			vec3 slope = e * (e * 0.915918033 + 1.364342222) + 0.012522878;
